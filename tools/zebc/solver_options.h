@@ -1,0 +1,29 @@
+// The solver options `zebc compile` and `zebc check` share: every parameter
+// of the thesis' annexe 3 and the selection rule (backend/solver/params.h,
+// docs/solver.md), the seed and the thread count.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "backend/solver/params.h"
+#include "tools/zebc/args.h"
+
+namespace zebc::driver {
+
+struct SolverArgs {
+  std::string exploration, min_distance, refine, iterations, step, acceptance;
+  std::string method, selection, w_comfort, w_ik, continuity, seed, jobs;
+  bool no_comfort = false;  // neutral comfort instead of stdlib/comfort.json
+};
+
+// Declares --explore, --min-distance, --refine, --iterations, --step,
+// --acceptance, --method, --selection, --w-comfort, --w-ik, --continuity,
+// --seed, --jobs (-j) and --no-comfort.
+void add_solver_options(ArgParser& parser, SolverArgs& args);
+
+// The parameters (defaults where an option is absent), or nullopt after
+// reporting the bad option on stderr as `zebc COMMAND: error: ...` (exit 2).
+std::optional<solver::SolverParams> solver_params(const std::string& command, const SolverArgs& args);
+
+}  // namespace zebc::driver
