@@ -1,11 +1,19 @@
-// `zebc compile FILE [solver options] [--dep NAME=EXPR]... [--deps FILE.json]
-// [--left-handed] [--stdlib DIR]`: lowers FILE, runs the IR passes, solves
-// every key posture of every sign (backend/compile/solve_module.h) and
-// reports, per key posture, its IK score, comfort and constraints met.
+// `zebc compile FILE [-o OUT] [--format json|svg|bvh|all] [--time-unit S]
+// [solver options] [--dep NAME=EXPR]... [--deps FILE.json] [--left-handed]
+// [--stdlib DIR]`: lowers FILE, runs the IR passes, solves every key posture
+// of every sign (backend/compile/solve_module.h) and writes the outputs
+// (backend/emit/): the JSON document (docs/output.md) and the SVG contact
+// sheets. Without -o the one format asked for goes to stdout; with -o the
+// files are written all or nothing (tools/zebc/compile_outputs.h), and a
+// summary of the scores goes to stdout. Nothing is written when the input
+// has errors; the solver's findings do not stop the outputs (exit code 1 if
+// one is an error).
 //
 // Exit code: 0 when every sign compiled, 1 on errors in the input, 2 on
 // usage or I/O failure.
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,22 +22,70 @@
 #include "backend/compile/comfort_hook.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
+#include "backend/emit/content_hash.h"
+#include "backend/emit/json_output.h"
+#include "backend/emit/key_posture_times.h"
+#include "backend/emit/output_files.h"
+#include "backend/emit/svg_sheet.h"
 #include "frontend/diagnostics/render.h"
 #include "ir/passes/passes.h"
 #include "ir/sema/lower.h"
 #include "tools/zebc/command.h"
+#include "tools/zebc/compile_outputs.h"
 #include "tools/zebc/sema_options.h"
 #include "tools/zebc/solver_options.h"
 
 namespace zebc::driver {
 namespace {
 
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::optional<double> parse_time_unit(const std::string& text) {
+  if (text.empty()) return emit::kDefaultTimeUnitSeconds;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && v > 0 && v < 1e6) return v;
+  } catch (const std::exception&) {
+  }
+  std::cerr << "zebc compile: error: --time-unit takes a positive number of seconds, got `" << text << "`\n";
+  return std::nullopt;
+}
+
+// Per key posture, its IK score, comfort and constraints met (stdout, with -o).
+void print_summary(const ir::Module& module, const compile::SolvedModule& solved) {
+  for (const compile::SolvedSign& s : solved.signs) {
+    std::cout << fmt::format("{}\n", module.signs[s.sign].name);
+    for (const compile::SolvedKeyPosture& k : s.key_postures) {
+      std::size_t met = 0;
+      for (const auto& c : k.solution.constraints) met += c.met;
+      std::cout << fmt::format("  key posture {}: ik {:.6f}, comfort {:.4f}, {}/{} constraints met\n",
+                               k.key_posture + 1, k.solution.ik_score, k.solution.comfort, met,
+                               k.solution.constraints.size());
+      for (const auto& c : k.solution.constraints)
+        if (!c.met) std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f}\n", c.label, c.score, c.residual);
+    }
+  }
+}
+
 int run_compile(std::span<const std::string> args) {
   std::vector<std::string> files;
   SemaArgs sema_args;
   SolverArgs solver_args;
-  ArgParser ap("compile", "compile FILE [solver options] [--dep NAME=EXPR]... [--stdlib DIR]");
+  std::string output, format = "json", time_unit;
+  ArgParser ap("compile",
+               "compile FILE [-o OUT] [--format json|svg|bvh|all] [solver options] [--dep NAME=EXPR]... [--stdlib DIR]");
   ap.positionals(&files, "FILE", 1, "the Zebedee file (.zbd) whose signs to compile");
+  ap.option("--output", &output, "OUT",
+            "the output file (stdout without it); with --format all a path prefix: OUT.json, OUT.svg");
+  ap.alias("-o", "--output");
+  ap.option("--format", &format, "FORMAT", "json (default), svg, bvh or all");
+  ap.option("--time-unit", &time_unit, "SECONDS", "length of one time unit of the timeline (default 0.04)");
   add_solver_options(ap, solver_args);
   add_sema_options(ap, sema_args);
   if (auto code = ap.parse(args)) return *code;
@@ -41,6 +97,17 @@ int run_compile(std::span<const std::string> args) {
   if (!options) return kExitUsage;
   auto params = solver_params("compile", solver_args);
   if (!params) return kExitUsage;
+  const auto seconds_per_unit = parse_time_unit(time_unit);
+  if (!seconds_per_unit) return kExitUsage;
+  const auto plan = plan_outputs(format, output);
+  if (!plan) return kExitUsage;
+  for (const OutputPlan::Item& item : plan->items) {
+    if (item.path.empty()) continue;
+    if (std::string err = emit::check_output_path(item.path); !err.empty()) {
+      std::cerr << "zebc compile: error: " << err << "\n";
+      return kExitUsage;
+    }
+  }
 
   compile::StdlibModels models = compile::load_stdlib_models(options->stdlib_dir);
   if (!models.error.empty()) {
@@ -67,25 +134,53 @@ int run_compile(std::span<const std::string> args) {
       solver_args.no_comfort ? solver::Comfort(solver::neutral_comfort) : compile::comfort_hook(*models.skeleton, *models.comfort);
   const compile::SolvedModule solved = compile::solve_module(*models.skeleton, *module, *params, comfort);
   diags.finish();
+  // From here on the diagnostics are the solver's (an unreachable target, a
+  // posture under the acceptance threshold): the outputs are still written,
+  // since they show the best posture found, and the exit code says 1.
+  const int exit_code = diags.has_errors() ? kExitInputErrors : kExitOk;
 
-  for (const compile::SolvedSign& s : solved.signs) {
-    std::cout << fmt::format("{}\n", module->signs[s.sign].name);
-    for (const compile::SolvedKeyPosture& k : s.key_postures) {
-      std::size_t met = 0;
-      for (const auto& c : k.solution.constraints) met += c.met;
-      std::cout << fmt::format("  key posture {}: ik {:.6f}, comfort {:.4f}, {}/{} constraints met\n",
-                               k.key_posture + 1, k.solution.ik_score, k.solution.comfort, met,
-                               k.solution.constraints.size());
-      for (const auto& c : k.solution.constraints)
-        if (!c.met) std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f}\n", c.label, c.score, c.residual);
+  const emit::Compilation compilation{*models.skeleton, *module, solved, sources};
+  emit::JsonOutputOptions json_options;
+  json_options.input = files[0];
+  json_options.stdlib_dir = options->stdlib_dir;
+  json_options.params = *params;
+  json_options.neutral_comfort = solver_args.no_comfort;
+  json_options.dep_overrides = sema_args.deps;
+  json_options.deps_file = sema_args.deps_file;
+  json_options.left_handed = sema_args.left_handed;
+  json_options.time_unit_s = *seconds_per_unit;
+  json_options.skeleton_hash = emit::content_hash(file_bytes(std::filesystem::path(options->stdlib_dir) / "skeleton.json"));
+  emit::SvgOptions svg_options;
+  svg_options.time_unit_s = *seconds_per_unit;
+
+  std::vector<emit::OutputFile> outputs;
+  for (const OutputPlan::Item& item : plan->items) {
+    std::string bytes;
+    switch (item.format) {
+      case OutputFormat::json: bytes = emit::output_json_text(compilation, diags.diagnostics(), json_options); break;
+      case OutputFormat::svg: bytes = emit::contact_sheet_svg(compilation, svg_options); break;
+      case OutputFormat::bvh: break;  // refused by plan_outputs until the BVH writer lands
     }
+    outputs.push_back({item.path, std::move(bytes)});
   }
+
+  if (output.empty()) {  // one format, to stdout
+    std::cout << outputs.front().bytes;
+    std::cout.flush();
+    return std::cout ? exit_code : kExitUsage;
+  }
+  if (std::string err = emit::write_outputs(outputs); !err.empty()) {
+    std::cerr << "zebc compile: error: " << err << "\n";
+    return kExitUsage;
+  }
+  print_summary(*module, solved);
+  for (const emit::OutputFile& f : outputs) std::cout << "wrote " << f.path.string() << "\n";
   std::cout.flush();
-  if (!std::cout) return kExitUsage;
-  return diags.has_errors() ? kExitInputErrors : kExitOk;
+  return std::cout ? exit_code : kExitUsage;
 }
 
-const CommandRegistration kRegistration("compile", "solve every key posture of a file's signs", run_compile);
+const CommandRegistration kRegistration("compile", "solve every key posture of a file's signs and write JSON or SVG",
+                                        run_compile);
 
 }  // namespace
 }  // namespace zebc::driver

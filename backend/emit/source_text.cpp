@@ -1,0 +1,44 @@
+#include "backend/emit/source_text.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+namespace zebc::emit {
+namespace {
+
+std::string file_name(const SourceManager& sources, FileId f, const std::string& stdlib_dir) {
+  const std::string& name = sources.name(f);
+  if (stdlib_dir.empty()) return name;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(fs::path(name), ec);
+  if (ec) return name;
+  const fs::path root = fs::weakly_canonical(fs::path(stdlib_dir), ec);
+  if (ec) return name;
+  const fs::path rel = file.lexically_relative(root);
+  if (rel.empty() || *rel.begin() == "..") return name;
+  return "<stdlib>/" + rel.generic_string();
+}
+
+bool known(const SourceManager& sources, const SourceRange& range) {
+  return range.valid() && range.file.index < sources.file_count();
+}
+
+}  // namespace
+
+std::string range_text(const SourceManager& sources, const SourceRange& range, const std::string& stdlib_dir) {
+  if (!known(sources, range)) return {};
+  const LineColumn b = sources.line_column(range.file, range.begin);
+  const LineColumn e = sources.line_column(range.file, range.end);
+  return fmt::format("{}:{}:{}-{}:{}", file_name(sources, range.file, stdlib_dir), b.line, b.column, e.line, e.column);
+}
+
+std::string covered_text(const SourceManager& sources, const SourceRange& range) {
+  if (!known(sources, range)) return {};
+  const std::string_view all = sources.contents(range.file);
+  if (range.begin >= all.size() || range.end < range.begin) return {};
+  return std::string(all.substr(range.begin, range.end - range.begin));
+}
+
+}  // namespace zebc::emit

@@ -1,0 +1,149 @@
+#include "backend/emit/svg_sheet.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "backend/emit/key_posture_times.h"
+#include "backend/emit/posture_geometry.h"
+#include "backend/emit/svg_view.h"
+
+namespace zebc::emit {
+namespace {
+
+// Layout, in pixels.
+constexpr double kMargin = 16;
+constexpr double kViewW = 250, kViewH = 310, kViewGap = 8;
+constexpr double kPanelPad = 8, kPanelHeader = 36;
+constexpr int kUnmetLines = 6;
+constexpr double kLine = 12;
+constexpr double kPanelW = 2 * kViewW + kViewGap + 2 * kPanelPad;
+constexpr double kPanelH = kPanelHeader + kViewH + kPanelPad + (kUnmetLines + 1) * kLine + kPanelPad;
+constexpr double kSignHeader = 58;
+
+std::string shorten(const std::string& s, std::size_t n) {
+  if (s.size() <= n) return s;
+  std::size_t cut = n;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+  return s.substr(0, cut) + "\u2026";
+}
+
+std::string legend(double x, double y) {
+  std::string out;
+  const struct {
+    const char* colour;
+    const char* text;
+    bool cross;
+  } items[] = {{"#1f5fbf", "right side", false}, {"#d9730d", "left side", false}, {"#5a5a5a", "spine, head", false},
+               {"#2e7d32", "target met", true},   {"#d62728", "target unmet (score)", true}};
+  for (const auto& it : items) {
+    if (it.cross)
+      out += fmt::format("<path d=\"M{:.1f} {:.1f}l8 8m0 -8l-8 8\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", x, y - 8, it.colour);
+    else
+      out += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"3\"/>\n", x,
+                         y - 4, x + 14, y - 4, it.colour);
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#333\">{}</text>\n", x + 19, y, it.text);
+    x += 130;
+  }
+  return out;
+}
+
+std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, const SvgOptions& o, double top,
+                       int columns) {
+  const ir::Sign& sign = c.module.signs[solved.sign];
+  std::vector<PostureGeometry> geometry;
+  ViewWindow front, side;
+  for (const compile::SolvedKeyPosture& k : solved.key_postures) {
+    geometry.push_back(posture_geometry(c.model, k));
+    include_posture(View::front, c.model, geometry.back(), front);
+    include_posture(View::side, c.model, geometry.back(), side);
+  }
+  front.pad(0.05);
+  side.pad(0.05);
+
+  const double total = sign_duration(sign);
+  std::string out = fmt::format("<g class=\"sign\">\n");
+  out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"20\" font-weight=\"bold\" fill=\"#111\">[{}]</text>\n",
+                     kMargin, top + 22, xml_escape(sign.name));
+  out += fmt::format(
+      "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"#444\">{} key posture{}, {:.2f} s; {}-handed signer</text>\n",
+      kMargin + 20 + 12.0 * static_cast<double>(sign.name.size()), top + 22, solved.key_postures.size(),
+      solved.key_postures.size() == 1 ? "" : "s", total * o.time_unit_s,
+      sign.handedness == ir::Handedness::Right ? "right" : "left");
+  out += legend(kMargin, top + 46);
+
+  const std::vector<KeyPostureTime> times = key_posture_times(sign);
+  for (std::size_t i = 0; i < solved.key_postures.size(); ++i) {
+    const compile::SolvedKeyPosture& k = solved.key_postures[i];
+    const double px = kMargin + static_cast<double>(i % static_cast<std::size_t>(columns)) * (kPanelW + kMargin);
+    const double py = top + kSignHeader + static_cast<double>(i / static_cast<std::size_t>(columns)) * (kPanelH + kMargin);
+    const KeyPostureTime t = times[k.key_posture];
+    std::size_t met = 0;
+    for (const auto& r : k.solution.constraints) met += r.met;
+    out += fmt::format("<g class=\"key-posture\">\n<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" rx=\"6\" fill=\"#fff\" stroke=\"#bbb\"/>\n",
+                       px, py, kPanelW, kPanelH);
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"14\" font-weight=\"bold\" fill=\"#111\">key posture {}</text>\n",
+                       px + kPanelPad, py + 18, k.key_posture + 1);
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#444\">t = {:.2f} s, holds {:.2f} s ({} + {} units)</text>\n",
+                       px + kPanelPad + 110, py + 18, t.start * o.time_unit_s, t.duration * o.time_unit_s,
+                       fmt::format("{:g}", t.start), fmt::format("{:g}", t.duration));
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"{}\">IK score {:.3f}, comfort {:.3f}, {}/{} constraints met</text>\n",
+                       px + kPanelPad, py + 31, k.solution.accepted ? "#2e7d32" : "#d62728", k.solution.ik_score,
+                       k.solution.comfort, met, k.solution.constraints.size());
+    const double vy = py + kPanelHeader;
+    out += svg_view(View::front, c.model, k, geometry[i], front, px + kPanelPad, vy, kViewW, kViewH);
+    out += svg_view(View::side, c.model, k, geometry[i], side, px + kPanelPad + kViewW + kViewGap, vy, kViewW, kViewH);
+
+    double ly = vy + kViewH + kPanelPad + kLine;
+    int lines = 0;
+    const std::size_t unmet = k.solution.constraints.size() - met;
+    for (const auto& r : k.solution.constraints) {
+      if (r.met) continue;
+      if (lines == kUnmetLines) {
+        out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">\u2026 and {} more unmet</text>\n",
+                           px + kPanelPad, ly, unmet - static_cast<std::size_t>(lines));
+        break;
+      }
+      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">unmet: {} \u2014 score {:.3f}, off by {:.2f} {}{}</text>\n",
+                         px + kPanelPad, ly, xml_escape(shorten(r.label, 60)), r.score, r.residual,
+                         r.kind == solver::ConstraintKind::place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
+      ly += kLine;
+      ++lines;
+    }
+    if (unmet == 0)
+      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#2e7d32\">every constraint met</text>\n",
+                         px + kPanelPad, ly);
+    out += "</g>\n";
+  }
+  out += "</g>\n";
+  return out;
+}
+
+}  // namespace
+
+std::string contact_sheet_svg(const Compilation& c, const SvgOptions& o) {
+  const int columns = std::max(1, o.columns);
+  double width = 2 * kMargin + kPanelW, height = kMargin;
+  std::string body;
+  for (const compile::SolvedSign& s : c.solved.signs) {
+    const std::size_t n = s.key_postures.size();
+    const std::size_t cols = std::min<std::size_t>(std::max<std::size_t>(n, 1), static_cast<std::size_t>(columns));
+    const std::size_t rows = (n + cols - 1) / cols;
+    width = std::max(width, kMargin + static_cast<double>(cols) * (kPanelW + kMargin));
+    width = std::max(width, 2 * kMargin + 5 * 130.0);  // the legend
+    body += sign_sheet(c, s, o, height, columns);
+    height += kSignHeader + static_cast<double>(rows) * (kPanelH + kMargin) + kMargin;
+  }
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
+      "font-family=\"DejaVu Sans, Arial, sans-serif\">\n",
+      width, height);
+  out += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"#f4f4f0\"/>\n", width, height);
+  out += body;
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace zebc::emit

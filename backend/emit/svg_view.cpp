@@ -1,0 +1,184 @@
+#include "backend/emit/svg_view.h"
+
+#include <algorithm>
+#include <numeric>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "backend/kinematics/forward_kinematics.h"
+
+namespace zebc::emit {
+namespace {
+
+// Colours a linguist can tell apart (also in grey print: different lightness).
+constexpr const char* kRight = "#1f5fbf";    // the signer's right side: blue
+constexpr const char* kLeft = "#d9730d";     // the left side: orange
+constexpr const char* kMidline = "#5a5a5a";  // spine, neck, head
+constexpr const char* kMet = "#2e7d32";      // a met constraint's target: green
+constexpr const char* kUnmet = "#d62728";    // an unmet constraint: red
+
+const char* side_colour(skeleton::Side s) {
+  switch (s) {
+    case skeleton::Side::right: return kRight;
+    case skeleton::Side::left: return kLeft;
+    case skeleton::Side::none: break;
+  }
+  return kMidline;
+}
+
+// Bones shorter than this (skeleton units) are phalanges and carpal bones:
+// drawn thinner so that a handshape stays legible.
+constexpr double kHandBoneLength = 0.6;
+
+// The head circle: centred half-way along the head bone.
+struct Head {
+  Eigen::Vector3d centre;
+  double radius = 0;
+};
+std::optional<Head> head_of(const skeleton::Model& model, const PostureGeometry& g) {
+  const auto head = skeleton::find_bone(model, "head");
+  if (!head) return std::nullopt;
+  const Eigen::Vector3d a = g.data.joint_position[head->index()], b = g.bone_end[head->index()];
+  const double length = (b - a).norm();
+  return Head{(a + b) / 2, std::max(length * 0.6, 0.5)};
+}
+
+// Depth towards the viewer, to draw far bones first.
+double depth(View view, const Eigen::Vector3d& p) { return view == View::front ? p.z() : -p.x(); }
+
+}  // namespace
+
+const char* view_name(View v) { return v == View::front ? "front" : "side"; }
+
+Eigen::Vector2d project(View view, const Eigen::Vector3d& world) {
+  return view == View::front ? Eigen::Vector2d(world.x(), world.y()) : Eigen::Vector2d(world.z(), world.y());
+}
+
+void ViewWindow::include(const Eigen::Vector2d& p) {
+  if (!any) {
+    min = max = p;
+    any = true;
+    return;
+  }
+  min = min.cwiseMin(p);
+  max = max.cwiseMax(p);
+}
+
+void ViewWindow::pad(double fraction) {
+  const Eigen::Vector2d margin = (max - min) * fraction;
+  min -= margin;
+  max += margin;
+}
+
+void include_posture(View view, const skeleton::Model& model, const PostureGeometry& g, ViewWindow& window) {
+  for (int b = 0; b < model.bone_count(); ++b) {
+    window.include(project(view, g.data.joint_position[b]));
+    window.include(project(view, g.bone_end[b]));
+  }
+  if (auto head = head_of(model, g)) {
+    const Eigen::Vector2d c = project(view, head->centre);
+    window.include(c + Eigen::Vector2d(head->radius, head->radius));
+    window.include(c - Eigen::Vector2d(head->radius, head->radius));
+  }
+  for (std::size_t i = 0; i < g.constraints.size(); ++i) window.include(project(view, g.constraints[i].subject));
+}
+
+std::string svg_view(View view, const skeleton::Model& model, const compile::SolvedKeyPosture& solved,
+                     const PostureGeometry& g, const ViewWindow& window, double x, double y, double w, double h) {
+  const Eigen::Vector2d size = window.max - window.min;
+  const double scale = std::min(w / std::max(size.x(), 1e-9), h / std::max(size.y(), 1e-9));
+  // Centre the window in the rectangle.
+  const double ox = x + (w - size.x() * scale) / 2, oy = y + (h - size.y() * scale) / 2;
+  auto px = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = project(view, p);
+    return Eigen::Vector2d(ox + (q.x() - window.min.x()) * scale, oy + (window.max.y() - q.y()) * scale);
+  };
+
+  std::string out = fmt::format("<g class=\"view {}\">\n", view_name(view));
+  out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#fbfbf8\" stroke=\"#ddd\"/>\n",
+                     x, y, w, h);
+
+  if (auto head = head_of(model, g)) {
+    const Eigen::Vector2d c = px(head->centre);
+    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"#f1ece4\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+                       c.x(), c.y(), head->radius * scale, kMidline);
+    if (view == View::side) {  // the nose says which way the face looks
+      const Eigen::Vector2d n = px(head->centre + Eigen::Vector3d(0, 0, head->radius * 1.15));
+      out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"2\" fill=\"{}\"/>\n", n.x(), n.y(), kMidline);
+    } else {  // eyes
+      for (double side : {-1.0, 1.0}) {
+        const Eigen::Vector2d e = px(head->centre + Eigen::Vector3d(side * head->radius * 0.35, head->radius * 0.15, 0));
+        out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"1.5\" fill=\"{}\"/>\n", e.x(), e.y(), kMidline);
+      }
+    }
+  }
+
+  std::vector<int> order(static_cast<std::size_t>(model.bone_count()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return depth(view, g.data.joint_position[a] + g.bone_end[a]) < depth(view, g.data.joint_position[b] + g.bone_end[b]);
+  });
+  const auto head = skeleton::find_bone(model, "head");
+  for (int b : order) {
+    if (head && b == head->value) continue;  // drawn as the circle
+    const Eigen::Vector2d a = px(g.data.joint_position[b]), e = px(g.bone_end[b]);
+    const bool hand = model.bone_length[b] < kHandBoneLength;
+    const char* colour = side_colour(model.bone_side[b]);
+    out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"{}\" stroke-linecap=\"round\"/>\n",
+                       a.x(), a.y(), e.x(), e.y(), colour, hand ? "1.3" : "3");
+    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"{}\"/>\n", a.x(), a.y(), hand ? "1.1" : "2.4", colour);
+  }
+
+  // Constraints: met targets first, so the red ones are drawn on top.
+  const auto& results = solved.solution.constraints;
+  const auto& constraints = solved.problem.problem.constraints;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < results.size() && i < constraints.size() && i < g.constraints.size(); ++i) {
+      const bool unmet = !results[i].met;
+      if (unmet != (pass == 1)) continue;
+      const char* colour = unmet ? kUnmet : kMet;
+      const ConstraintGeometry& cg = g.constraints[i];
+      if (constraints[i].kind == solver::ConstraintKind::place) {
+        const Eigen::Vector2d s = px(cg.subject), t = px(cg.target);
+        const double arm = unmet ? 4 : 2.5;
+        out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"0.6\"/>\n",
+                           s.x(), s.y(), t.x(), t.y(), colour);
+        out += fmt::format("<path d=\"M{:.2f} {:.2f}L{:.2f} {:.2f}M{:.2f} {:.2f}L{:.2f} {:.2f}\" stroke=\"{}\" stroke-width=\"{}\"/>\n",
+                           t.x() - arm, t.y() - arm, t.x() + arm, t.y() + arm, t.x() - arm, t.y() + arm, t.x() + arm,
+                           t.y() - arm, colour, unmet ? "1.6" : "0.9");
+        if (unmet)
+          out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"9\" fill=\"{}\">{} {:.2f}</text>\n", t.x() + 5,
+                             t.y() - 4, colour, xml_escape(model.site(constraints[i].subject.site).name), results[i].score);
+      } else if (unmet) {
+        // An unmet orientation: the subject vector (solid) and the target
+        // direction (dashed) from the subject's joint, one skeleton unit long.
+        const Eigen::Vector2d a = px(cg.anchor), s = px(cg.anchor + cg.subject), t = px(cg.anchor + cg.target);
+        out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1.2\"/>\n",
+                           a.x(), a.y(), s.x(), s.y(), colour);
+        out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/>\n",
+                           a.x(), a.y(), t.x(), t.y(), colour);
+      }
+    }
+  }
+  out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#777\">{}</text>\n", x + 4, y + 12,
+                     view == View::front ? "front" : "side (from the signer's right, forward \u2192)");
+  out += "</g>\n";
+  return out;
+}
+
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace zebc::emit

@@ -1,0 +1,50 @@
+// One view of one solved key posture, as an SVG fragment: the skeleton seen
+// from the front or from the side, bones as lines and joints as dots (the
+// right side, the left side and the midline in three colours), a head
+// circle, each Place target as a cross joined to its site by a thin line,
+// unmet constraints in red with their score.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "backend/compile/solve_module.h"
+#include "backend/emit/posture_geometry.h"
+#include "backend/skeleton/model.h"
+
+namespace zebc::emit {
+
+enum class View : std::uint8_t {
+  front,  // facing the signer: the signer's left (+X) on the right, up (+Y) up
+  side,   // from the signer's right: forward (+Z) to the right, up up
+};
+
+const char* view_name(View v);  // "front", "side"
+
+// The drawing coordinates of a world point (skeleton units): x to the right,
+// y up (the view flips y into SVG's downward axis).
+Eigen::Vector2d project(View view, const Eigen::Vector3d& world);
+
+// The part of the view's plane a panel shows, in projected skeleton units.
+struct ViewWindow {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero(), max = Eigen::Vector2d::Zero();
+  bool any = false;  // false until the first point
+  void include(const Eigen::Vector2d& p);
+  // Grows the window by `fraction` of its size on every side.
+  void pad(double fraction);
+};
+
+// Everything a view draws (the bones, the head, the constraint targets).
+void include_posture(View view, const skeleton::Model& model, const PostureGeometry& geometry, ViewWindow& window);
+
+// The SVG elements (a <g>) drawing the view into the rectangle at (x, y) of
+// size w x h (pixels), `window` scaled to fit with the same scale on both axes.
+std::string svg_view(View view, const skeleton::Model& model, const compile::SolvedKeyPosture& solved,
+                     const PostureGeometry& geometry, const ViewWindow& window, double x, double y, double w,
+                     double h);
+
+// Text for SVG: &, <, >, " escaped.
+std::string xml_escape(const std::string& text);
+
+}  // namespace zebc::emit
