@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job on an example: installs what is missing, builds zebc, and
-# compiles examples/immeuble.zbd ([IMMEUBLE], the thesis' example) as far as
-# the pipeline goes today: checked, lowered to the typed IR (out/immeuble.ir.json),
-# with its syntax tree (out/immeuble.ast.json).
+# compiles examples/immeuble.zbd ([IMMEUBLE], the thesis' example): checked,
+# lowered to the typed IR (out/immeuble.ir.json), with its syntax tree
+# (out/immeuble.ast.json), then solved and written as the JSON postures
+# (out/immeuble.json, docs/output.md) and the SVG contact sheet
+# (out/immeuble.svg).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" "$root/build"
@@ -14,3 +16,4 @@ cd "$root"
 "$zebc" parse --dump-ast examples/immeuble.zbd > "$out/immeuble.ast.json"
 "$zebc" ir examples/immeuble.zbd > "$out/immeuble.ir.json"
 echo "wrote $out/immeuble.ast.json and $out/immeuble.ir.json"
+"$zebc" compile examples/immeuble.zbd --format all -o "$out/immeuble"
