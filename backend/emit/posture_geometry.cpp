@@ -21,6 +21,8 @@ PostureGeometry posture_geometry(const skeleton::Model& model, const compile::So
     cg.target = c.target.evaluate(model, g.data);
     cg.anchor = kinematics::joint_position(g.data, c.subject.bone);
     if (c.kind == solver::ConstraintKind::place) {
+      cg.place = true;
+      cg.site = c.subject.site;
       cg.subject = kinematics::site_position(model, g.data, c.subject.site);
       g.constrained_sites.push_back(c.subject.site);
       if (c.target.source == solver::Target::Source::site) g.constrained_sites.push_back(c.target.site);

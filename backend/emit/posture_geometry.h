@@ -23,6 +23,8 @@ struct ConstraintGeometry {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   // Where to draw an orientation from: the joint of the subject's bone.
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  bool place = false;
+  skeleton::SiteId site;  // Place: the subject site
 };
 
 struct PostureGeometry {

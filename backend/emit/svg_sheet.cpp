@@ -8,18 +8,20 @@
 #include "backend/emit/key_posture_times.h"
 #include "backend/emit/posture_geometry.h"
 #include "backend/emit/svg_view.h"
+#include "ir/passes/names.h"
 
 namespace zebc::emit {
 namespace {
 
 // Layout, in pixels.
 constexpr double kMargin = 16;
-constexpr double kViewW = 250, kViewH = 310, kViewGap = 8;
+constexpr double kViewW = 250, kViewH = 300, kHandsH = 220, kViewGap = 8;
 constexpr double kPanelPad = 8, kPanelHeader = 36;
 constexpr int kUnmetLines = 6;
 constexpr double kLine = 12;
 constexpr double kPanelW = 2 * kViewW + kViewGap + 2 * kPanelPad;
-constexpr double kPanelH = kPanelHeader + kViewH + kPanelPad + (kUnmetLines + 1) * kLine + kPanelPad;
+constexpr double kPanelH =
+    kPanelHeader + kViewH + kViewGap + kHandsH + kPanelPad + (kUnmetLines + 1) * kLine + kPanelPad;
 constexpr double kSignHeader = 58;
 
 std::string shorten(const std::string& s, std::size_t n) {
@@ -27,6 +29,20 @@ std::string shorten(const std::string& s, std::size_t n) {
   std::size_t cut = n;
   while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
   return s.substr(0, cut) + "\u2026";
+}
+
+// How a constraint reads in the list of unmet ones: `Place @T_TIP(r)`, and
+// the macro it comes from (`in #wrench`).
+std::string constraint_text(const ir::Sign& sign, const compile::SolvedKeyPosture& k, std::size_t i) {
+  if (i >= k.problem.ids.size()) return k.solution.constraints[i].label;
+  const ir::Constraint& c = sign.constraint(k.problem.ids[i]);
+  std::string text = ir::describe(c);
+  for (const ir::ExpansionFrame& f : c.expansion)
+    if (!f.macro.empty()) {
+      text += " (in #" + f.macro + ")";
+      break;
+    }
+  return text;
 }
 
 std::string legend(double x, double y) {
@@ -68,7 +84,7 @@ std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, 
                      kMargin, top + 22, xml_escape(sign.name));
   out += fmt::format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"#444\">{} key posture{}, {:.2f} s; {}-handed signer</text>\n",
-      kMargin + 20 + 12.0 * static_cast<double>(sign.name.size()), top + 22, solved.key_postures.size(),
+      kMargin + 24 + 13.5 * static_cast<double>(sign.name.size()), top + 22, solved.key_postures.size(),
       solved.key_postures.size() == 1 ? "" : "s", total * o.time_unit_s,
       sign.handedness == ir::Handedness::Right ? "right" : "left");
   out += legend(kMargin, top + 46);
@@ -86,19 +102,32 @@ std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, 
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"14\" font-weight=\"bold\" fill=\"#111\">key posture {}</text>\n",
                        px + kPanelPad, py + 18, k.key_posture + 1);
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#444\">t = {:.2f} s, holds {:.2f} s ({} + {} units)</text>\n",
-                       px + kPanelPad + 110, py + 18, t.start * o.time_unit_s, t.duration * o.time_unit_s,
+                       px + kPanelPad + 125, py + 18, t.start * o.time_unit_s, t.duration * o.time_unit_s,
                        fmt::format("{:g}", t.start), fmt::format("{:g}", t.duration));
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"{}\">IK score {:.3f}, comfort {:.3f}, {}/{} constraints met</text>\n",
                        px + kPanelPad, py + 31, k.solution.accepted ? "#2e7d32" : "#d62728", k.solution.ik_score,
                        k.solution.comfort, met, k.solution.constraints.size());
     const double vy = py + kPanelHeader;
-    out += svg_view(View::front, c.model, k, geometry[i], front, px + kPanelPad, vy, kViewW, kViewH);
-    out += svg_view(View::side, c.model, k, geometry[i], side, px + kPanelPad + kViewW + kViewGap, vy, kViewW, kViewH);
+    const double right = px + kPanelPad + kViewW + kViewGap;
+    out += svg_view(View::front, c.model, k, geometry[i], front, px + kPanelPad, vy, kViewW, kViewH, {"front", false});
+    out += svg_view(View::side, c.model, k, geometry[i], side, right, vy, kViewW, kViewH,
+                    {"side (from the signer's right, forward \u2192)", false});
+    // Close-ups of the hands, framed on this key posture's hands.
+    ViewWindow hands_front, hands_side;
+    include_hands(View::front, c.model, geometry[i], hands_front);
+    include_hands(View::side, c.model, geometry[i], hands_side);
+    hands_front.pad(0.08);
+    hands_side.pad(0.08);
+    const double hy = vy + kViewH + kViewGap;
+    out += svg_view(View::front, c.model, k, geometry[i], hands_front, px + kPanelPad, hy, kViewW, kHandsH,
+                    {"hands, front", true});
+    out += svg_view(View::side, c.model, k, geometry[i], hands_side, right, hy, kViewW, kHandsH, {"hands, side", true});
 
-    double ly = vy + kViewH + kPanelPad + kLine;
+    double ly = hy + kHandsH + kPanelPad + kLine;
     int lines = 0;
     const std::size_t unmet = k.solution.constraints.size() - met;
-    for (const auto& r : k.solution.constraints) {
+    for (std::size_t ci = 0; ci < k.solution.constraints.size(); ++ci) {
+      const solver::ConstraintResult& r = k.solution.constraints[ci];
       if (r.met) continue;
       if (lines == kUnmetLines) {
         out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">\u2026 and {} more unmet</text>\n",
@@ -106,7 +135,7 @@ std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, 
         break;
       }
       out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">unmet: {} \u2014 score {:.3f}, off by {:.2f} {}{}</text>\n",
-                         px + kPanelPad, ly, xml_escape(shorten(r.label, 60)), r.score, r.residual,
+                         px + kPanelPad, ly, xml_escape(shorten(constraint_text(sign, k, ci), 64)), r.score, r.residual,
                          r.kind == solver::ConstraintKind::place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
       ly += kLine;
       ++lines;

@@ -1,6 +1,7 @@
 #include "backend/emit/svg_view.h"
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
 #include <optional>
 
@@ -41,7 +42,18 @@ std::optional<Head> head_of(const skeleton::Model& model, const PostureGeometry&
   if (!head) return std::nullopt;
   const Eigen::Vector3d a = g.data.joint_position[head->index()], b = g.bone_end[head->index()];
   const double length = (b - a).norm();
-  return Head{(a + b) / 2, std::max(length * 0.6, 0.5)};
+  return Head{(a + b) / 2, std::max(length * 0.45, 0.5)};
+}
+
+// The sites and targets of the Place constraints (orientations are
+// directions, not points); with `keep`, only those whose site's bone it accepts.
+void include_place_targets(View view, const skeleton::Model& model, const PostureGeometry& g,
+                           const std::function<bool(skeleton::BoneId)>& keep, ViewWindow& window) {
+  for (const ConstraintGeometry& c : g.constraints) {
+    if (!c.place || (keep && !keep(model.site(c.site).bone))) continue;
+    window.include(project(view, c.subject));
+    window.include(project(view, c.target));
+  }
 }
 
 // Depth towards the viewer, to draw far bones first.
@@ -81,11 +93,27 @@ void include_posture(View view, const skeleton::Model& model, const PostureGeome
     window.include(c + Eigen::Vector2d(head->radius, head->radius));
     window.include(c - Eigen::Vector2d(head->radius, head->radius));
   }
-  for (std::size_t i = 0; i < g.constraints.size(); ++i) window.include(project(view, g.constraints[i].subject));
+  include_place_targets(view, model, g, {}, window);
+}
+
+void include_hands(View view, const skeleton::Model& model, const PostureGeometry& g, ViewWindow& window) {
+  std::vector<skeleton::BoneId> wrists;
+  for (const char* name : {"wrist_l", "wrist_r"})
+    if (auto w = skeleton::find_bone(model, name)) wrists.push_back(*w);
+  auto in_hand = [&](skeleton::BoneId b) {
+    return std::any_of(wrists.begin(), wrists.end(), [&](skeleton::BoneId w) { return skeleton::is_ancestor_or_self(model, w, b); });
+  };
+  for (int b = 0; b < model.bone_count(); ++b) {
+    if (!in_hand(skeleton::BoneId(b))) continue;
+    window.include(project(view, g.data.joint_position[b]));
+    window.include(project(view, g.bone_end[b]));
+  }
+  include_place_targets(view, model, g, in_hand, window);
 }
 
 std::string svg_view(View view, const skeleton::Model& model, const compile::SolvedKeyPosture& solved,
-                     const PostureGeometry& g, const ViewWindow& window, double x, double y, double w, double h) {
+                     const PostureGeometry& g, const ViewWindow& window, double x, double y, double w, double h,
+                     const ViewStyle& style) {
   const Eigen::Vector2d size = window.max - window.min;
   const double scale = std::min(w / std::max(size.x(), 1e-9), h / std::max(size.y(), 1e-9));
   // Centre the window in the rectangle.
@@ -95,9 +123,14 @@ std::string svg_view(View view, const skeleton::Model& model, const compile::Sol
     return Eigen::Vector2d(ox + (q.x() - window.min.x()) * scale, oy + (window.max.y() - q.y()) * scale);
   };
 
+  // Clip paths need a document-unique id: the rectangle's corner is one.
+  const std::string clip = fmt::format("clip-{:.0f}-{:.0f}", x, y);
   std::string out = fmt::format("<g class=\"view {}\">\n", view_name(view));
+  out += fmt::format("<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
+                     clip, x, y, w, h);
   out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#fbfbf8\" stroke=\"#ddd\"/>\n",
                      x, y, w, h);
+  out += fmt::format("<g clip-path=\"url(#{})\">\n", clip);
 
   if (auto head = head_of(model, g)) {
     const Eigen::Vector2d c = px(head->centre);
@@ -125,6 +158,14 @@ std::string svg_view(View view, const skeleton::Model& model, const compile::Sol
     const Eigen::Vector2d a = px(g.data.joint_position[b]), e = px(g.bone_end[b]);
     const bool hand = model.bone_length[b] < kHandBoneLength;
     const char* colour = side_colour(model.bone_side[b]);
+    // A joint away from its parent's end (a finger's base on the palm, a
+    // clavicle on the thorax): join it to the parent's joint, thinly.
+    const int parent = model.bone_parent[b];
+    if (parent >= 0 && (g.data.joint_position[b] - g.bone_end[parent]).norm() > 0.05) {
+      const Eigen::Vector2d p = px(g.data.joint_position[parent]);
+      out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"0.8\" stroke-opacity=\"0.6\"/>\n",
+                         p.x(), p.y(), a.x(), a.y(), colour);
+    }
     out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"{}\" stroke-linecap=\"round\"/>\n",
                        a.x(), a.y(), e.x(), e.y(), colour, hand ? "1.3" : "3");
     out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"{}\"/>\n", a.x(), a.y(), hand ? "1.1" : "2.4", colour);
@@ -147,22 +188,25 @@ std::string svg_view(View view, const skeleton::Model& model, const compile::Sol
         out += fmt::format("<path d=\"M{:.2f} {:.2f}L{:.2f} {:.2f}M{:.2f} {:.2f}L{:.2f} {:.2f}\" stroke=\"{}\" stroke-width=\"{}\"/>\n",
                            t.x() - arm, t.y() - arm, t.x() + arm, t.y() + arm, t.x() - arm, t.y() + arm, t.x() + arm,
                            t.y() - arm, colour, unmet ? "1.6" : "0.9");
-        if (unmet)
+        if (unmet && style.label_targets)
           out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"9\" fill=\"{}\">{} {:.2f}</text>\n", t.x() + 5,
                              t.y() - 4, colour, xml_escape(model.site(constraints[i].subject.site).name), results[i].score);
       } else if (unmet) {
-        // An unmet orientation: the subject vector (solid) and the target
-        // direction (dashed) from the subject's joint, one skeleton unit long.
-        const Eigen::Vector2d a = px(cg.anchor), s = px(cg.anchor + cg.subject), t = px(cg.anchor + cg.target);
+        // An unmet orientation: the subject vector (solid) from its bone's
+        // joint, half a skeleton unit long, and for `along` the target
+        // direction (dashed); a `_|_` target is a plane, not drawn.
+        const Eigen::Vector2d a = px(cg.anchor), s = px(cg.anchor + 0.5 * cg.subject), t = px(cg.anchor + 0.5 * cg.target);
         out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1.2\"/>\n",
                            a.x(), a.y(), s.x(), s.y(), colour);
-        out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/>\n",
+        if (constraints[i].kind == solver::ConstraintKind::orient_along)
+          out += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/>\n",
                            a.x(), a.y(), t.x(), t.y(), colour);
       }
     }
   }
+  out += "</g>\n";
   out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#777\">{}</text>\n", x + 4, y + 12,
-                     view == View::front ? "front" : "side (from the signer's right, forward \u2192)");
+                     xml_escape(style.caption));
   out += "</g>\n";
   return out;
 }

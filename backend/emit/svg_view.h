@@ -35,14 +35,23 @@ struct ViewWindow {
   void pad(double fraction);
 };
 
-// Everything a view draws (the bones, the head, the constraint targets).
+// Everything a view draws (the bones, the head, the Place sites and targets).
 void include_posture(View view, const skeleton::Model& model, const PostureGeometry& geometry, ViewWindow& window);
+// Only the hands: the bones from each wrist down, and the Place sites and
+// targets on them (a close-up where a handshape can be read).
+void include_hands(View view, const skeleton::Model& model, const PostureGeometry& geometry, ViewWindow& window);
+
+struct ViewStyle {
+  std::string caption;         // written in the view's top left corner
+  bool label_targets = false;  // name each unmet Place target and its score
+};
 
 // The SVG elements (a <g>) drawing the view into the rectangle at (x, y) of
-// size w x h (pixels), `window` scaled to fit with the same scale on both axes.
+// size w x h (pixels), `window` scaled to fit with the same scale on both
+// axes; what falls outside the rectangle is clipped.
 std::string svg_view(View view, const skeleton::Model& model, const compile::SolvedKeyPosture& solved,
                      const PostureGeometry& geometry, const ViewWindow& window, double x, double y, double w,
-                     double h);
+                     double h, const ViewStyle& style);
 
 // Text for SVG: &, <, >, " escaped.
 std::string xml_escape(const std::string& text);

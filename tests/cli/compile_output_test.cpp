@@ -274,7 +274,7 @@ TEST(ZebcCompile, UnmetConstraintsAreRedWithTheirScore) {
   std::ofstream(file) << "SEQUENCE \"far\"\n  KEY_POSTURE(1) {\n    HERE:\n"
                          "      Place @T_TIP(s) at @ABST + <FWD | 30>\n  }\nEnd \"far\"\n";
   auto r = run_zebc({"compile", file, "--format", "svg"}, 300);
-  ASSERT_LE(r.exit_code, 1) << r.err;
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
   EXPECT_NE(r.out.find("unmet: "), std::string::npos);
   EXPECT_NE(r.out.find("fill=\"#d62728\">T_TIP(r) 0."), std::string::npos) << r.out.substr(0, 4000);
 }

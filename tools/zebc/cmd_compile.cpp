@@ -11,9 +11,12 @@
 //
 // Exit code: 0 when every sign compiled, 1 on errors in the input, 2 on
 // usage or I/O failure.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
