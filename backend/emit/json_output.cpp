@@ -104,7 +104,11 @@ class Writer {
     j["units"] = {{"length", "cm"}, {"angle", "deg"}, {"time", "s"},
                   {"frame", "world: +X the signer's left, +Y up, +Z forward"}};
     j["signs"] = json::array();
-    for (const compile::SolvedSign& s : c_.solved.signs) j["signs"].push_back(sign(s));
+    for (std::size_t i = 0; i < c_.solved.signs.size(); ++i) {
+      json s = sign(c_.solved.signs[i]);
+      if (i < o_.frames.size()) s["animation"] = animation(o_.frames[i]);
+      j["signs"].push_back(std::move(s));
+    }
     j["diagnostics"] = json::array();
     for (const diag::Diagnostic& d : diagnostics) j["diagnostics"].push_back(json::parse(diag::render_json(d, c_.sources)));
     return j;
@@ -138,6 +142,25 @@ class Writer {
             {"stop_at_first_accepted", p.stop_at_first_accepted},
             {"split_subproblems", p.split_subproblems},
             {"seed", p.seed}};
+  }
+
+  json animation(const SignFrames& a) const {
+    json names = json::array();
+    for (const skeleton::Dof& d : c_.model.dofs) names.push_back(d.name);
+    json frames = json::array();
+    for (const FrameRecord& f : a.frames) {
+      json angles = json::array();
+      for (Eigen::Index d = 0; d < f.posture.size(); ++d) angles.push_back(fixed_number(f.posture[d]));
+      frames.push_back({{"time_s", fixed_number(f.time_s)},
+                        {"key_posture", f.key_posture >= 0 ? json(f.key_posture) : json(nullptr)},
+                        {"transition", f.transition >= 0 ? json(f.transition) : json(nullptr)},
+                        {"angles", std::move(angles)}});
+    }
+    return {{"fps", fixed_number(a.fps)},
+            {"frame_time_s", fixed_number(a.frame_time_s)},
+            {"frame_count", a.frames.size()},
+            {"dofs", std::move(names)},
+            {"frames", std::move(frames)}};
   }
 
   std::string range(const SourceRange& r) const { return range_text(c_.sources, r, o_.stdlib_dir); }

@@ -22,6 +22,21 @@ namespace zebc::emit {
 inline constexpr int kOutputSchemaVersion = 1;
 inline constexpr int kDecimals = 6;
 
+// A sign's animation, when frames are asked for (--frames): the frames of
+// backend/animation (animation::Animation), copied so that this header does
+// not depend on the animation stage.
+struct FrameRecord {
+  double time_s = 0;
+  int key_posture = -1;  // the key posture held, or -1 in a transition
+  int transition = -1;   // the transition under way, or -1
+  skeleton::Posture posture;  // degrees, model.dofs order
+};
+struct SignFrames {
+  double fps = 25;
+  double frame_time_s = 0.04;
+  std::vector<FrameRecord> frames;
+};
+
 // What the output records about how it was made.
 struct JsonOutputOptions {
   std::string input;                       // FILE as given on the command line
@@ -33,6 +48,9 @@ struct JsonOutputOptions {
   bool left_handed = false;
   double time_unit_s = 0.04;               // seconds per abstract time unit
   std::string skeleton_hash;               // content_hash of stdlib/skeleton.json
+  // Empty: no frames written. Else one per solved sign (solved.signs order),
+  // written as the sign's `animation`.
+  std::vector<SignFrames> frames;
 };
 
 // The whole document; `diagnostics` are the run's (rendered as

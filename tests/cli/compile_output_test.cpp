@@ -196,7 +196,7 @@ TEST(ZebcCompile, OutputsAreTheSameBytesForAnyNumberOfJobs) {
 TEST(ZebcCompile, ADirectoryAsTheOutputIsAnErrorAndWritesNothing) {
   fs::current_path(ZEBC_SOURCE_DIR);
   TempDir out;
-  for (const std::string& format : {"json", "svg", "all"}) {
+  for (const char* format : {"json", "svg", "all"}) {
     auto r = run_zebc({"compile", "examples/immeuble.zbd", "--format", format, "-o", out.path().string()});
     EXPECT_EQ(r.exit_code, 2) << format;
     EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
@@ -257,8 +257,11 @@ TEST(ZebcCompile, SvgSheetShowsEveryKeyPostureWithFrontAndSideViewsAndTimes) {
     return n;
   };
   EXPECT_EQ(count("<g class=\"key-posture\">"), 2u);
-  EXPECT_EQ(count("<g class=\"view front\">"), 2u);
-  EXPECT_EQ(count("<g class=\"view side\">"), 2u);
+  // Per key posture: the whole body and the hands' close-up, each seen from
+  // the front and from the side.
+  EXPECT_EQ(count("<g class=\"view front\">"), 4u);
+  EXPECT_EQ(count("<g class=\"view side\">"), 4u);
+  EXPECT_EQ(count(">hands, front</text>"), 2u);
   EXPECT_NE(svg.find(">[immeuble]</text>"), std::string::npos);
   EXPECT_NE(svg.find("t = 0.00 s"), std::string::npos);
   EXPECT_NE(svg.find("t = 0.40 s, holds 0.20 s"), std::string::npos);
