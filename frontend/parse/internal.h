@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,11 @@ namespace zebc::parse::detail {
 
 using zebc_grammar::ZebedeeLexer;
 using zebc_grammar::ZebedeeParser;
+
+// The ANTLR 4.9 C++ runtime shares its DFA caches between lexer and parser
+// instances without full thread safety: every use of the generated lexer or
+// parser (a file, a --dep expression) holds this one lock.
+std::mutex& antlr_mutex();
 
 // Thrown to stop parsing once the error limit is reached; caught in
 // parse_file. Not a RecognitionException, so ANTLR's rules let it through.

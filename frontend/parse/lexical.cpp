@@ -37,6 +37,11 @@ void report_invalid_utf8(Reporter& r) {
 
 }  // namespace
 
+std::mutex& antlr_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 std::vector<std::unique_ptr<antlr4::Token>> check_tokens(std::vector<std::unique_ptr<antlr4::Token>> raw,
                                                          Reporter& r, std::optional<std::uint32_t>& unclosed_comment) {
   report_invalid_utf8(r);

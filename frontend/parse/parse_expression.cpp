@@ -36,11 +36,9 @@ ParsedExpression parse_expression(const SourceManager& sources, FileId file, dia
   out.file.range = {file, 0, size};
   Reporter reporter(sources, file, diags, options.max_errors == 0 ? 1 : options.max_errors);
   std::size_t errors_before = diags.error_count();
-  // One ANTLR parse at a time (see parse_file: the 4.9 runtime's shared DFA
-  // caches are not fully thread-safe). TODO(frontend): share parse_file's
-  // mutex; overrides are parsed once per run, before any file.
-  static std::mutex antlr_mutex;
-  std::lock_guard<std::mutex> lock(antlr_mutex);
+  // The same lock as parse_file (internal.h): files and --dep expressions
+  // may be parsed from different threads.
+  std::lock_guard<std::mutex> lock(antlr_mutex());
   try {
     ByteStream input(sources.contents(file));
     ZebedeeLexer lexer(&input);

@@ -64,11 +64,9 @@ ast::File parse_file(const SourceManager& sources, FileId file, diag::Diagnostic
   ast::File empty;
   empty.file = file;
   empty.range = {file, 0, size};
-  // The ANTLR 4.9 C++ runtime shares its DFA caches between parser instances
-  // without full thread safety: one parse at a time. Parsing is a small part
-  // of a compile, and callers may still parse from several threads.
-  static std::mutex antlr_mutex;
-  std::lock_guard<std::mutex> lock(antlr_mutex);
+  // One ANTLR parse at a time (internal.h). Parsing is a small part of a
+  // compile, and callers may still parse from several threads.
+  std::lock_guard<std::mutex> lock(antlr_mutex());
   try {
     ByteStream input(sources.contents(file));
     ZebedeeLexer lexer(&input);
