@@ -10,6 +10,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "frontend/ast/ast.h"
 #include "frontend/diagnostics/engine.h"

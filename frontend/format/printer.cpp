@@ -62,6 +62,7 @@ void Printer::flush_comments(std::uint32_t before) {
     bool trailing = line_has_content() && !line_closed_ && !has_line_break(src_, cursor_, c.begin);
     if (trailing) {
       out_ += ' ';
+      trailing_.push_back(out_.size());
       out_ += text;
       if (c.is_line) {
         line_closed_ = true;
@@ -123,12 +124,58 @@ void Printer::leave_block() {
   if (indent_ > 0) --indent_;
 }
 
+void Printer::align_trailing_comments() {
+  // The trailing comments that end their line and fit on it.
+  struct Line {
+    std::size_t start, comment;
+  };
+  auto width = [](std::string_view s) {  // in code points
+    std::size_t n = 0;
+    for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    return n;
+  };
+  std::vector<Line> lines;
+  for (std::size_t pos : trailing_) {
+    std::size_t end = out_.find('\n', pos);
+    std::string_view comment(out_.data() + pos, (end == std::string::npos ? out_.size() : end) - pos);
+    // `comment` runs to the end of its line: a `//` comment, or a block
+    // comment that closes there and nowhere before (one line, nothing after).
+    bool ends_line = comment.starts_with("//") || (comment.ends_with("*/") && comment.find("*/") + 2 == comment.size());
+    if (!ends_line) continue;
+    std::size_t start = out_.rfind('\n', pos);
+    lines.push_back({start == std::string::npos ? 0 : start + 1, pos});
+  }
+  if (lines.empty()) return;
+  std::string aligned;
+  aligned.reserve(out_.size() + 64);
+  std::size_t copied = 0;
+  for (std::size_t i = 0; i < lines.size();) {
+    // A run: each line starts where the previous one ended.
+    std::size_t j = i + 1;
+    while (j < lines.size() && out_.find('\n', lines[j - 1].comment) + 1 == lines[j].start) ++j;
+    std::size_t column = 0;
+    for (std::size_t k = i; k < j; ++k)
+      column = std::max(column, width(std::string_view(out_).substr(lines[k].start, lines[k].comment - 1 - lines[k].start)));
+    for (std::size_t k = i; k < j; ++k) {
+      std::size_t code_end = lines[k].comment - 1;  // the one space before the comment
+      aligned.append(out_, copied, code_end - copied);
+      std::size_t w = width(std::string_view(out_).substr(lines[k].start, code_end - lines[k].start));
+      aligned.append(column - w + 1, ' ');
+      copied = lines[k].comment;
+    }
+    i = j;
+  }
+  aligned.append(out_, copied, std::string::npos);
+  out_ = std::move(aligned);
+}
+
 std::string Printer::finish() {
   flush_comments(static_cast<std::uint32_t>(src_.size()) + 1);
   std::uint32_t rest = next_token_offset(src_, comments_, cursor_);
   if (rest < src_.size())
     throw LayoutMismatch(fmt::format("the layout stopped at byte {}, before the end of the text", rest));
   if (line_has_content()) out_ += '\n';
+  align_trailing_comments();
   return std::move(out_);
 }
 

@@ -6,7 +6,8 @@
 // the source has that token there, and emits every comment that lies before
 // it first, so comments stay in place whatever the layout does:
 //   - a comment on the same source line as the previous token stays on that
-//     output line ("trailing"), one space after it;
+//     output line ("trailing"), one space after it; the trailing comments
+//     that end consecutive lines are aligned one space after the longest;
 //   - any other comment gets a line of its own at the indentation of what
 //     follows it (a block comment followed on its source line by a token
 //     keeps that token on its line).
@@ -69,6 +70,8 @@ class Printer {
   void emit(std::string_view text, std::uint32_t begin, std::uint32_t end, Space space);
   void flush_comments(std::uint32_t before);
   void start_line(Break kind, std::uint32_t unit_begin);
+  // Aligns the trailing comments of consecutive lines in one column.
+  void align_trailing_comments();
   bool line_has_content() const { return !out_.empty() && out_.back() != '\n'; }
 
   std::string_view src_;
@@ -81,6 +84,7 @@ class Printer {
   Break resume_ = Break::None;      // how a line led by a block comment resumes after it
   bool after_comment_ = false;      // the line ends with an inline block comment
   bool line_closed_ = false;        // the line ends with a `//` comment
+  std::vector<std::size_t> trailing_;  // where each trailing comment starts in out_
   bool blank_requested_ = false;
   bool blank_suppressed_ = true;  // nothing before the first line
 };
