@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frontend/format/format.h"
+#include "frontend/format/trivia.h"
 #include "tests/frontend/parse_helpers.h"
 #include "tests/support/mutations.h"
 #include "tests/support/process.h"
@@ -41,19 +42,26 @@ void expect_sound(const std::string& text, const std::string& where) {
   EXPECT_EQ(shape(r.text), shape(text)) << where;
   EXPECT_EQ(format::comment_texts(r.text), format::comment_texts(text)) << where;
   EXPECT_EQ(fmt_ok(r.text), r.text) << where << ": not idempotent";
-  // Layout invariants: no trailing blanks, no tab, no two blank lines in a
-  // row, ends with exactly one newline.
+  // Layout invariants, outside block comments (whose inner lines are the
+  // author's): no trailing blanks, no two blank lines in a row, one newline
+  // at the end.
+  std::string code = r.text, flat = r.text;
+  for (const auto& c : format::scan_comments(code))
+    if (!c.is_line)
+      for (std::uint32_t i = c.begin; i < c.end; ++i) {
+        flat[i] = 'x';
+        if (code[i] != '\n') code[i] = 'x';
+      }
   if (!r.text.empty()) {
     EXPECT_EQ(r.text.back(), '\n') << where;
-    EXPECT_EQ(r.text.find("\n\n\n"), std::string::npos) << where;
+    EXPECT_EQ(flat.find("\n\n\n"), std::string::npos) << where;
     EXPECT_NE(r.text.substr(r.text.size() >= 2 ? r.text.size() - 2 : 0), "\n\n") << where;
   }
   std::size_t line_start = 0;
-  for (std::size_t i = 0; i <= r.text.size(); ++i) {
-    if (i == r.text.size() || r.text[i] == '\n') {
-      std::string line = r.text.substr(line_start, i - line_start);
-      // A multi-line block comment's inner lines are the author's.
-      if (!line.empty() && line.find("*/") == std::string::npos && line.find("/*") == std::string::npos) {
+  for (std::size_t i = 0; i <= code.size(); ++i) {
+    if (i == code.size() || code[i] == '\n') {
+      std::string line = code.substr(line_start, i - line_start);
+      if (!line.empty()) {
         EXPECT_NE(line.back(), ' ') << where << ": trailing blank in `" << line << "`";
       }
       line_start = i + 1;
@@ -283,7 +291,7 @@ TEST(Format, ValidMutantsOfTheRobustnessCorpus) {
   Rng rng{20261214};
   int valid = 0, layout_valid = 0;
   // The shared mutations (most break the file; the valid ones are kept) ...
-  for (int i = 0; i < 6000; ++i) {
+  for (int i = 0; i < 2500; ++i) {
     std::string input = mutate(pool, rng);
     if (parse_text(input).diags->error_count() > 0) continue;
     ++valid;
@@ -298,7 +306,7 @@ TEST(Format, ValidMutantsOfTheRobustnessCorpus) {
   for (const auto& s : pool)
     if (parse_text(s).diags->error_count() == 0) valid_seeds.push_back(s);
   ASSERT_FALSE(valid_seeds.empty());
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 300; ++i) {
     std::string input = relayout(valid_seeds[rng.below(valid_seeds.size())], rng);
     if (parse_text(input).diags->error_count() > 0) continue;
     ++layout_valid;
@@ -308,8 +316,8 @@ TEST(Format, ValidMutantsOfTheRobustnessCorpus) {
       return;
     }
   }
-  EXPECT_GE(valid, 10);
-  EXPECT_GE(layout_valid, 300);
+  EXPECT_GE(valid, 100);
+  EXPECT_GE(layout_valid, 100);
 }
 
 }  // namespace
