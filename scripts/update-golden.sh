@@ -34,7 +34,7 @@ ZEBC_UPDATE_GOLDEN=1 "$build/tests/zebc_ir_tests" --gtest_filter='Inputs/GoldenS
 echo "updated $(ls tests/golden/sema/*.expected | wc -l) sema goldens"
 
 # tests/golden/check/*.zbd: invalid inputs for the IR passes' codes;
-# NAME.expected is the stderr of `zebc check --no-solve --werror` (every one
+# NAME.expected is the stderr of `zebc check --no-solve --no-time --werror` (every one
 # exits 1). tests/golden/ir/NAME.json: the stdout of `zebc ir` on each
 # examples/NAME.zbd (exit 0). The stdlib is named `stdlib` (relative) so that
 # paths in the output do not depend on the machine.
@@ -42,7 +42,7 @@ count=0
 for input in tests/golden/check/*.zbd; do
   expected="${input%.zbd}.expected"
   set +e
-  "$zebc" check --no-solve --werror --stdlib stdlib "$input" >/dev/null 2>"$expected.tmp"
+  "$zebc" check --no-solve --no-time --werror --stdlib stdlib "$input" >/dev/null 2>"$expected.tmp"
   status=$?
   set -e
   if [[ $status -ne 1 ]]; then
@@ -54,6 +54,13 @@ for input in tests/golden/check/*.zbd; do
   count=$((count + 1))
 done
 echo "updated $count check goldens"
+
+# tests/golden/solve/*.zbd: inputs for the solving diagnostics (Z06xx);
+# NAME.expected, NAME.json and NAME.sarif.json are the text, JSON and SARIF
+# results of `zebc check --no-time --seed 1 --jobs 1`, rewritten by the cli
+# test suite itself.
+ZEBC_UPDATE_GOLDEN=1 "$build/tests/zebc_cli_tests" --gtest_filter='Inputs/GoldenSolve.*' >/dev/null
+echo "updated $(ls tests/golden/solve/*.zbd | wc -l) solve goldens"
 
 mkdir -p tests/golden/ir
 count=0

@@ -1,6 +1,6 @@
 // Golden tests of the IR passes' diagnostics: tests/golden/check/NAME.zbd is
 // an invalid input, NAME.expected the exact stderr of `zebc check --no-solve
-// --werror --stdlib stdlib` on it (exit code 1). Regenerate with
+// --no-time --werror --stdlib stdlib` on it (exit code 1). Regenerate with
 // scripts/update-golden.sh and review the diff.
 #include <gtest/gtest.h>
 
@@ -47,7 +47,7 @@ TEST_P(GoldenCheck, DiagnosticsMatchByteForByte) {
   const std::string name = GetParam();
   fs::current_path(ZEBC_SOURCE_DIR);
   std::string input = "tests/golden/check/" + name + ".zbd";
-  auto r = run_zebc({"check", "--no-solve", "--werror", "--stdlib", "stdlib", input});
+  auto r = run_zebc({"check", "--no-solve", "--no-time", "--werror", "--stdlib", "stdlib", input});
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(r.out.empty());

@@ -248,11 +248,14 @@ TEST(ZebcCheck, ExamplesAreClean) {
   EXPECT_NE(r.err.find(": 0 errors, 0 warnings\n"), std::string::npos) << r.err;
 }
 
-TEST(ZebcCheck, WithoutNoSolveItSaysSolvingIsNotImplementedAndExitsTwo) {
+// Without --no-solve every key posture is solved: [IMMEUBLE]'s targets are
+// all within reach (no error; approximate constraints are warnings).
+TEST(ZebcCheck, WithoutNoSolveItSolvesAndTheExampleHasNoError) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  auto r = run_zebc({"check", "examples"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("solving is not implemented yet"), std::string::npos) << r.err;
+  auto r = run_zebc({"check", "--jobs", "1", "examples/immeuble.zbd"}, 300);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("zebc check: 1 file, 1 sign, 2 key postures: 0 errors, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("zebc check: worst constraint score "), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
 }
 
@@ -279,7 +282,7 @@ TEST(ZebcCheck, SummaryCountsFilesSignsKeyPosturesErrorsAndWarnings) {
 
 TEST(ZebcCheck, JsonFormatIsOneDocumentOnStdoutWithFilesInSortedOrder) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  auto r = run_zebc({"check", "--no-solve", "--format", "json", "tests/golden/check"});
+  auto r = run_zebc({"check", "--no-solve", "--no-time", "--format", "json", "tests/golden/check"});
   EXPECT_EQ(r.exit_code, 1);
   json doc = json::parse(r.out);
   auto files = doc["files"].get<std::vector<std::string>>();
@@ -297,7 +300,7 @@ TEST(ZebcCheck, JsonFormatIsOneDocumentOnStdoutWithFilesInSortedOrder) {
   EXPECT_EQ(doc["summary"]["files"], files.size());
   EXPECT_GT(errors, 10u);
   // Deterministic: the same run gives the same bytes.
-  EXPECT_EQ(run_zebc({"check", "--no-solve", "--format", "json", "tests/golden/check"}).out, r.out);
+  EXPECT_EQ(run_zebc({"check", "--no-solve", "--no-time", "--format", "json", "tests/golden/check"}).out, r.out);
 }
 
 TEST(ZebcCheck, SarifOutputValidatesAgainstTheSarif210Schema) {

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "backend/compile/comfort_hook.h"
+#include "backend/compile/solve_diagnostics.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
 #include "frontend/diagnostics/render.h"
@@ -66,6 +67,7 @@ int run_compile(std::span<const std::string> args) {
   const solver::Comfort comfort =
       solver_args.no_comfort ? solver::Comfort(solver::neutral_comfort) : compile::comfort_hook(*models.skeleton, *models.comfort);
   const compile::SolvedModule solved = compile::solve_module(*models.skeleton, *module, *params, comfort);
+  for (auto& d : compile::solving_diagnostics(*models.skeleton, *module, solved, *params, sources)) diags.report(std::move(d));
   diags.finish();
 
   for (const compile::SolvedSign& s : solved.signs) {

@@ -1,0 +1,256 @@
+#include "backend/compile/solve_diagnostics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <fmt/format.h>
+
+#include "backend/compile/solve_figures.h"
+#include "ir/passes/names.h"
+#include "ir/passes/notes.h"
+
+namespace zebc::compile {
+namespace {
+
+// Quoted constraint texts longer than this are cut (characters of source).
+constexpr std::size_t kQuoteLength = 72;
+// How many constraints the key posture's diagnostic lists.
+constexpr std::size_t kWorstListed = 3;
+// How many joints at a limit one key posture reports (those the limit holds
+// back hardest); the others are named in a note of the key posture's
+// diagnostic, so a thumb stretched towards a far target does not bury the
+// warnings under one note per phalanx.
+constexpr std::size_t kHeldJointsReported = 3;
+
+bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::place; }
+
+std::string residual_text(const solver::ConstraintResult& r) {
+  return is_place(r.kind) ? fmt::format("{:.2f} cm", r.residual) : fmt::format("{:.2f}\u00b0", r.residual);
+}
+
+// "1.3 cm from its target" / "12.40° off its direction".
+std::string miss_text(const solver::ConstraintResult& r) {
+  return is_place(r.kind) ? fmt::format("{} from its target", residual_text(r))
+                          : fmt::format("{} off its direction", residual_text(r));
+}
+
+std::string degrees(double v) { return fmt::format("{:.1f}\u00b0", v); }
+
+// What one key posture's diagnostics need at hand.
+struct PostureContext {
+  const skeleton::Model& model;
+  const ir::Sign& sign;
+  const SolvedKeyPosture& solved;
+  const solver::SolverParams& params;
+  const SourceManager& sources;
+  std::string where;  // "key posture 2 of `immeuble`"
+
+  const ir::Constraint& constraint(std::size_t i) const { return sign.constraint(solved.problem.ids[i]); }
+  std::string quote(std::size_t i) const { return quote_constraint(sources, constraint(i)); }
+};
+
+diag::Diagnostic at_constraint(diag::Code code, std::string message, const ir::Constraint& c) {
+  diag::Diagnostic d = diag::Diagnostic::make(code, std::move(message), c.range.valid() ? std::optional(c.range) : std::nullopt);
+  return d;
+}
+
+diag::Diagnostic out_of_reach(const PostureContext& p, std::size_t i) {
+  const solver::ConstraintResult& r = p.solved.solution.constraints[i];
+  const ir::Constraint& c = p.constraint(i);
+  diag::Diagnostic d = at_constraint(
+      diag::Code::TargetOutOfReach,
+      fmt::format("{} is out of reach by {:.1f} cm in {}", p.quote(i), r.out_of_reach_cm, p.where), c);
+  const Reach reach = reach_of(p.model, p.solved.problem.problem, p.solved.solution, p.params, i);
+  const std::string site = ir::describe(c.subject);
+  if (reach.valid) {
+    const std::string& root = p.model.bone_name[reach.root.index()];
+    d.note(fmt::format("the chain from `{}` to `{}` reaches {:.1f} cm; the target is {:.1f} cm from `{}`", root,
+                       site, reach.length_cm, reach.root_to_target_cm, root));
+    d.note(fmt::format("suggestion: bring the target at least {:.1f} cm closer to `{}`, or place a site of "
+                       "the body nearer to it",
+                       r.out_of_reach_cm, root));
+  }
+  ir::add_context_notes(d, c);
+  return d;
+}
+
+diag::Diagnostic approximate(const PostureContext& p, std::size_t i) {
+  const solver::ConstraintResult& r = p.solved.solution.constraints[i];
+  const ir::Constraint& c = p.constraint(i);
+  diag::Diagnostic d = at_constraint(
+      diag::Code::ConstraintApproximate,
+      fmt::format("{} is met only approximately in {}: score {} (acceptance {}), {}", p.quote(i), p.where,
+                  format_score(r.score, p.params.acceptance), p.params.acceptance, miss_text(r)),
+      c);
+  ir::add_context_notes(d, c);
+  return d;
+}
+
+// "its maximum (145.0°)" or "the maximum of its dynamic range (112.3°, set by `wrist_r.flexion`)".
+std::string bound_text(const skeleton::Model& model, const HeldJoint& h) {
+  const char* which = h.bound == Bound::min ? "minimum" : "maximum";
+  if (!h.dynamic) return fmt::format("its {} ({})", which, degrees(h.value_deg));
+  std::vector<std::string> drivers;
+  for (int k : model.range_of_dof[h.dof.index()]) {
+    const std::string& name = model.dof(model.dynamic_ranges[static_cast<std::size_t>(k)].driver).name;
+    if (std::find(drivers.begin(), drivers.end(), name) == drivers.end()) drivers.push_back(name);
+  }
+  std::string by;
+  for (std::size_t k = 0; k < drivers.size(); ++k) by += fmt::format("{}`{}`", k ? ", " : "", drivers[k]);
+  return fmt::format("the {} of its dynamic range ({}{})", which, degrees(h.value_deg),
+                     by.empty() ? "" : ", set by " + by);
+}
+
+diag::Diagnostic joint_at_limit(const PostureContext& p, const HeldJoint& h) {
+  const skeleton::Dof& dof = p.model.dof(h.dof);
+  const std::size_t first = h.pulled_by.front();
+  const ir::Constraint& c = p.constraint(first);
+  diag::Diagnostic d = at_constraint(diag::Code::JointAtLimit,
+                                     fmt::format("joint `{}` is held at {} in {}, pulled past it by {}", dof.name,
+                                                 bound_text(p.model, h), p.where, p.quote(first)),
+                                     c);
+  d.note(fmt::format("`{}`: {}; simple range {} to {}", dof.name, dof.summary.empty() ? dof.movement : dof.summary,
+                     degrees(dof.min_deg), degrees(dof.max_deg)));
+  for (std::size_t k = 1; k < h.pulled_by.size(); ++k) {
+    const ir::Constraint& other = p.constraint(h.pulled_by[k]);
+    d.note(fmt::format("also pulled past it by {}", p.quote(h.pulled_by[k])),
+           other.range.valid() ? std::optional(other.range) : std::nullopt);
+  }
+  ir::add_context_notes(d, c);
+  return d;
+}
+
+diag::Diagnostic below_threshold(const PostureContext& p, const ir::KeyPosture& key,
+                                 const std::vector<HeldJoint>& unreported) {
+  const solver::Solution& s = p.solved.solution;
+  diag::Diagnostic d = diag::Diagnostic::make(
+      diag::Code::PostureBelowThreshold,
+      fmt::format("the best IK score of {} is {}, under the acceptance threshold {}", p.where,
+                  format_score(s.ik_score, p.params.acceptance), p.params.acceptance),
+      key.range.valid() ? std::optional(key.range) : std::nullopt);
+  // The worst constraints, lowest score first (ties in problem order).
+  std::vector<std::size_t> order(s.constraints.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return s.constraints[a].score < s.constraints[b].score; });
+  std::size_t unmet = 0;
+  for (const auto& r : s.constraints) unmet += !r.met;
+  const std::size_t listed = std::min(order.size(), kWorstListed);
+  for (std::size_t k = 0; k < listed; ++k) {
+    const std::size_t i = order[k];
+    const solver::ConstraintResult& r = s.constraints[i];
+    const ir::Constraint& c = p.constraint(i);
+    d.note(fmt::format("{} {}: score {}, {}", k == 0 ? "worst" : "then", p.quote(i),
+                       format_score(r.score, p.params.acceptance), miss_text(r)),
+           c.range.valid() ? std::optional(c.range) : std::nullopt);
+  }
+  if (unmet > listed) d.note(fmt::format("{} more constraints are not met", unmet - listed));
+  if (unmet == 0)
+    d.note("every constraint is met on its own: the product of their scores is what falls under the threshold");
+  if (!unreported.empty()) {
+    std::string names;
+    for (std::size_t k = 0; k < unreported.size(); ++k)
+      names += fmt::format("{}`{}`", k ? ", " : "", p.model.dof(unreported[k].dof).name);
+    d.note(fmt::format("also held at a limit by unmet constraints: {}", names));
+  }
+  return d;
+}
+
+std::string collapse(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (char ch : text) {
+    const bool ws = ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f' || ch == '\v';
+    if (ws) {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    // Other control characters would garble a terminal or an XML report.
+    out += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F ? '?' : ch;
+  }
+  return out;
+}
+
+// Cuts at a character boundary (never inside a UTF-8 sequence).
+std::string cut(std::string text) {
+  if (text.size() <= kQuoteLength) return text;
+  std::size_t at = kQuoteLength;
+  while (at > 0 && (static_cast<unsigned char>(text[at]) & 0xC0) == 0x80) --at;
+  text.resize(at);
+  return text + "...";
+}
+
+}  // namespace
+
+std::string format_score(double score, double threshold) {
+  for (int digits = 4; digits < 12; ++digits) {
+    std::string s = fmt::format("{:.{}f}", score, digits);
+    if (score >= threshold || std::stod(s) < threshold) return s;
+  }
+  return fmt::format("{:.12f}", score);
+}
+
+std::string quote_constraint(const SourceManager& sources, const ir::Constraint& c) {
+  std::string text;
+  if (c.range.valid() && c.range.file.index < sources.file_count()) {
+    std::string_view all = sources.contents(c.range.file);
+    if (c.range.begin <= c.range.end && c.range.end <= all.size())
+      text = cut(collapse(all.substr(c.range.begin, c.range.size())));
+  }
+  if (text.empty()) return fmt::format("`{}`", ir::describe(c));
+  if (c.expansion.empty()) return fmt::format("`{}`", text);
+  return fmt::format("`{}` (`{}`)", text, ir::describe(c.subject));
+}
+
+std::vector<diag::Diagnostic> sign_diagnostics(const skeleton::Model& model, const ir::Sign& sign,
+                                               const SolvedSign& solved, const solver::SolverParams& params,
+                                               const SourceManager& sources) {
+  std::vector<diag::Diagnostic> out;
+  for (const SolvedKeyPosture& kp : solved.key_postures) {
+    if (kp.key_posture >= sign.key_postures.size()) continue;
+    PostureContext p{model, sign, kp, params, sources, ir::posture_label(sign, kp.key_posture)};
+    for (const solver::IrMappingError& e : kp.problem.errors) {
+      const ir::Constraint& c = sign.constraint(e.constraint);
+      diag::Diagnostic d = at_constraint(
+          diag::Code::ConstraintNotSolvable,
+          fmt::format("{} cannot be solved: {}; it was left out of {}", quote_constraint(sources, c), e.message,
+                      p.where),
+          c);
+      ir::add_context_notes(d, c);
+      out.push_back(std::move(d));
+    }
+    const solver::Solution& s = kp.solution;
+    const std::size_t n = std::min(s.constraints.size(), kp.problem.ids.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const solver::ConstraintResult& r = s.constraints[i];
+      if (r.met) continue;
+      out.push_back(r.out_of_reach ? out_of_reach(p, i) : approximate(p, i));
+    }
+    std::vector<HeldJoint> held = held_joints(model, kp.problem.problem, s);
+    std::stable_sort(held.begin(), held.end(), [](const HeldJoint& a, const HeldJoint& b) { return a.gain > b.gain; });
+    std::vector<HeldJoint> unreported;
+    for (std::size_t k = 0; k < held.size(); ++k) {
+      if (held[k].pulled_by.front() >= n) continue;
+      if (k < kHeldJointsReported) out.push_back(joint_at_limit(p, held[k]));
+      else unreported.push_back(held[k]);
+    }
+    if (!s.accepted) out.push_back(below_threshold(p, sign.key_postures[kp.key_posture], unreported));
+  }
+  return out;
+}
+
+std::vector<diag::Diagnostic> solving_diagnostics(const skeleton::Model& model, const ir::Module& module,
+                                                  const SolvedModule& solved, const solver::SolverParams& params,
+                                                  const SourceManager& sources) {
+  std::vector<diag::Diagnostic> out;
+  for (const SolvedSign& s : solved.signs) {
+    if (s.sign >= module.signs.size()) continue;
+    for (auto& d : sign_diagnostics(model, module.signs[s.sign], s, params, sources)) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace zebc::compile

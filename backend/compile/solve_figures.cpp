@@ -1,0 +1,98 @@
+#include "backend/compile/solve_figures.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "backend/dependencies/joint_dependencies.h"
+#include "backend/kinematics/data.h"
+#include "backend/kinematics/forward_kinematics.h"
+#include "backend/solver/subproblems.h"
+
+namespace zebc::compile {
+namespace {
+
+// How far past a bound the pull test turns a DOF (degrees): small enough to
+// read the local slope, large enough to rise above rounding.
+constexpr double kProbeDeg = 0.5;
+// A score must grow by more than this (relative) to count as a pull.
+constexpr double kPullGain = 1e-9;
+// Two bounds closer than this (degrees) are the same bound.
+constexpr double kSameBound = 1e-9;
+
+double score_at(const skeleton::Model& model, kinematics::Data& data, const skeleton::Posture& posture,
+                const solver::Constraint& c) {
+  kinematics::forward_kinematics(model, data, posture);
+  return solver::evaluate(model, data, c, c.target.evaluate(model, data)).score;
+}
+
+}  // namespace
+
+std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::Problem& problem,
+                                   const solver::Solution& solution) {
+  std::vector<HeldJoint> out;
+  if (solution.at_limit.empty() || solution.posture.size() != model.dof_count()) return out;
+  const std::size_t n = std::min(problem.constraints.size(), solution.constraints.size());
+  std::vector<std::vector<int>> dofs_of(n);
+  std::vector<double> base(n, 0);
+  kinematics::Data data(model);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (solution.constraints[i].met) continue;
+    dofs_of[i] = solver::constraint_dofs(model, problem.constraints[i]);
+    base[i] = score_at(model, data, solution.posture, problem.constraints[i]);
+  }
+  for (const skeleton::DofId dof : solution.at_limit) {
+    const dependencies::DofBounds b = dependencies::dof_bounds(model, solution.posture, dof);
+    const double value = solution.posture[dof.value];
+    HeldJoint held;
+    held.dof = dof;
+    held.value_deg = value;
+    held.bound = std::abs(value - b.min) <= std::abs(value - b.max) ? Bound::min : Bound::max;
+    const skeleton::Dof& d = model.dof(dof);
+    held.dynamic = held.bound == Bound::min ? std::abs(b.min - d.min_deg) > kSameBound
+                                            : std::abs(b.max - d.max_deg) > kSameBound;
+    skeleton::Posture past = solution.posture;
+    past[dof.value] += held.bound == Bound::max ? kProbeDeg : -kProbeDeg;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (solution.constraints[i].met) continue;
+      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), dof.value)) continue;
+      const double beyond = score_at(model, data, past, problem.constraints[i]);
+      if (beyond > base[i] * (1 + kPullGain)) {
+        held.pulled_by.push_back(i);
+        held.gain = std::max(held.gain, beyond - base[i]);
+      }
+    }
+    if (!held.pulled_by.empty()) out.push_back(std::move(held));
+  }
+  return out;
+}
+
+Reach reach_of(const skeleton::Model& model, const solver::Problem& problem, const solver::Solution& solution,
+               const solver::SolverParams& params, std::size_t constraint) {
+  Reach r;
+  if (constraint >= problem.constraints.size() || solution.posture.size() != model.dof_count()) return r;
+  const solver::Constraint& c = problem.constraints[constraint];
+  if (c.kind != solver::ConstraintKind::place) return r;
+  // The DOFs the solve moved: every group's, as the solver's own reach test counts them.
+  std::vector<char> moves(static_cast<std::size_t>(model.dof_count()), 0);
+  for (const solver::ConstraintGroup& g : solver::split_problem(model, problem, params.split_subproblems))
+    for (int k : g.dofs) moves[static_cast<std::size_t>(k)] = 1;
+  int top = -1;
+  for (int b = c.subject.bone.value; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)])
+    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k)
+      if (moves[static_cast<std::size_t>(k)]) top = b;
+  if (top < 0) return r;
+  double length = model.site(c.subject.site).offset.norm();
+  for (int b = c.subject.bone.value; b != top; b = model.bone_parent[static_cast<std::size_t>(b)])
+    length += model.bone_offset[static_cast<std::size_t>(b)].norm();
+  kinematics::Data data(model);
+  kinematics::forward_kinematics(model, data, solution.posture);
+  const Eigen::Vector3d target = c.target.evaluate(model, data);
+  r.valid = true;
+  r.root = skeleton::BoneId(top);
+  r.tip = c.subject.bone;
+  r.length_cm = length * model.unit_cm;
+  r.root_to_target_cm = (target - data.joint_position[static_cast<std::size_t>(top)]).norm() * model.unit_cm;
+  return r;
+}
+
+}  // namespace zebc::compile
