@@ -111,7 +111,7 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
 
   RunResult as_json = check({"--format", "json", input});
   EXPECT_EQ(as_json.exit_code, text.exit_code);
-  ASSERT_NO_THROW((void)json::parse(as_json.out)) << as_json.out;
+  EXPECT_TRUE(json::accept(as_json.out)) << as_json.out;
   compare_or_update(base + ".json", as_json.out);
 
   RunResult sarif = check({"--format", "sarif", input});
