@@ -117,7 +117,11 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
   RunResult sarif = check({"--format", "sarif", input});
   EXPECT_EQ(sarif.exit_code, text.exit_code);
   json log = json::parse(sarif.out);
-  compare_or_update(base + ".sarif.json", log["runs"][0]["results"].dump(2) + "\n");
+  // ruleIndex is the code's place in the whole catalogue: it moves whenever
+  // another stage adds a code, so the golden leaves it out (ruleId stays).
+  json results = log["runs"][0]["results"];
+  for (auto& r : results) r.erase("ruleIndex");
+  compare_or_update(base + ".sarif.json", results.dump(2) + "\n");
   Checked valid = validate_sarif(sarif.out);
   EXPECT_EQ(valid.status, 0) << valid.err;
 }

@@ -129,6 +129,8 @@ bool check_files(const std::vector<std::string>& files, const CheckSettings& set
         r = check_file(files[i], settings);
       } catch (const std::exception& e) {
         failure = e.what();
+      } catch (...) {
+        failure = "unknown exception";
       }
       std::lock_guard lock(mutex);
       slots[i] = std::move(r);
