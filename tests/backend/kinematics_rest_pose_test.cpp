@@ -73,10 +73,16 @@ TEST_F(RestPose, ThumbTip) {
   // Palm basis of the left hand: towards the fingers, palmar, radial.
   const Vector3d down(0, -1, 0), palmar(-1, 0, 0), radial(0, 0, 1);
   const double a = 9 * std::numbers::pi / 180;
-  const Vector3d scaphoid = wrist_l + 0.15 * down + 0.15 * palmar + 0.30 * radial;
+  // The thesis' translations from each parent (annexe 2): scaphoid 0.32 from
+  // the wrist, trapezium 0.10, metacarpal 0.20, proximal 0.63, distal 0.45,
+  // then the distal phalanx 0.40 (anthropometric table).
+  const Vector3d scaphoid = wrist_l + 0.32 * (down + palmar + 2.0 * radial).normalized();
   const Vector3d axis = std::cos(a) * down + std::sin(a) * radial;  // the 9 degree opposition axis
   const Vector3d thumb = (down + 0.3 * palmar + 0.55 * radial).normalized();
-  const Vector3d tip = scaphoid + 0.32 * axis + (0.10 + 0.83 + 0.45 + 0.40) * thumb;
+  const Vector3d tip = scaphoid + 0.10 * axis + (0.20 + 0.63 + 0.45 + 0.40) * thumb;
+  // The MCP joint lies 1.18 units from the wrist, as the anthropometric
+  // table's thumb metacarpal (0.336 x the forearm's 3.5) says.
+  EXPECT_NEAR((joint("thumb_2_l") - wrist_l).norm(), 1.18, 0.02);
   EXPECT_LT((site("T_TIP(l)") - tip).norm(), kTol);
   EXPECT_LT((site("T_TIP(r)") - mirror(tip)).norm(), kTol);
 }
