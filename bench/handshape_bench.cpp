@@ -5,12 +5,14 @@
 // several seeds, at the default solver parameters and with the stdlib comfort
 // model, as `zebc compile` does. Per handshape: the thumb constraints' scores
 // (median, minimum) over the seeds, the runs with every constraint met, and
-// the median solve time; then the distribution over all of them.
+// the median solve time (wall clock and process CPU time: the shared machine
+// is loaded); then the distribution over all of them.
 //
 //   build/bench/handshape_bench [--seeds N] [--file PATH] [--stdlib DIR]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -74,18 +76,22 @@ int main(int argc, char** argv) {
 
   std::vector<double> all;
   int all_runs = 0, all_met_runs = 0;
-  fmt::print("{:<8} {:>6} {:>9} {:>9} {:>8} {:>10}\n", "shape", "thumb", "median", "min", "all met", "median ms");
+  fmt::print("{:<8} {:>6} {:>9} {:>9} {:>8} {:>10} {:>10}\n", "shape", "thumb", "median", "min", "all met",
+             "wall ms", "cpu ms");
   for (std::uint32_t s = 0; s < module->signs.size(); ++s) {
-    std::vector<double> scores, times;
+    std::vector<double> scores, times, cpu;
     int met_runs = 0;
     std::size_t per_run = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
       solver::SolverParams params;
       params.seed = static_cast<std::uint64_t>(seed);
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const compile::SolvedSign solved = compile::solve_sign(model, module->signs[s], s, params, comfort);
+      const std::clock_t c1 = std::clock();
       const auto t1 = std::chrono::steady_clock::now();
       times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      cpu.push_back(1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
       bool met = true;
       for (const compile::SolvedKeyPosture& k : solved.key_postures) {
         const std::vector<double> t = compile::thumb_scores(model, k);
@@ -98,9 +104,9 @@ int main(int argc, char** argv) {
     all.insert(all.end(), scores.begin(), scores.end());
     all_runs += seeds;
     all_met_runs += met_runs;
-    fmt::print("{:<8} {:>6} {:>9.4f} {:>9.4f} {:>5}/{:<2} {:>10.3f}\n", module->signs[s].name, per_run,
+    fmt::print("{:<8} {:>6} {:>9.4f} {:>9.4f} {:>5}/{:<2} {:>10.3f} {:>10.3f}\n", module->signs[s].name, per_run,
                quantile(scores, 0.5), scores.empty() ? 0.0 : *std::min_element(scores.begin(), scores.end()),
-               met_runs, seeds, quantile(times, 0.5));
+               met_runs, seeds, quantile(times, 0.5), quantile(cpu, 0.5));
   }
   const auto at_least = [&](double x) {
     return static_cast<double>(std::count_if(all.begin(), all.end(), [x](double v) { return v >= x; })) /
