@@ -59,6 +59,9 @@ struct SolverParams {
   bool split_subproblems = true;
   std::uint64_t seed = 1;
   int jobs = 1;  // threads; results are identical for any value
+  // Penalise candidates whose arms pass through the body or each other
+  // (collision.h) in exploration and selection.
+  bool avoid_collisions = true;
 };
 
 // The name and reason of the first invalid field, or nullopt.

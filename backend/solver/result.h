@@ -34,6 +34,12 @@ struct SolveStatistics {
   bool from_exploration = false;
 };
 
+// Two body parts interpenetrating (collision.h): "hand(r)", "forearm(l)".
+struct CollisionResult {
+  std::string first, second;
+  double depth_cm = 0;
+};
+
 struct Solution {
   Posture posture;        // degrees; never outside a joint range
   double ik_score = 0;    // product of the constraint scores
@@ -41,6 +47,11 @@ struct Solution {
   bool accepted = false;  // ik_score >= acceptance
   std::vector<ConstraintResult> constraints;  // in the problem's order
   std::vector<skeleton::DofId> at_limit;      // movable DOFs sitting on a bound of their range
+  // Body collisions left at the posture (collision.h): the deepest overlap
+  // of two parts, in cm (0 when none), and every overlapping pair. Contacts
+  // the constraints ask for are not counted.
+  double penetration_cm = 0;
+  std::vector<CollisionResult> collisions;
   SolveStatistics stats;
 };
 

@@ -10,6 +10,7 @@
 
 #include "backend/dependencies/joint_dependencies.h"
 #include "backend/kinematics/forward_kinematics.h"
+#include "backend/solver/collision.h"
 #include "backend/solver/descent.h"
 #include "backend/solver/parallel.h"
 #include "backend/solver/posture_distance.h"
@@ -20,6 +21,23 @@ namespace zebc::solver {
 namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kLimitTolerance = 1e-7;  // degrees: "on the bound"
+
+// What the collision penalty needs (collision.h): the capsules and every
+// constraint of the problem (their contacts are allowed).
+struct Collisions {
+  const CapsuleSet* capsules = nullptr;
+  std::vector<const Constraint*> constraints;
+};
+// An explored or unaccepted candidate's score is scaled by
+// exp(-kExplorePenalty x depth) (a 1 cm overlap: x 0.24); an accepted one's
+// selection key loses kSelectPenalty per unit of depth (1 cm: 1.4, more than
+// any comfort difference), so a collision-free posture wins when there is one.
+constexpr double kExplorePenalty = 10.0;
+constexpr double kSelectPenalty = 10.0;
+
+double collision_depth(const Model& model, const Collisions* c, const kinematics::Data& data) {
+  return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
+}
 
 struct GroupOutcome {
   Posture posture;
@@ -76,7 +94,8 @@ std::vector<int> diverse_best(const Model& model, const Group& g, const std::vec
 }
 
 GroupOutcome solve_group(const Model& model, const Group& g, const Posture& current, const Posture& anchor,
-                         std::uint64_t seed, const SolverParams& p, const Comfort& comfort) {
+                         std::uint64_t seed, const SolverParams& p, const Comfort& comfort,
+                         const Collisions* collisions) {
   GroupOutcome out;
   const int jobs = p.jobs;
   std::vector<std::unique_ptr<Workspace>> spaces;
@@ -88,7 +107,9 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   std::vector<double> scores(static_cast<std::size_t>(count));
   parallel_for(count, jobs, [&](int i, int w) {
     Posture q = i == 0 ? current : draw(model, g, current, derive_seed(seed, static_cast<std::uint64_t>(i)));
-    scores[static_cast<std::size_t>(i)] = ik_score(g, *spaces[static_cast<std::size_t>(w)], q);
+    Workspace& space = *spaces[static_cast<std::size_t>(w)];
+    scores[static_cast<std::size_t>(i)] = ik_score(g, space, q) *
+                                          std::exp(-kExplorePenalty * collision_depth(model, collisions, space.data));
     candidates[static_cast<std::size_t>(i)] = std::move(q);
   });
   out.explored = count;
@@ -119,20 +140,26 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   double best_key = -std::numeric_limits<double>::infinity(), best_tie = 0;
   bool any_accepted = false;
   for (int j = 0; j <= last; ++j) any_accepted = any_accepted || refined[static_cast<std::size_t>(j)].accepted;
+  kinematics::Data selection_data(model);
   for (int j = 0; j <= last; ++j) {
     const Refined& r = refined[static_cast<std::size_t>(j)];
     out.refined += 1;
     out.iterations += r.iterations;
+    double depth = 0;
+    if (collisions) {
+      kinematics::forward_kinematics(model, selection_data, r.posture);
+      depth = collision_depth(model, collisions, selection_data);
+    }
     double key = 0, tie = 0;
     const double away = p.continuity > 0 ? posture_distance(directing_vectors(model, r.posture, g.bones), anchor_t) : 0.0;
     if (p.selection == Selection::weighted) {
-      key = p.w_comfort * comfort(r.posture) + p.w_ik * r.ik_score - p.continuity * away;
+      key = p.w_comfort * comfort(r.posture) + p.w_ik * r.ik_score - p.continuity * away - kSelectPenalty * depth;
     } else if (any_accepted) {
       if (!r.accepted) continue;
-      key = comfort(r.posture) - p.continuity * away;
+      key = comfort(r.posture) - p.continuity * away - kSelectPenalty * depth;
       tie = -away;
     } else {
-      key = r.ik_score;
+      key = r.ik_score * std::exp(-kExplorePenalty * depth);
     }
     if (best < 0 || key > best_key || (key == best_key && tie > best_tie)) {
       best = j;
@@ -165,10 +192,16 @@ bool reach_of(const Model& model, const kinematics::Data& data, const Constraint
 }
 
 Solution report(const Model& model, const Problem& problem, const std::vector<char>& moves, Posture posture,
-                const SolverParams& p, const Comfort& comfort) {
+                const SolverParams& p, const Comfort& comfort, const Collisions& collisions) {
   Solution s;
   kinematics::Data data(model);
   kinematics::forward_kinematics(model, data, posture);
+  for (const PartPenetration& pp : penetration(*collisions.capsules, model, data, collisions.constraints).pairs) {
+    const CapsuleSet& set = *collisions.capsules;
+    s.collisions.push_back({set.parts[static_cast<std::size_t>(pp.a)], set.parts[static_cast<std::size_t>(pp.b)],
+                            pp.depth * model.unit_cm});
+    s.penetration_cm = std::max(s.penetration_cm, pp.depth * model.unit_cm);
+  }
   s.ik_score = 1;
   for (const Constraint& c : problem.constraints) {
     const Eigen::Vector3d target = c.target.evaluate(model, data);
@@ -214,6 +247,9 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   const Comfort& hook = comfort ? comfort : Comfort(neutral_comfort);
 
   const std::vector<ConstraintGroup> groups = split_problem(model, problem, params.split_subproblems);
+  const CapsuleSet capsules = capsules_from_model(model);
+  Collisions collisions{&capsules, {}};
+  for (const Constraint& c : problem.constraints) collisions.constraints.push_back(&c);
   const std::uint64_t problem_seed = derive_seed(params.seed, static_cast<std::uint64_t>(problem.stream));
   Posture current = start;
   std::vector<char> moves(static_cast<std::size_t>(model.dof_count()), 0);
@@ -230,14 +266,16 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
     group_params.acceptance = std::pow(params.acceptance, static_cast<double>(g.constraints.size()) /
                                                               static_cast<double>(problem.constraints.size()));
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
-    const GroupOutcome o = solve_group(model, g, current, start, derive_seed(problem_seed, gi), group_params, hook);
+    const bool can_collide = params.avoid_collisions && moves_capsules(capsules, model, g.movable);
+    const GroupOutcome o = solve_group(model, g, current, start, derive_seed(problem_seed, gi), group_params, hook,
+                                       can_collide ? &collisions : nullptr);
     current = o.posture;
     stats.explored += o.explored;
     stats.refined += o.refined;
     stats.iterations += o.iterations;
     stats.from_exploration = stats.from_exploration && o.from_exploration;
   }
-  Solution s = report(model, problem, moves, std::move(current), params, hook);
+  Solution s = report(model, problem, moves, std::move(current), params, hook, collisions);
   s.stats = stats;
   return s;
 }

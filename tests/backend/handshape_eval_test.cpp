@@ -1,0 +1,73 @@
+// The handshape library (zebedee.md section 10) against the thesis' thumb
+// evaluation (anatomy.md section 3): every sign of tests/eval/handshapes.zbd
+// (the 22 configurations, each one key posture calling one stdlib handshape
+// on the strong hand) solves with every constraint met and every thumb
+// constraint at a score >= 0.98 (the thesis' minimum was 0.694), whatever
+// the seed. bench/handshape_bench.cpp reports the scores over 10 seeds.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "backend/compile/solve_module.h"
+#include "backend/compile/thumb_constraints.h"
+#include "frontend/diagnostics/engine.h"
+#include "ir/passes/passes.h"
+#include "ir/sema/lower.h"
+#include "solver_fixture.h"
+
+namespace zebc::testing {
+namespace {
+
+const ir::Module& handshapes() {
+  static const ir::Module module = [] {
+    const std::string root = ZEBC_SOURCE_DIR;
+    SourceManager sources;
+    diag::DiagnosticEngine diags(sources);
+    sema::LowerOptions options;
+    options.stdlib_dir = root + "/stdlib";
+    std::optional<ir::Module> m = sema::lower_file(root + "/tests/eval/handshapes.zbd", options, sources, diags);
+    if (!m) throw std::runtime_error("tests/eval/handshapes.zbd does not lower");
+    for (auto& d : ir::run_passes(*m)) diags.report(std::move(d));
+    if (diags.has_errors()) throw std::runtime_error("tests/eval/handshapes.zbd has errors");
+    return std::move(*m);
+  }();
+  return module;
+}
+
+TEST(Handshapes, TheThesisConfigurationsAreAllThere) {
+  std::set<std::string> names;
+  for (const ir::Sign& s : handshapes().signs) names.insert(s.name);
+  // 22 configurations: the static letters (G stands for G/Q, K for K/P).
+  const std::set<std::string> expected{"HS_A", "HS_B", "HS_C", "HS_D", "HS_E", "HS_F", "HS_G", "HS_H",
+                                       "HS_I", "HS_K", "HS_L", "HS_M", "HS_N", "HS_O", "HS_R", "HS_S",
+                                       "HS_T", "HS_U", "HS_V", "HS_W", "HS_X", "HS_Y"};
+  EXPECT_EQ(names, expected);
+  for (const ir::Sign& s : handshapes().signs) EXPECT_EQ(s.key_postures.size(), 1u) << s.name;
+}
+
+class HandshapeSeed : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(HandshapeSeed, EveryConstraintMetAndEveryThumbConstraintAtLeast098) {
+  const skeleton::Model& m = stdlib_skeleton();
+  solver::SolverParams params;
+  params.seed = GetParam();
+  const ir::Module& module = handshapes();
+  for (std::uint32_t i = 0; i < module.signs.size(); ++i) {
+    const compile::SolvedSign solved = compile::solve_sign(m, module.signs[i], i, params);
+    ASSERT_EQ(solved.key_postures.size(), 1u);
+    const compile::SolvedKeyPosture& k = solved.key_postures[0];
+    EXPECT_TRUE(k.problem.errors.empty()) << module.signs[i].name;
+    const std::vector<double> thumb = compile::thumb_scores(m, k);
+    EXPECT_FALSE(thumb.empty()) << module.signs[i].name << ": no thumb constraint";
+    for (double score : thumb) EXPECT_GE(score, 0.98) << module.signs[i].name;
+    for (const solver::ConstraintResult& c : k.solution.constraints)
+      EXPECT_TRUE(c.met) << module.signs[i].name << ": " << c.label << " score " << c.score << " residual " << c.residual;
+    EXPECT_TRUE(dependencies::within_ranges(m, k.solution.posture)) << module.signs[i].name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, HandshapeSeed, ::testing::Values(1u, 2u, 3u));
+
+}  // namespace
+}  // namespace zebc::testing
