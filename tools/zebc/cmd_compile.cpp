@@ -78,6 +78,8 @@ int run_compile(std::span<const std::string> args) {
                                k.solution.constraints.size());
       for (const auto& c : k.solution.constraints)
         if (!c.met) std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f}\n", c.label, c.score, c.residual);
+      for (const auto& c : k.solution.collisions)
+        std::cout << fmt::format("    collision: {} / {} {:.2f} cm\n", c.first, c.second, c.depth_cm);
     }
   }
   std::cout.flush();
