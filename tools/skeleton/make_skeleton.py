@@ -176,30 +176,33 @@ def build_left_side():
     group("cmc_" + s, "thumb_" + s, 3, entry="scaphoid_" + s, exit="trapezium_" + s,
           connections=["thumb_1_" + s], side=s, conscious=True,
           summary="carpo-metacarpal complex: opposition about a virtual axis")
-    sc = add(wr, H(0.15, 0.15, 0.30))
+    # The thesis' annexe 2 gives each block's translation from its parent:
+    # scaphoid 0.32 from the wrist, trapezium 0.10, metacarpal 0.20, proximal
+    # 0.63, distal 0.45 (docs/skeleton.md, "The thumb"): the MCP 1.19 from the wrist.
+    sc = add(wr, mul(0.32, unit(H(0.15, 0.15, 0.30))))
     xs = H(math.cos(D(9)), 0, math.sin(D(9)))       # the virtual opposition axis, 9 deg radial
     ys = H(math.sin(D(9)), 0, -math.cos(D(9)))      # flexion side: ulnar
     zs = cross(xs, ys)
-    terminal("scaphoid_" + s, "cmc_" + s, 4, "wrist_" + s, sc, xs, zs, 0.32,
+    terminal("scaphoid_" + s, "cmc_" + s, 4, "wrist_" + s, sc, xs, zs, 0.10,
              [dof("flexion", "z", 1, -10, 10, "positive swings the thumb across the palm"),
               dof("opposition", "x", 1, 0, 42, "positive turns the thumb towards the palm (opposition)")],
              connections=["trapezium_" + s], side=s, summary="scaphoid (virtual, not anatomical)")
     dt = unit(H(1, 0.3, 0.55))                      # thumb direction at rest: down, forward, palmar
     pad = ortho(H(0, 0.5, -1), dt)                   # the pad faces the palm and the index
     zt = cross(dt, pad)
-    tp = add(sc, mul(0.32, xs))
-    terminal("trapezium_" + s, "cmc_" + s, 4, "scaphoid_" + s, tp, dt, zt, 0.10, [],
-             side=s, summary="trapezium (fixed: the translation at an angle that makes the cone)")
-    pos = add(tp, mul(0.10, dt))
+    tp = add(sc, mul(0.10, xs))
+    terminal("trapezium_" + s, "cmc_" + s, 4, "scaphoid_" + s, tp, dt, zt, 0.20, [],
+             side=s, summary="trapezium (fixed, 0.20: the translation at an angle that makes the cone)")
+    pos = add(tp, mul(0.20, dt))
     prev_b = "trapezium_" + s
-    for n, length, lo, hi, what in ((1, 0.83, -20, 50, "metacarpal flexion (range 70)"),
+    for n, length, lo, hi, what in ((1, 0.63, -20, 50, "metacarpal flexion (range 70)"),
                                     (2, 0.45, 0, 60, "MCP flexion"),
                                     (3, 0.40, -10, 80, "IP flexion")):
         bn = f"thumb_{n}_{s}"
         terminal(bn, "thumb_" + s, 3, prev_b, pos, dt, zt, length,
                  [dof("flexion", "z", 1, lo, hi, what)],
                  connections=[f"thumb_{n+1}_{s}"] if n < 3 else [], side=s,
-                 summary={1: "metacarpal (0.20 link + 0.63 bone)", 2: "proximal phalanx (MCP joint)",
+                 summary={1: "metacarpal (0.63; its CMC joint 0.20 past the trapezium)", 2: "proximal phalanx (MCP joint)",
                           3: "distal phalanx (IP joint)"}[n])
         prev_b = bn
         pos = add(pos, mul(length, dt))
@@ -304,7 +307,7 @@ add_site("viande", "thenar pad (the fleshy base of the thumb)",
          sided=lambda s: ("wrist_l", local("wrist_l", 0.5, 0.25, -0.45)))
 # Fingers. Phalanx n: fingers 1 proximal, 2 intermediate, 3 distal; thumb 1 metacarpal,
 # 2 proximal, 3 distal. Phalanx-local: x along the bone, y palmar (pad side), z the flexion axis.
-digit_len = {"thumb": (0.83, 0.45, 0.40)}
+digit_len = {"thumb": (0.63, 0.45, 0.40)}
 digit_rad = {"thumb": THUMB_RADIUS}
 for (name, meta, l1, l2, l3, r, rad) in FINGERS:
     digit_len[name] = (l1, l2, l3)
