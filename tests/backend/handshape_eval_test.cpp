@@ -19,19 +19,21 @@
 namespace zebc::testing {
 namespace {
 
+ir::Module lower_eval_file(const std::string& name) {
+  const std::string root = ZEBC_SOURCE_DIR;
+  SourceManager sources;
+  diag::DiagnosticEngine diags(sources);
+  sema::LowerOptions options;
+  options.stdlib_dir = root + "/stdlib";
+  std::optional<ir::Module> m = sema::lower_file(root + "/tests/eval/" + name, options, sources, diags);
+  if (!m) throw std::runtime_error("tests/eval/" + name + " does not lower");
+  for (auto& d : ir::run_passes(*m)) diags.report(std::move(d));
+  if (diags.has_errors()) throw std::runtime_error("tests/eval/" + name + " has errors");
+  return std::move(*m);
+}
+
 const ir::Module& handshapes() {
-  static const ir::Module module = [] {
-    const std::string root = ZEBC_SOURCE_DIR;
-    SourceManager sources;
-    diag::DiagnosticEngine diags(sources);
-    sema::LowerOptions options;
-    options.stdlib_dir = root + "/stdlib";
-    std::optional<ir::Module> m = sema::lower_file(root + "/tests/eval/handshapes.zbd", options, sources, diags);
-    if (!m) throw std::runtime_error("tests/eval/handshapes.zbd does not lower");
-    for (auto& d : ir::run_passes(*m)) diags.report(std::move(d));
-    if (diags.has_errors()) throw std::runtime_error("tests/eval/handshapes.zbd has errors");
-    return std::move(*m);
-  }();
+  static const ir::Module module = lower_eval_file("handshapes.zbd");
   return module;
 }
 
@@ -68,6 +70,22 @@ TEST_P(HandshapeSeed, EveryConstraintMetAndEveryThumbConstraintAtLeast098) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, HandshapeSeed, ::testing::Values(1u, 2u, 3u));
+
+// The finger and thumb states alone, and the common shapes.
+TEST(Handshapes, EveryOtherMacroOfTheLibraryIsMet) {
+  const skeleton::Model& m = stdlib_skeleton();
+  const ir::Module module = lower_eval_file("hand_states.zbd");
+  EXPECT_GE(module.signs.size(), 24u);
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    solver::SolverParams params;
+    params.seed = seed;
+    for (std::uint32_t i = 0; i < module.signs.size(); ++i) {
+      const compile::SolvedSign solved = compile::solve_sign(m, module.signs[i], i, params);
+      for (const solver::ConstraintResult& c : solved.key_postures.at(0).solution.constraints)
+        EXPECT_TRUE(c.met) << module.signs[i].name << " seed " << seed << ": " << c.label << " score " << c.score;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace zebc::testing
