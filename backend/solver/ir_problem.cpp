@@ -1,6 +1,5 @@
 #include "backend/solver/ir_problem.h"
 
-#include <algorithm>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -72,17 +71,6 @@ class Evaluator {
     if (sites_[id.index]) out.push_back(model_site_bone_[id.index]);
     if (vectors_[id.index]) out.push_back(vectors_[id.index]->bone);
     for_children(id, [&](ir::ExprId c) { reads(c, out, depth + 1); });
-  }
-
-  // True when the expression has a world-fixed leaf (a constant vector such
-  // as UP): then it is not rigid in the bones it reads.
-  bool has_world_constant(ir::ExprId id, int depth = 0) const {
-    if (!id.valid() || id.index >= sign_.exprs.size() || depth > 64) return true;
-    const ir::ExprNode& node = sign_.exprs[id.index].node;
-    if (std::holds_alternative<ir::ConstVector>(node) || std::holds_alternative<ir::VectorOf>(node)) return true;
-    bool found = false;
-    for_children(id, [&](ir::ExprId c) { found = found || has_world_constant(c, depth + 1); });
-    return found;
   }
 
   void bind_bones(const Model& model) {
@@ -246,17 +234,9 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
       c.target = bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
     } else {
       const ir::ExprId target = ic.target;
-      // An expression of one bone's sites and vectors and numbers only (the
-      // stdlib's finger targets: DIR!palm + <NRM!palm | 0.58>) is rigid in
-      // that bone, so a hand's finger constraints split from the arm's
-      // (subproblems.h) even when the palm is constrained too.
-      skeleton::BoneId rigid;
-      if (std::all_of(reads.begin(), reads.end(), [&](skeleton::BoneId b) { return b == reads.front(); }) &&
-          !evaluator->has_world_constant(target))
-        rigid = reads.front();
       c.target = Target::expression(
           [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
-          std::move(reads), rigid);
+          std::move(reads));
     }
     out.problem.constraints.push_back(std::move(c));
     out.ids.push_back(id);
