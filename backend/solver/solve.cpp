@@ -266,7 +266,15 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
     group_params.acceptance = std::pow(params.acceptance, static_cast<double>(g.constraints.size()) /
                                                               static_cast<double>(problem.constraints.size()));
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
-    const bool can_collide = params.avoid_collisions && moves_capsules(capsules, model, g.movable);
+    // Only groups that place or orient a body part carrying a capsule (a
+    // hand, an arm) are penalised: a group of finger constraints moves the
+    // arm only as noise (its targets follow the palm), and judging its
+    // candidates by that noise spoils them.
+    const bool can_collide =
+        params.avoid_collisions && moves_capsules(capsules, model, g.movable) &&
+        std::any_of(g.constraints.begin(), g.constraints.end(), [&](const Constraint* c) {
+          return c->subject.bone.valid() && capsules.moves_capsule[c->subject.bone.index()];
+        });
     const GroupOutcome o = solve_group(model, g, current, start, derive_seed(problem_seed, gi), group_params, hook,
                                        can_collide ? &collisions : nullptr);
     current = o.posture;
