@@ -62,7 +62,7 @@ std::optional<double> parse_time_unit(const std::string& text) {
 }
 
 // Per key posture, its IK score, comfort and constraints met (stdout, with -o).
-void print_summary(const ir::Module& module, const compile::SolvedModule& solved) {
+void print_summary(const ir::Module& module, const compile::SolvedModule& solved, const SourceManager& sources) {
   for (const compile::SolvedSign& s : solved.signs) {
     std::cout << fmt::format("{}\n", module.signs[s.sign].name);
     for (const compile::SolvedKeyPosture& k : s.key_postures) {
@@ -71,8 +71,16 @@ void print_summary(const ir::Module& module, const compile::SolvedModule& solved
       std::cout << fmt::format("  key posture {}: ik {:.6f}, comfort {:.4f}, {}/{} constraints met\n",
                                k.key_posture + 1, k.solution.ik_score, k.solution.comfort, met,
                                k.solution.constraints.size());
-      for (const auto& c : k.solution.constraints)
-        if (!c.met) std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f}\n", c.label, c.score, c.residual);
+      const ir::Sign& sign = module.signs[s.sign];
+      for (std::size_t i = 0; i < k.solution.constraints.size(); ++i) {
+        const solver::ConstraintResult& c = k.solution.constraints[i];
+        if (c.met) continue;
+        std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f} {}\n",
+                                 compile::quote_constraint(sources, sign.constraint(k.problem.ids[i])), c.score,
+                                 c.residual, c.kind == solver::ConstraintKind::place ? "cm" : "deg");
+      }
+      for (const auto& c : k.solution.collisions)
+        std::cout << fmt::format("    collision: {} / {} {:.2f} cm\n", c.first, c.second, c.depth_cm);
     }
   }
 }
@@ -178,7 +186,7 @@ int run_compile(std::span<const std::string> args) {
     std::cerr << "zebc compile: error: " << err << "\n";
     return kExitUsage;
   }
-  print_summary(*module, solved);
+  print_summary(*module, solved, sources);
   for (const emit::OutputFile& f : outputs) std::cout << "wrote " << f.path.string() << "\n";
   std::cout.flush();
   return std::cout ? exit_code : kExitUsage;
