@@ -1,0 +1,99 @@
+// The LSF lexicon (examples/lexicon/) end to end: `zebc check` lints it with
+// no diagnostic for either handedness, it holds at least 60 signs, and every
+// file follows the lexicon's layout (one sign per file, named by the file's
+// gloss, a header comment first).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using zebc::testing::read_file;
+using zebc::testing::run_zebc;
+
+namespace {
+
+constexpr std::size_t kMinimumSigns = 60;
+
+const fs::path kLexicon = fs::path(ZEBC_SOURCE_DIR) / "examples" / "lexicon";
+
+// The lexicon's sign files, sorted.
+std::vector<fs::path> lexicon_files() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(kLexicon))
+    if (entry.path().extension() == ".zbd") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// `zebc check examples/lexicon --no-solve --format json --werror [extra]`,
+// run from the repository root, as a parsed JSON document.
+json check_lexicon(const std::vector<std::string>& extra = {}) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  std::vector<std::string> args{"check", "--stdlib", "stdlib", "examples/lexicon", "--no-solve", "--format", "json",
+                                "--werror"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto r = run_zebc(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.signal, 0);
+  return json::parse(r.out);
+}
+
+void expect_clean(const json& report) {
+  EXPECT_TRUE(report.at("diagnostics").empty()) << report.at("diagnostics").dump(2);
+  const json& summary = report.at("summary");
+  EXPECT_EQ(summary.at("errors").get<int>(), 0);
+  EXPECT_EQ(summary.at("warnings").get<int>(), 0);
+  EXPECT_GE(summary.at("signs").get<std::size_t>(), kMinimumSigns);
+  // One sign per file: as many signs as files, and every file was checked.
+  EXPECT_EQ(summary.at("signs").get<std::size_t>(), summary.at("files").get<std::size_t>());
+  EXPECT_EQ(summary.at("files").get<std::size_t>(), lexicon_files().size());
+}
+
+TEST(Lexicon, ChecksWithNoDiagnosticRightHanded) { expect_clean(check_lexicon()); }
+
+TEST(Lexicon, ChecksWithNoDiagnosticLeftHanded) { expect_clean(check_lexicon({"--left-handed"})); }
+
+TEST(Lexicon, TextSummaryCountsTheSigns) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  auto r = run_zebc({"check", "--stdlib", "stdlib", "examples/lexicon", "--no-solve"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, std::regex(R"((\d+) signs?,)"))) << r.err;
+  EXPECT_GE(std::stoul(m[1].str()), kMinimumSigns);
+  EXPECT_NE(r.err.find("0 errors, 0 warnings"), std::string::npos) << r.err;
+}
+
+// Every file: a header comment naming the gloss, then exactly one
+// SEQUENCE whose name (and End name) is the file's stem, lower-case ASCII.
+TEST(Lexicon, OneSignPerFileNamedByItsGloss) {
+  const auto files = lexicon_files();
+  ASSERT_GE(files.size(), kMinimumSigns);
+  const std::regex sequence(R"re(\bSEQUENCE\s+"([^"]*)")re", std::regex::icase);
+  const std::regex end(R"re(\bEnd\s+"([^"]*)")re", std::regex::icase);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const std::string stem = file.stem().string();
+    EXPECT_TRUE(std::regex_match(stem, std::regex("[a-z][a-z_]*"))) << "file names are lower-case ASCII glosses";
+    const std::string text = read_file(file);
+    EXPECT_EQ(text.rfind("// [", 0), 0u) << "a header comment `// [GLOSS] (...)` comes first";
+    std::vector<std::string> names;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), sequence); it != std::sregex_iterator(); ++it)
+      names.push_back((*it)[1].str());
+    ASSERT_EQ(names.size(), 1u);
+    EXPECT_EQ(names[0], stem);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, end));
+    EXPECT_EQ(m[1].str(), stem);
+  }
+}
+
+}  // namespace
