@@ -1,7 +1,8 @@
 // The LSF lexicon (examples/lexicon/) end to end: `zebc check` lints it with
-// no diagnostic for either handedness, it holds at least 60 signs, and every
+// no diagnostic for either handedness, it holds at least 60 signs, every
 // file follows the lexicon's layout (one sign per file, named by the file's
-// gloss, a header comment first).
+// gloss, a header comment first), `zebc compile` solves every file, and the
+// signs that solve with every constraint met keep doing so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +94,42 @@ TEST(Lexicon, OneSignPerFileNamedByItsGloss) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(text, m, end));
     EXPECT_EQ(m[1].str(), stem);
+  }
+}
+
+// Every file compiles (exit 0) and reports one line per key posture. A
+// small search keeps this quick under the sanitizers: it checks that the
+// solver accepts every description, not how well it meets them.
+TEST(Lexicon, EveryFileCompiles) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  const std::regex key_posture(R"(\bKEY_POSTURE\s*\()", std::regex::icase);
+  for (const fs::path& file : lexicon_files()) {
+    SCOPED_TRACE(file.filename().string());
+    const std::string text = read_file(file);
+    const auto postures = static_cast<std::size_t>(
+        std::distance(std::sregex_iterator(text.begin(), text.end(), key_posture), std::sregex_iterator()));
+    auto r = run_zebc({"compile", "--stdlib", "stdlib", file.string(), "--explore", "8", "--refine", "1",
+                       "--iterations", "10", "-j", "1"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind(file.stem().string() + "\n", 0), 0u) << r.out;
+    std::size_t reported = 0;
+    for (std::size_t at = r.out.find("  key posture "); at != std::string::npos; at = r.out.find("  key posture ", at + 1))
+      ++reported;
+    EXPECT_EQ(reported, postures) << r.out;
+  }
+}
+
+// Signs that the default solver settings (seed 1) solve with every
+// constraint met, key posture by key posture: a regression guard. The rest
+// of the lexicon is not there yet (examples/lexicon/README.md, "Solving").
+TEST(Lexicon, FullySolvedSignsStaySolved) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  for (const char* sign : {"argent", "enfant", "grand", "lire", "nous", "velo", "venir"}) {
+    SCOPED_TRACE(sign);
+    auto r = run_zebc({"compile", "--stdlib", "stdlib", "examples/lexicon/" + std::string(sign) + ".zbd"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("unmet"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("key posture 2:"), std::string::npos) << r.out;
   }
 }
 
