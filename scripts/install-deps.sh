@@ -10,6 +10,10 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-jsonschema  # the tests validate SARIF and JSON outputs against their schemas
 )
+# The three.js BVH client test runs Node and installs three with npm; a Node
+# already installed otherwise (e.g. NodeSource, which bundles npm) is kept.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
