@@ -8,6 +8,7 @@
 #include "backend/animation/arc_path.h"
 #include "backend/animation/easing.h"
 #include "backend/animation/posture_interpolation.h"
+#include "backend/dependencies/joint_dependencies.h"
 #include "backend/kinematics/forward_kinematics.h"
 #include "backend/solver/ir_problem.h"
 #include "backend/solver/solve.h"
@@ -78,11 +79,26 @@ solver::SolverParams frame_params(const AnimationOptions& options) {
   p.exploration_count = 0;  // the interpolated posture only: no random candidate, no jump
   p.refine_count = 1;
   p.max_iterations = options.frame_iterations;
+  // Small steps: a frame corrects its start by at most frame_iterations x
+  // max_step_deg per DOF, so the solved frames cannot jump to another solution.
+  p.max_step_deg = options.frame_step_deg;
   p.jobs = 1;
   return p;
 }
 
-Posture transition_posture(const Model& model, const TransitionPlan& plan, double t, const solver::SolverParams& params) {
+// The correction the solver made to the interpolated posture at the previous
+// solved frame of a transition, carried to the next one: each frame starts
+// from its interpolated posture plus that correction, faded out towards the
+// transition's end (where the next key posture needs none), so consecutive
+// frames solve nearby problems from nearby postures and the descent cannot
+// jump to another solution.
+struct Carried {
+  Posture correction;  // empty: none yet
+  double progress = 0;
+};
+
+Posture transition_posture(const Model& model, const TransitionPlan& plan, double t, const solver::SolverParams& params,
+                           Carried& carried) {
   const double s = eased_progress(t, plan.accel);
   Posture q = interpolate_posture(model, *plan.from, *plan.to, s);
   if (!plan.solved() || s <= 0.0 || s >= 1.0) return q;
@@ -92,7 +108,20 @@ Posture transition_posture(const Model& model, const TransitionPlan& plan, doubl
     problem.constraints.push_back(solver::place(model, arc.site, solver::Target::fixed(arc.path.point(s)), "arc"));
   }
   problem.start = q;
-  return solver::solve(model, problem, params).posture;
+  if (carried.correction.size() == q.size() && carried.progress < 1.0) {
+    problem.start += carried.correction * ((1.0 - s) / (1.0 - carried.progress));
+    dependencies::apply_all_dependencies(model, problem.start);
+  }
+  Posture solved = solver::solve(model, problem, params).posture;
+  // The descent may still hand back a posture far from its start (a joint
+  // limit unlocked, a distribution re-spread): a frame's correction is capped
+  // at what its iterations could make in small steps.
+  const double cap = params.max_iterations * params.max_step_deg;
+  solved = problem.start + (solved - problem.start).cwiseMax(-cap).cwiseMin(cap);
+  dependencies::apply_all_dependencies(model, solved);
+  carried.correction = solved - q;
+  carried.progress = s;
+  return solved;
 }
 
 }  // namespace
@@ -105,6 +134,7 @@ std::optional<std::string> validate(const AnimationOptions& o) {
     return fmt::format("time unit: must be a number of seconds > 0, got {}", o.time_unit_s);
   }
   if (o.frame_iterations < 1) return fmt::format("frame iterations: must be >= 1, got {}", o.frame_iterations);
+  if (!(o.frame_step_deg > 0)) return fmt::format("frame step: must be > 0 degrees, got {}", o.frame_step_deg);
   return std::nullopt;
 }
 
@@ -154,6 +184,7 @@ Animation animate(const Model& model, const ir::Sign& sign, const compile::Solve
   }
   const auto count = static_cast<std::size_t>(frames);
   const solver::SolverParams params = frame_params(options);
+  std::vector<Carried> carried(plans.size());
   for (std::size_t f = 0; f < count; ++f) {
     Frame frame;
     frame.time_s = static_cast<double>(f) * out.frame_time_s;
@@ -167,7 +198,7 @@ Animation animate(const Model& model, const ir::Sign& sign, const compile::Solve
       const std::size_t i = seg / 2;
       frame.transition = static_cast<int>(i);
       const double start = ends[seg - 1], length = ends[seg] - ends[seg - 1];
-      frame.posture = transition_posture(model, plans[i], length > 0 ? (t - start) / length : 1.0, params);
+      frame.posture = transition_posture(model, plans[i], length > 0 ? (t - start) / length : 1.0, params, carried[i]);
     }
     out.frames.push_back(std::move(frame));
   }

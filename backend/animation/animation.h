@@ -29,8 +29,10 @@ inline constexpr std::size_t kMaxFrames = 1000000;  // a sign of 11 hours at 25 
 struct AnimationOptions {
   double fps = 25.0;          // frames per second
   double time_unit_s = 0.04;  // seconds per abstract duration unit (zebedee.md: 0.04 by default)
-  // Descent iterations per frame when a transition's frames are solved.
-  int frame_iterations = 30;
+  // Descent iterations per solved frame and the largest change of a DOF in
+  // one of them (degrees): together they bound a frame's correction.
+  int frame_iterations = 10;
+  double frame_step_deg = 2.0;
 };
 
 // The name and reason of the first invalid option, or nullopt: fps and

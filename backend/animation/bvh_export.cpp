@@ -1,37 +1,24 @@
 #include "backend/animation/bvh_export.h"
 
-#include <array>
-#include <cmath>
-
 #include <Eigen/Geometry>
 
+#include "backend/animation/euler_zyx.h"
 #include "backend/bvh/writer.h"
 #include "backend/kinematics/forward_kinematics.h"
 
 namespace zebc::animation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegree = kPi / 180.0;
-
-double nearest_turn(double angle, double reference) {
-  return angle + 360.0 * std::round((reference - angle) / 360.0);
-}
-
 // Angles (z, y, x) in degrees with r = Rz * Ry * Rx, of the two solutions
-// (each up to whole turns) the one nearest `previous`.
+// (each up to whole turns) the one nearest `previous` (also (z, y, x)).
 Eigen::Vector3d zyx_angles_near(const Eigen::Quaterniond& r, const Eigen::Vector3d& previous) {
-  const Eigen::Matrix3d m = r.normalized().toRotationMatrix();
-  const double y = std::asin(std::clamp(-m(2, 0), -1.0, 1.0));
-  const double x = std::atan2(m(2, 1), m(2, 2));
-  const double z = std::atan2(m(1, 0), m(0, 0));
-  const std::array<Eigen::Vector3d, 2> solutions{Eigen::Vector3d(z, y, x) / kDegree,
-                                                 Eigen::Vector3d(z + kPi, kPi - y, x + kPi) / kDegree};
+  const auto solutions = zyx_solutions(r, previous[2]);
   Eigen::Vector3d best;
   double best_distance = 0;
   for (std::size_t s = 0; s < solutions.size(); ++s) {
+    const Eigen::Vector3d zyx(solutions[s][2], solutions[s][1], solutions[s][0]);
     Eigen::Vector3d a;
-    for (int k = 0; k < 3; ++k) a[k] = nearest_turn(solutions[s][k], previous[k]);
+    for (int k = 0; k < 3; ++k) a[k] = nearest_turn(zyx[k], previous[k]);
     const double d = (a - previous).squaredNorm();
     if (s == 0 || d < best_distance) {
       best = a;

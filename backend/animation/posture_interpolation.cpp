@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "backend/animation/euler_zyx.h"
 #include "backend/dependencies/joint_dependencies.h"
 
 namespace zebc::animation {
@@ -28,26 +29,19 @@ Eigen::Quaterniond dof_rotation(const Model& model, const Posture& q, int bone) 
   return r;
 }
 
-// `angle` plus the multiple of 360 that brings it nearest `reference`.
-double nearest_turn(double angle, double reference) {
-  return angle + 360.0 * std::round((reference - angle) / 360.0);
-}
-
 // Writes into q the bone's DOF angles for the rotation r = Rz(g) Ry(b) Rx(a),
 // choosing of its two Euler solutions (and their 360-degree turns) the one
 // nearest `reference` (the linearly interpolated angles).
 void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& r, const Posture& reference,
                         Posture& q) {
-  const Eigen::Matrix3d m = r.normalized().toRotationMatrix();
-  const double b = std::asin(std::clamp(-m(2, 0), -1.0, 1.0));
-  const double a = std::atan2(m(2, 1), m(2, 2));
-  const double g = std::atan2(m(1, 0), m(0, 0));
-  // Axis angles (degrees) about x, y, z for each solution.
-  const std::array<std::array<double, 3>, 2> solutions{{
-      {a / kDegree, b / kDegree, g / kDegree},
-      {(a + kPi) / kDegree, (kPi - b) / kDegree, (g + kPi) / kDegree},
-  }};
   const int begin = model.bone_dof_begin[bone], end = model.bone_dof_end[bone];
+  // The twist hint for gimbal lock: the reference's turn about x, if the bone has one.
+  double x_hint = 0;
+  for (int d = begin; d < end; ++d) {
+    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(d)];
+    if (dof.axis == skeleton::Axis::x) x_hint = dof.sign * reference[d];
+  }
+  const std::array<Eigen::Vector3d, 2> solutions = zyx_solutions(r, x_hint);  // about x, y, z
   int best = 0;
   double best_cost = 0;
   std::array<std::array<double, 3>, 2> angles{};  // per solution, per DOF slot (at most 3 DOFs a bone)
@@ -58,14 +52,14 @@ void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& 
       const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(d)];
       const int axis = static_cast<int>(dof.axis);
       has_axis[static_cast<std::size_t>(axis)] = true;
-      const double value = nearest_turn(dof.sign * solutions[s][static_cast<std::size_t>(axis)], reference[d]);
+      const double value = nearest_turn(dof.sign * solutions[static_cast<std::size_t>(s)][axis], reference[d]);
       angles[static_cast<std::size_t>(s)][static_cast<std::size_t>(d - begin)] = value;
       cost += (value - reference[d]) * (value - reference[d]);
     }
     // A turn about an axis the bone cannot turn about: should be about 0.
     for (int axis = 0; axis < 3; ++axis) {
       if (has_axis[static_cast<std::size_t>(axis)]) continue;
-      const double missing = nearest_turn(solutions[s][static_cast<std::size_t>(axis)], 0.0);
+      const double missing = nearest_turn(solutions[static_cast<std::size_t>(s)][axis], 0.0);
       cost += missing * missing;
     }
     if (s == 0 || cost < best_cost) {
@@ -76,22 +70,45 @@ void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& 
   for (int d = begin; d < end; ++d) q[d] = angles[static_cast<std::size_t>(best)][static_cast<std::size_t>(d - begin)];
 }
 
+// Slerp's DOF angles for `bone` at progress s, written into q (nearest `linear`).
+void slerp_bone(const Model& model, int bone, const Posture& from, const Posture& to, double s, const Posture& linear,
+                Posture& q) {
+  const Eigen::Quaterniond r = dof_rotation(model, from, bone).slerp(s, dof_rotation(model, to, bone));
+  split_dof_rotation(model, bone, r, linear, q);
+}
+
+// Whether slerp describes this bone's movement: no DOF moves by 180 degrees
+// or more, and half way slerp's angles stay within kSlerpAgreementDeg of the
+// linear ones (near gimbal lock, Euler angles of a slerp swing fast; the
+// decision is per transition, so a bone never switches mid-way).
+constexpr double kSlerpAgreementDeg = 15.0;
+bool slerp_suits(const Model& model, int bone, const Posture& from, const Posture& to) {
+  const int begin = model.bone_dof_begin[bone], end = model.bone_dof_end[bone];
+  for (int d = begin; d < end; ++d) {
+    if (std::abs(to[d] - from[d]) >= 180.0) return false;
+  }
+  for (double s : {0.25, 0.5, 0.75}) {
+    const Posture linear = from + s * (to - from);
+    Posture q = linear;
+    slerp_bone(model, bone, from, to, s, linear, q);
+    for (int d = begin; d < end; ++d) {
+      if (std::abs(q[d] - linear[d]) > kSlerpAgreementDeg) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Posture interpolate_posture(const Model& model, const Posture& from, const Posture& to, double s) {
   s = std::clamp(s, 0.0, 1.0);
-  Posture linear = from + s * (to - from);
   if (s == 0.0) return from;
   if (s == 1.0) return to;
+  const Posture linear = from + s * (to - from);
   Posture q = linear;
   for (int bone = 0; bone < model.bone_count(); ++bone) {
-    const int begin = model.bone_dof_begin[bone], end = model.bone_dof_end[bone];
-    if (begin == end) continue;
-    bool shorter_is_wrong = false;
-    for (int d = begin; d < end; ++d) shorter_is_wrong |= std::abs(to[d] - from[d]) >= 180.0;
-    if (shorter_is_wrong) continue;  // keeps the linear angles
-    const Eigen::Quaterniond r = dof_rotation(model, from, bone).slerp(s, dof_rotation(model, to, bone));
-    split_dof_rotation(model, bone, r, linear, q);
+    if (model.bone_dof_begin[bone] == model.bone_dof_end[bone]) continue;
+    if (slerp_suits(model, bone, from, to)) slerp_bone(model, bone, from, to, s, linear, q);
   }
   dependencies::apply_all_dependencies(model, q);
   return q;

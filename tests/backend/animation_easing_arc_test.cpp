@@ -63,9 +63,10 @@ TEST(ArcPath, ShallowBulgeStaysNearTheChordAndPassesThroughTheMidpoint) {
   const Eigen::Vector3d from(0, 0, 0), to(0, 0, 4), bulge(0.5, 0, 0);
   const ArcPath path(from, to, bulge);
   EXPECT_NEAR((path.point(0.5) - Eigen::Vector3d(0.5, 0, 2)).norm(), 0, 1e-12);
-  for (double s = 0.1; s < 1.0; s += 0.1) {
-    EXPECT_GT(path.point(s).x(), 0);
-    EXPECT_LE(path.point(s).x(), 0.5 + 1e-12);
+  for (int i = 1; i < 10; ++i) {
+    const double s = i / 10.0;
+    EXPECT_GT(path.point(s).x(), 0) << s;
+    EXPECT_LE(path.point(s).x(), 0.5 + 1e-12) << s;
   }
 }
 

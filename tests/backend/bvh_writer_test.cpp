@@ -30,7 +30,7 @@ TEST(BvhWriter, WritesWhatTheReaderReadsBack) {
   doc.joints[spine.value].end_site = Eigen::Vector3d(0, 2, 0);
   doc.frame_count = 2;
   doc.frame_time = 1.0 / 30.0;
-  doc.values = {0, 0, 0, 10, 20, 30, -0.0, 1.5, 2.5, -3.5, 4.5, 5.5, 6.5,
+  doc.values = {0, 0, 0, 10, 20, 30, -0.0, 1.5, 2.5, -3.5, 4.5, 5.5,
                 1, 2, 3, 40, 50, 60, 70, 80, 90, 100, 110, 120};
   const std::string text = bvh::write_bvh_text(doc);
   EXPECT_NE(text.find("Frame Time: 0.0333333333\n"), std::string::npos) << text;

@@ -34,6 +34,8 @@ function positionsOf(text, frames) {
   const world = new THREE.Vector3();
   for (const requested of frames) {
     const f = Math.min(requested, times.length - 1);
+    // A LoopOnce action that reached its end stays paused: rewind it first.
+    action.reset();
     mixer.setTime(times[f]);
     root.updateMatrixWorld(true);
     const joints = {};
