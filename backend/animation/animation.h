@@ -3,8 +3,10 @@
 // joint (posture_interpolation.h) with the transition's `Accel` easing
 // (easing.h); a transition with `Arc`s or KEEP constraints in force solves
 // each of its frames: the arc sites placed on their arcs (arc_path.h) and the
-// kept constraints active, by descent only from the interpolated posture
-// (no random exploration: deterministic and continuous).
+// kept constraints active, by a few small descent steps only (no random
+// exploration), from the interpolated posture plus the previous frame's
+// correction faded towards the transition's end, the correction capped at
+// frame_iterations x frame_step_deg per DOF: deterministic and continuous.
 //
 // Time: a frame every 1/fps seconds from 0, an abstract duration unit lasting
 // `time_unit_s` seconds; the last frame is the first at or after the end of

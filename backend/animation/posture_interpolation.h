@@ -6,11 +6,13 @@
 // the other solution between frames). Then the joint dependencies are
 // re-applied (ranges, distributions).
 //
-// Slerp takes the shorter way round. When some DOF of a bone moves by 180
-// degrees or more between the two postures, the shorter rotation is not the
-// movement the angles describe (a shoulder raised from -50 to 180 degrees
-// passes through the front, not the back): that bone's angles are then
-// interpolated linearly. For a bone with fewer than three DOFs, a slerped
+// A bone's angles are interpolated linearly instead (for the whole
+// transition: a bone never switches half way) when slerp does not describe
+// its movement: some DOF moves by 180 degrees or more (slerp's shorter way
+// round is not the movement the angles describe: a shoulder raised from -50
+// to 180 degrees passes through the front, not the back), or at 1/4, 1/2 or
+// 3/4 of the way slerp's angles differ from the linear ones by more than 15
+// degrees (near gimbal lock the Euler angles of a slerp swing fast). For a bone with fewer than three DOFs, a slerped
 // rotation may need a little turn about an axis the bone has no DOF for; that
 // part is dropped (the rotation is projected onto the bone's DOFs).
 #pragma once
