@@ -3,8 +3,8 @@
 # compiles examples/immeuble.zbd ([IMMEUBLE], the thesis' example): checked,
 # lowered to the typed IR (out/immeuble.ir.json), with its syntax tree
 # (out/immeuble.ast.json), then solved and written as the JSON postures
-# (out/immeuble.json, docs/output.md) and the SVG contact sheet
-# (out/immeuble.svg).
+# (out/immeuble.json, docs/output.md), the animation (out/immeuble.bvh,
+# docs/animation.md) and the SVG contact sheet (out/immeuble.svg).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" "$root/build"

@@ -22,6 +22,8 @@
 
 #include <fmt/format.h>
 
+#include "backend/animation/animation.h"
+#include "backend/animation/bvh_export.h"
 #include "backend/compile/comfort_hook.h"
 #include "backend/compile/solve_diagnostics.h"
 #include "backend/compile/solve_module.h"
@@ -34,6 +36,7 @@
 #include "frontend/diagnostics/render.h"
 #include "ir/passes/passes.h"
 #include "ir/sema/lower.h"
+#include "tools/zebc/animation_options.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/compile_outputs.h"
 #include "tools/zebc/sema_options.h"
@@ -47,18 +50,6 @@ std::string file_bytes(const std::filesystem::path& p) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-std::optional<double> parse_time_unit(const std::string& text) {
-  if (text.empty()) return emit::kDefaultTimeUnitSeconds;
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && v > 0 && v < 1e6) return v;
-  } catch (const std::exception&) {
-  }
-  std::cerr << "zebc compile: error: --time-unit takes a positive number of seconds, got `" << text << "`\n";
-  return std::nullopt;
 }
 
 // Per key posture, its IK score, comfort and constraints met (stdout, with -o).
@@ -89,7 +80,9 @@ int run_compile(std::span<const std::string> args) {
   std::vector<std::string> files;
   SemaArgs sema_args;
   SolverArgs solver_args;
-  std::string output, format = "json", time_unit;
+  AnimationArgs animation_args;
+  bool frames = false;
+  std::string output, format = "json";
   ArgParser ap("compile",
                "compile FILE [-o OUT] [--format json|svg|bvh|all] [solver options] [--dep NAME=EXPR]... [--stdlib DIR]");
   ap.positionals(&files, "FILE", 1, "the Zebedee file (.zbd) whose signs to compile");
@@ -97,7 +90,8 @@ int run_compile(std::span<const std::string> args) {
             "the output file (stdout without it); with --format all a path prefix: OUT.json, OUT.svg");
   ap.alias("-o", "--output");
   ap.option("--format", &format, "FORMAT", "json (default), svg, bvh or all");
-  ap.option("--time-unit", &time_unit, "SECONDS", "length of one time unit of the timeline (default 0.04)");
+  ap.flag("--frames", &frames, "also write the animation's frames in the JSON output");
+  add_animation_options(ap, animation_args);
   add_solver_options(ap, solver_args);
   add_sema_options(ap, sema_args);
   if (auto code = ap.parse(args)) return *code;
@@ -109,8 +103,9 @@ int run_compile(std::span<const std::string> args) {
   if (!options) return kExitUsage;
   auto params = solver_params("compile", solver_args);
   if (!params) return kExitUsage;
-  const auto seconds_per_unit = parse_time_unit(time_unit);
-  if (!seconds_per_unit) return kExitUsage;
+  const auto animation_opts = animation_options("compile", animation_args);
+  if (!animation_opts) return kExitUsage;
+  const double seconds_per_unit = animation_opts->time_unit_s;
   const auto plan = plan_outputs(format, output);
   if (!plan) return kExitUsage;
   for (const OutputPlan::Item& item : plan->items) {
@@ -141,6 +136,16 @@ int run_compile(std::span<const std::string> args) {
     diags.finish();
     return kExitInputErrors;
   }
+  // A BVH file holds one skeleton's one animation: one sign.
+  for (const OutputPlan::Item& item : plan->items) {
+    if (item.format == OutputFormat::bvh && module->signs.size() != 1) {
+      diags.finish();
+      std::cerr << fmt::format("zebc compile: error: a BVH file holds one sign's animation, and `{}` has {} signs: "
+                               "put each sign in its own file, or use --format json --frames\n",
+                               files[0], module->signs.size());
+      return kExitUsage;
+    }
+  }
 
   const solver::Comfort comfort =
       solver_args.no_comfort ? solver::Comfort(solver::neutral_comfort) : compile::comfort_hook(*models.skeleton, *models.comfort);
@@ -152,6 +157,15 @@ int run_compile(std::span<const std::string> args) {
   // since they show the best posture found, and the exit code says 1.
   const int exit_code = diags.has_errors() ? kExitInputErrors : kExitOk;
 
+  // The animation, when an output needs it: BVH always, JSON with --frames.
+  bool wants_bvh = false;
+  for (const OutputPlan::Item& item : plan->items) wants_bvh |= item.format == OutputFormat::bvh;
+  std::vector<animation::Animation> animations;
+  if (wants_bvh || frames) {
+    for (const compile::SolvedSign& s : solved.signs)
+      animations.push_back(animation::animate(*models.skeleton, module->signs[s.sign], s, *animation_opts));
+  }
+
   const emit::Compilation compilation{*models.skeleton, *module, solved, sources};
   emit::JsonOutputOptions json_options;
   json_options.input = files[0];
@@ -161,10 +175,20 @@ int run_compile(std::span<const std::string> args) {
   json_options.dep_overrides = sema_args.deps;
   json_options.deps_file = sema_args.deps_file;
   json_options.left_handed = sema_args.left_handed;
-  json_options.time_unit_s = *seconds_per_unit;
+  json_options.time_unit_s = seconds_per_unit;
   json_options.skeleton_hash = emit::content_hash(file_bytes(std::filesystem::path(options->stdlib_dir) / "skeleton.json"));
+  if (frames) {
+    for (const animation::Animation& a : animations) {
+      emit::SignFrames f;
+      f.fps = a.fps;
+      f.frame_time_s = a.frame_time_s;
+      for (const animation::Frame& frame : a.frames)
+        f.frames.push_back({frame.time_s, frame.key_posture, frame.transition, frame.posture});
+      json_options.frames.push_back(std::move(f));
+    }
+  }
   emit::SvgOptions svg_options;
-  svg_options.time_unit_s = *seconds_per_unit;
+  svg_options.time_unit_s = seconds_per_unit;
 
   std::vector<emit::OutputFile> outputs;
   for (const OutputPlan::Item& item : plan->items) {
@@ -172,7 +196,7 @@ int run_compile(std::span<const std::string> args) {
     switch (item.format) {
       case OutputFormat::json: bytes = emit::output_json_text(compilation, diags.diagnostics(), json_options); break;
       case OutputFormat::svg: bytes = emit::contact_sheet_svg(compilation, svg_options); break;
-      case OutputFormat::bvh: break;  // refused by plan_outputs until the BVH writer lands
+      case OutputFormat::bvh: bytes = animation::write_bvh(*models.skeleton, animations.front()); break;
     }
     outputs.push_back({item.path, std::move(bytes)});
   }

@@ -16,7 +16,7 @@ std::optional<OutputPlan> usage(const std::string& message) {
 }
 
 // The formats `all` writes: every format zebc can write today.
-constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::svg};
+constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::bvh, OutputFormat::svg};
 
 }  // namespace
 
@@ -50,7 +50,7 @@ std::optional<OutputPlan> plan_outputs(const std::string& format, const std::str
   } else if (format == "svg") {
     plan.items.push_back({OutputFormat::svg, output});
   } else if (format == "bvh") {
-    return usage("--format bvh is not available yet: the animation and its BVH writer (issue 7) have not landed");
+    plan.items.push_back({OutputFormat::bvh, output});
   } else {
     return usage("unknown --format `" + format + "` (expected json, svg, bvh or all)");
   }

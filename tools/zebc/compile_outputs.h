@@ -1,7 +1,7 @@
 // Which files `zebc compile` writes: `--format json|svg|bvh|all` and `-o OUT`.
 // With one format, OUT is the file itself (stdout without -o). With `all`,
-// OUT is a path prefix: OUT.json, OUT.svg (and OUT.bvh once the BVH writer
-// lands), a trailing .json/.svg/.bvh on OUT being dropped first; `all` needs -o.
+// OUT is a path prefix: OUT.json, OUT.bvh, OUT.svg, a trailing .json/.svg/.bvh
+// on OUT being dropped first; `all` needs -o.
 #pragma once
 
 #include <optional>
