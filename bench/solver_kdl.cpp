@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
   // postures (the product score within 1e-9 of 1: position ~1e-9 units,
   // rotation ~6e-5 rad), and stop at the first one, since no comfort is involved.
   params.acceptance = 1 - 1e-9;
+  // kdl-bench judges 1e-3 units and 1e-3 rad: met only at the acceptance score, not the signing tolerances.
+  params.place_tolerance_cm = 0;
+  params.along_tolerance_deg = 0;
+  params.perp_tolerance_deg = 0;
   params.stop_at_first_accepted = true;
   params.continuity = 0;
   params.exploration_count = 32;

@@ -18,8 +18,9 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 int rows_of(ConstraintKind k) { return k == ConstraintKind::orient_perp ? 1 : 3; }
 
-// The Jacobian of a site or bone-vector target into w.point_jacobian; false
-// for a fixed target or an expression (held fixed within an iteration).
+// The Jacobian of a site, bone-vector or differentiable expression target
+// into w.point_jacobian; false for a fixed target or an expression without a
+// Jacobian (held fixed within an iteration).
 bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
   if (t.source == Target::Source::site) {
     kinematics::site_jacobian(m, w.data, t.site, w.point_jacobian);
@@ -27,6 +28,11 @@ bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
   }
   if (t.source == Target::Source::bone_vector) {
     kinematics::bone_vector_jacobian(m, w.data, t.bone, t.local, w.point_jacobian);
+    return true;
+  }
+  if (t.source == Target::Source::expression && t.jacobian) {
+    w.point_jacobian.setZero();
+    t.jacobian(m, w.data, w.point_jacobian);
     return true;
   }
   return false;
@@ -39,12 +45,16 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
   kinematics::forward_kinematics(m, w.data, q);
   double score = 1;
   int row = 0;
+  w.all_met = true;
   if (with_jacobian) w.full_jacobian.setZero();
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
     const Eigen::Vector3d t = c.target.evaluate(m, w.data);
     w.targets[i] = t;
-    score *= evaluate(m, w.data, c, t).score;
+    const ConstraintValue value = evaluate(m, w.data, c, t);
+    score *= value.score;
+    w.all_met = w.all_met && within_tolerance(*g.params, c.kind,
+                                              c.kind == ConstraintKind::place ? value.residual * m.unit_cm : value.residual);
     if (c.kind == ConstraintKind::place) {
       w.residual.segment<3>(row) = t - kinematics::site_position(m, w.data, c.subject.site);
       if (with_jacobian) {
@@ -153,9 +163,11 @@ Eigen::VectorXd jt_step(const Workspace& w, const SolverParams& p) {
 }
 }  // namespace
 
-Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable) {
+Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable,
+                 const SolverParams& params) {
   Group g;
   g.model = &model;
+  g.params = &params;
   g.constraints = std::move(constraints);
   g.movable = std::move(movable);
   g.stepped = stepped_dofs(model, g.movable);
@@ -192,7 +204,7 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
   double continuity = p.method == Method::damped_least_squares ? p.continuity_pull : 0.0;
   int stalled = 0;
   int it = 0;
-  for (; it < p.max_iterations && score < p.acceptance && !g.stepped.empty(); ++it) {
+  for (; it < p.max_iterations && score < p.acceptance && !w.all_met && !g.stepped.empty(); ++it) {
     const Eigen::VectorXd dq = p.method == Method::damped_least_squares ? dls_step(g, w, q, anchor, lambda, continuity, p)
                                                                         : jt_step(w, p);
     Posture next = apply_step(g, q, dq, p);
@@ -244,7 +256,8 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
   out.posture = std::move(q);
   out.ik_score = score;
   out.iterations = it;
-  out.accepted = score >= p.acceptance;
+  assemble(g, w, out.posture, false);
+  out.accepted = score >= p.acceptance || w.all_met;
   return out;
 }
 

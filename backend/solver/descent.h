@@ -30,9 +30,11 @@ struct Group {
   std::vector<int> stepped;  // moved by a descent step (movable minus dependent DOFs)
   std::vector<int> bones;    // bones owning a movable DOF (the posture distance)
   int rows = 0;              // residual rows
+  const SolverParams* params = nullptr;  // the tolerances that make a constraint met
 };
 
-Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable);
+Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable,
+                 const SolverParams& params);
 
 // The per-thread scratch space: kinematics and matrices, allocated once.
 struct Workspace {
@@ -43,9 +45,11 @@ struct Workspace {
   Eigen::MatrixXd full_jacobian;  // rows x dof_count
   Eigen::MatrixXd jacobian;       // rows x stepped
   Eigen::VectorXd residual;
+  bool all_met = false;  // every constraint within its tolerance at the last assembled posture
 };
 
-// Forward kinematics of `posture` and the IK score (product of the scores).
+// Forward kinematics of `posture` and the IK score (product of the scores);
+// sets w.all_met.
 double ik_score(const Group& group, Workspace& w, const Posture& posture);
 
 struct Refined {

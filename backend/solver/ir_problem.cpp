@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "backend/kinematics/forward_kinematics.h"
+#include "backend/kinematics/jacobians.h"
 
 namespace zebc::solver {
 namespace {
@@ -144,6 +145,120 @@ class Evaluator {
         e.node);
   }
 
+  // The value and its Jacobian (3 x dof_count, per degree) on the posture in
+  // `data`. Numbers do not depend on the posture (they are constants and
+  // DEPs), so only vectors carry a derivative.
+  Value eval_jacobian(const Model& model, const kinematics::Data& data, ir::ExprId id, Eigen::Matrix3Xd& jac,
+                      int depth = 0) const {
+    if (depth > 64) throw std::runtime_error("expression nested too deep");
+    const ir::Expr& e = sign_.expr(id);
+    jac.setZero(3, model.dof_count());
+    Value v;
+    std::visit(
+        [&](const auto& n) {
+          using T = std::decay_t<decltype(n)>;
+          if constexpr (std::is_same_v<T, ir::ConstNumber>) {
+            v.number = true;
+            v.scalar = n.value;
+          } else if constexpr (std::is_same_v<T, ir::ConstVector>) {
+            v.vec = Eigen::Vector3d(n.value[0], n.value[1], n.value[2]);
+          } else if constexpr (std::is_same_v<T, ir::SiteValue>) {
+            v.vec = kinematics::site_position(model, data, *sites_[id.index]);
+            kinematics::site_jacobian(model, data, *sites_[id.index], jac);
+          } else if constexpr (std::is_same_v<T, ir::BoneVectorValue>) {
+            const skeleton::BoneVectorRef& ref = *vectors_[id.index];
+            const Eigen::Vector3d local =
+                (n.vector.kind == ir::VectorKind::Dir ? ref.dir : ref.nrm).normalized();
+            v.vec = kinematics::bone_vector(data, ref.bone, local);
+            kinematics::bone_vector_jacobian(model, data, ref.bone, local, jac);
+          } else if constexpr (std::is_same_v<T, ir::VectorOf>) {
+            v.vec = Eigen::Vector3d(eval(model, data, n.x, depth + 1).scalar, eval(model, data, n.y, depth + 1).scalar,
+                                    eval(model, data, n.z, depth + 1).scalar);
+          } else if constexpr (std::is_same_v<T, ir::Scaled>) {
+            Eigen::Matrix3Xd dj;
+            const Eigen::Vector3d dir = eval_jacobian(model, data, n.vector, dj, depth + 1).vec;
+            const double len = eval(model, data, n.length, depth + 1).scalar;
+            const double norm = dir.norm();
+            if (norm > 0) {
+              const Eigen::Vector3d u = dir / norm;
+              v.vec = u * len;
+              jac = (len / norm) * (Eigen::Matrix3d::Identity() - u * u.transpose()) * dj;
+            }
+          } else if constexpr (std::is_same_v<T, ir::Arith>) {
+            Eigen::Matrix3Xd ja;
+            const Value a = eval_jacobian(model, data, n.lhs, ja, depth + 1);
+            if (n.op == ir::Op::Neg) {
+              v = a;
+              v.scalar = -a.scalar;
+              v.vec = -a.vec;
+              jac = -ja;
+            } else {
+              Eigen::Matrix3Xd jb;
+              const Value b = eval_jacobian(model, data, n.rhs, jb, depth + 1);
+              switch (n.op) {
+                case ir::Op::Add:
+                  v.number = a.number && b.number;
+                  v.scalar = a.scalar + b.scalar;
+                  v.vec = a.vec + b.vec;
+                  jac = ja + jb;
+                  break;
+                case ir::Op::Sub:
+                  v.number = a.number && b.number;
+                  v.scalar = a.scalar - b.scalar;
+                  v.vec = a.vec - b.vec;
+                  jac = ja - jb;
+                  break;
+                case ir::Op::Mul:
+                  if (a.number && b.number) {
+                    v.number = true;
+                    v.scalar = a.scalar * b.scalar;
+                  } else if (a.number) {
+                    v.vec = a.scalar * b.vec;
+                    jac = a.scalar * jb;
+                  } else {
+                    v.vec = a.vec * b.scalar;
+                    jac = b.scalar * ja;
+                  }
+                  break;
+                case ir::Op::Neg: break;
+              }
+            }
+          } else if constexpr (std::is_same_v<T, ir::TargetOf>) {
+            v = eval_jacobian(model, data, sign_.constraint(n.constraint).target, jac, depth + 1);
+          }
+        },
+        e.node);
+    if (e.type == ir::Type::Direction && !v.number) {
+      const double norm = v.vec.norm();
+      if (norm > 0) {
+        const Eigen::Vector3d u = v.vec / norm;
+        jac = ((Eigen::Matrix3d::Identity() - u * u.transpose()) / norm) * jac;
+        v.vec = u;
+      }
+    }
+    return v;
+  }
+
+  // True when the expression moves rigidly with the bones it reads: built
+  // from their sites and vectors and numbers only, no world constant (a
+  // constant vector, or a vector of numbers). Such a target is invariant to
+  // the DOFs above the lowest common ancestor of what it reads.
+  bool covariant(ir::ExprId id, int depth = 0) const {
+    if (!id.valid() || depth > 64) return false;
+    const ir::ExprNode& node = sign_.exprs[id.index].node;
+    if (const auto* c = std::get_if<ir::ConstVector>(&node)) {
+      return c->value[0] == 0 && c->value[1] == 0 && c->value[2] == 0;
+    }
+    if (std::holds_alternative<ir::VectorOf>(node)) return false;
+    if (const auto* t = std::get_if<ir::TargetOf>(&node)) {
+      return t->constraint.valid() && t->constraint.index < sign_.constraints.size() &&
+             covariant(sign_.constraint(t->constraint).target, depth + 1);
+    }
+    bool all = true;
+    for_children(id, [&](ir::ExprId c) { all = all && covariant(c, depth + 1); });
+    return all;
+  }
+
   const std::optional<skeleton::SiteId>& site_at(ir::ExprId id) const { return sites_[id.index]; }
   const std::optional<skeleton::BoneVectorRef>& vector_at(ir::ExprId id) const { return vectors_[id.index]; }
 
@@ -234,9 +349,23 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
       c.target = bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
     } else {
       const ir::ExprId target = ic.target;
+      // A covariant expression is rigid in the lowest common ancestor of
+      // the bones it reads (a finger's target built from its palm, a thumb
+      // pad placed from the index pad and the palm): the solver can then
+      // split the hand from the arm.
+      skeleton::BoneId rigid;
+      if (evaluator->covariant(target)) {
+        rigid = reads.front();
+        for (skeleton::BoneId b : reads) {
+          while (rigid.valid() && !skeleton::is_ancestor_or_self(model, rigid, b)) rigid = model.parent(rigid);
+        }
+      }
       c.target = Target::expression(
           [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
-          std::move(reads));
+          std::move(reads), rigid);
+      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, Eigen::Matrix3Xd& out) {
+        evaluator->eval_jacobian(m, d, target, out);
+      };
     }
     out.problem.constraints.push_back(std::move(c));
     out.ids.push_back(id);

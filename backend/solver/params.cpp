@@ -1,5 +1,7 @@
 #include "backend/solver/params.h"
 
+#include "backend/solver/problem.h"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -24,8 +26,20 @@ std::optional<std::string> validate(const SolverParams& p) {
   if (p.selection == Selection::weighted && p.w_comfort + p.w_ik <= 0) return bad("w_comfort + w_ik", "must be > 0");
   if (!(p.continuity >= 0) || !std::isfinite(p.continuity)) return bad("continuity", "must be >= 0");
   if (!(p.continuity_pull >= 0 && p.continuity_pull <= 1)) return bad("continuity_pull", "must be in [0, 1]");
+  for (double t : {p.place_tolerance_cm, p.along_tolerance_deg, p.perp_tolerance_deg}) {
+    if (!(t >= 0) || !std::isfinite(t)) return bad("place/along/perp_tolerance", "must be >= 0");
+  }
   if (p.jobs < 1) return bad("jobs", "must be >= 1");
   return std::nullopt;
+}
+
+bool within_tolerance(const SolverParams& p, ConstraintKind kind, double residual_cm_or_deg) {
+  switch (kind) {
+    case ConstraintKind::place: return residual_cm_or_deg <= p.place_tolerance_cm;
+    case ConstraintKind::orient_along: return residual_cm_or_deg <= p.along_tolerance_deg;
+    case ConstraintKind::orient_perp: return residual_cm_or_deg <= p.perp_tolerance_deg;
+  }
+  return false;
 }
 
 std::string_view method_name(Method m) {

@@ -39,6 +39,14 @@ struct SolverParams {
   // A posture is accepted when its IK score (product of constraint scores)
   // reaches this; descent stops there.
   double acceptance = 0.999;
+  // When each constraint counts as met (docs/solver.md, "Met"): a Place
+  // within place_tolerance_cm of its target, an OrientAlong within
+  // along_tolerance_deg, an OrientPerp within perp_tolerance_deg of 90
+  // degrees (each keeps its score >= 0.99). A posture whose every constraint
+  // is met is accepted as well, and the descent stops there.
+  double place_tolerance_cm = 0.05;
+  double along_tolerance_deg = 2.0;
+  double perp_tolerance_deg = 0.5;
   Method method = Method::damped_least_squares;
   Selection selection = Selection::lexicographic;
   double w_comfort = 0.5, w_ik = 0.5;  // weighted selection only
@@ -63,6 +71,11 @@ struct SolverParams {
 
 // The name and reason of the first invalid field, or nullopt.
 std::optional<std::string> validate(const SolverParams& p);
+
+// Whether a constraint's residual (cm for Place, degrees for Orient) is
+// within its tolerance: the constraint is met.
+enum class ConstraintKind : std::uint8_t;
+bool within_tolerance(const SolverParams& p, ConstraintKind kind, double residual_cm_or_deg);
 
 std::string_view method_name(Method m);
 std::string_view selection_name(Selection s);

@@ -143,8 +143,8 @@ std::vector<int> constraint_dofs(const Model& model, const Constraint& c) {
     stop = rigid;  // relative to B: invariant to B's own and its ancestors' DOFs
   }
   add_chain(model, c.subject.bone, stop, dofs);
-  if (c.target.is_live() && !stop.valid()) {
-    for (skeleton::BoneId b : c.target.reads) add_chain(model, b, skeleton::BoneId(), dofs);
+  if (c.target.is_live()) {
+    for (skeleton::BoneId b : c.target.reads) add_chain(model, b, stop, dofs);
   }
   close_under_distributions(model, dofs);
   return dofs;

@@ -15,6 +15,7 @@
 
 #include "backend/kinematics/data.h"
 #include "backend/skeleton/model.h"
+#include "backend/solver/params.h"
 
 namespace zebc::solver {
 
@@ -41,16 +42,26 @@ struct Subject {
 struct Target {
   enum class Source : std::uint8_t { fixed, site, bone_vector, expression };
   using Live = std::function<Eigen::Vector3d(const Model&, const kinematics::Data&)>;
+  // d(target)/d(posture) of an expression, 3 x dof_count, per degree (as
+  // kinematics::site_jacobian), into `out` (already sized).
+  using LiveJacobian = std::function<void(const Model&, const kinematics::Data&, Eigen::Matrix3Xd& out)>;
   Source source = Source::fixed;
   Eigen::Vector3d value = Eigen::Vector3d::Zero();   // fixed
   skeleton::SiteId site;                             // site
   skeleton::BoneId bone;                             // bone_vector: the bone...
   Eigen::Vector3d local = Eigen::Vector3d::UnitX();  // ...and the unit vector in its frame
   Live live;                                         // expression
+  // Optional, for an expression: its Jacobian. With it the descent
+  // differentiates the target like a site's (both ends move, and a step that
+  // moves the target is judged on a consistent residual); without it the
+  // target is held fixed within an iteration.
+  LiveJacobian jacobian;
   // The bone the target is rigidly attached to, if any (a site or vector of
   // that bone; declared for an expression). When it is an ancestor of the
   // subject, the constraint only depends on the DOFs between them, which lets
-  // the solver split a hand's fingers from the arm (subproblems.h).
+  // the solver split a hand's fingers from the arm (subproblems.h). The bones
+  // the target reads must then all lie at or below B (a thumb pad placed
+  // relative to the index tip and the palm: B = the palm).
   skeleton::BoneId rigid_in;
   // Every bone the target reads: their chains are movable and couple groups.
   std::vector<skeleton::BoneId> reads;

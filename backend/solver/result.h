@@ -16,7 +16,7 @@ struct ConstraintResult {
   ConstraintKind kind = ConstraintKind::place;
   double score = 0;
   double residual = 0;  // centimetres for Place, degrees for Orient
-  bool met = false;     // score >= SolverParams::acceptance
+  bool met = false;     // residual within its tolerance (SolverParams::place/along/perp_tolerance_*)
   // Place only: the target lies beyond the reach of the subject's moving
   // chain (sum of its bone lengths from the first moving joint);
   // `out_of_reach_cm` is then the distance left at the best posture found.
@@ -38,7 +38,7 @@ struct Solution {
   Posture posture;        // degrees; never outside a joint range
   double ik_score = 0;    // product of the constraint scores
   double comfort = 1;     // the comfort hook's value (1 with the neutral comfort)
-  bool accepted = false;  // ik_score >= acceptance
+  bool accepted = false;  // ik_score >= acceptance, or every constraint met
   std::vector<ConstraintResult> constraints;  // in the problem's order
   std::vector<skeleton::DofId> at_limit;      // movable DOFs sitting on a bound of their range
   SolveStatistics stats;

@@ -178,7 +178,7 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
     r.kind = c.kind;
     r.score = v.score;
     r.residual = c.kind == ConstraintKind::place ? v.residual * model.unit_cm : v.residual;
-    r.met = v.score >= p.acceptance;
+    r.met = within_tolerance(p, c.kind, r.residual);
     double reach = 0;
     Eigen::Vector3d root;
     if (c.kind == ConstraintKind::place && !r.met && reach_of(model, data, c, moves, reach, root) &&
@@ -197,7 +197,8 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
       s.at_limit.push_back(skeleton::DofId(k));
     }
   }
-  s.accepted = s.ik_score >= p.acceptance;
+  s.accepted = s.ik_score >= p.acceptance ||
+               std::all_of(s.constraints.begin(), s.constraints.end(), [](const ConstraintResult& c) { return c.met; });
   s.comfort = comfort(posture);
   s.posture = std::move(posture);
   return s;
@@ -223,12 +224,12 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     std::vector<const Constraint*> members;
     for (int c : groups[gi].constraints) members.push_back(&problem.constraints[static_cast<std::size_t>(c)]);
-    const Group g = make_group(model, std::move(members), groups[gi].dofs);
     // Each group's share of the acceptance threshold, so that the product of
     // the groups' scores passes it when every group passes its own.
     SolverParams group_params = params;
-    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(g.constraints.size()) /
+    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(members.size()) /
                                                               static_cast<double>(problem.constraints.size()));
+    const Group g = make_group(model, std::move(members), groups[gi].dofs, group_params);
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
     const GroupOutcome o = solve_group(model, g, current, start, derive_seed(problem_seed, gi), group_params, hook);
     current = o.posture;

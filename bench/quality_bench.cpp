@@ -1,0 +1,142 @@
+// quality_bench: the solver's quality over many seeds (issue 6, bench/).
+// For each sign (default: the seven of the thesis' evaluation), every key
+// posture solved with seeds 1..S at default parameters, with the fitted
+// comfort model: the distribution of constraint scores (quantiles), the share
+// >= 0.99, the minimum, the share of constraints met and of key postures
+// whose every constraint is met.
+//
+//   build/bench/quality_bench [--seeds S] [--all] [--signs a,b,...] [--unmet] [--json]
+//
+// --all: every examples/*.zbd. --unmet: list each unmet constraint (seed,
+// key posture, score, residual, source line): the diagnosis tool.
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "example_signs.h"
+
+using namespace zebc;
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+struct Tally {
+  std::vector<double> scores;
+  std::size_t met = 0, postures = 0, postures_met = 0;
+  void add(const Tally& o) {
+    scores.insert(scores.end(), o.scores.begin(), o.scores.end());
+    met += o.met;
+    postures += o.postures;
+    postures_met += o.postures_met;
+  }
+  nlohmann::json json(const std::string& name) const {
+    const auto n = static_cast<double>(scores.size());
+    const auto good = static_cast<double>(std::count_if(scores.begin(), scores.end(), [](double s) { return s >= 0.99; }));
+    return {{"sign", name},
+            {"constraints", scores.size()},
+            {"min", quantile(scores, 0)},
+            {"q01", quantile(scores, 0.01)},
+            {"q05", quantile(scores, 0.05)},
+            {"q10", quantile(scores, 0.10)},
+            {"median", quantile(scores, 0.5)},
+            {"share_ge_0_99", n > 0 ? good / n : 0},
+            {"share_met", n > 0 ? static_cast<double>(met) / n : 0},
+            {"key_postures", postures},
+            {"key_postures_all_met", postures_met}};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 100;
+  bool all = false, unmet = false, json = false;
+  std::vector<std::string> names = bench::thesis_signs();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seeds" && i + 1 < argc) seeds = std::atoi(argv[++i]);
+    else if (a == "--all") all = true;
+    else if (a == "--unmet") unmet = true;
+    else if (a == "--json") json = true;
+    else if (a == "--signs" && i + 1 < argc) {
+      names.clear();
+      std::stringstream ss(argv[++i]);
+      for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+    } else {
+      std::fprintf(stderr, "usage: quality_bench [--seeds S] [--all] [--signs a,b] [--unmet] [--json]\n");
+      return 2;
+    }
+  }
+  if (all) names = bench::all_examples();
+  const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
+  if (!models.error.empty()) {
+    std::fprintf(stderr, "quality_bench: %s\n", models.error.c_str());
+    return 2;
+  }
+  const skeleton::Model& model = *models.skeleton;
+  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
+
+  Tally overall;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& name : names) {
+    const bench::LoweredFile f = bench::lower_example(name);
+    if (f.errors || !f.module) {
+      std::fprintf(stderr, "quality_bench: %s does not lower cleanly\n", name.c_str());
+      return 1;
+    }
+    Tally t;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      solver::SolverParams p;
+      p.seed = static_cast<std::uint64_t>(seed);
+      const compile::SolvedModule solved = compile::solve_module(model, *f.module, p, comfort);
+      for (const compile::SolvedSign& s : solved.signs) {
+        const ir::Sign& sign = f.module->signs[s.sign];
+        for (const compile::SolvedKeyPosture& k : s.key_postures) {
+          bool every = true;
+          for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
+            const solver::ConstraintResult& r = k.solution.constraints[c];
+            t.scores.push_back(r.score);
+            t.met += r.met;
+            every = every && r.met;
+            if (unmet && !r.met) {
+              std::printf("%s seed %d kp %u: score %.4f residual %.3f %s  %s\n", name.c_str(), seed, k.key_posture + 1,
+                          r.score, r.residual, r.kind == solver::ConstraintKind::place ? "cm " : "deg",
+                          f.describe(sign, k.problem.ids[c]).c_str());
+            }
+          }
+          t.postures += 1;
+          t.postures_met += every;
+        }
+      }
+    }
+    rows.push_back(t.json(name));
+    overall.add(t);
+  }
+  rows.push_back(overall.json("overall"));
+  if (json) {
+    std::printf("%s\n", rows.dump(2).c_str());
+    return 0;
+  }
+  std::printf("quality over %d seeds, default parameters, fitted comfort\n", seeds);
+  std::printf("%-12s %7s %8s %8s %8s %8s %8s %8s %8s %9s\n", "sign", "scores", "min", "q01", "q05", "median", ">=0.99",
+              "met", "kp", "kp all");
+  for (const auto& r : rows) {
+    std::printf("%-12s %7zu %8.4f %8.4f %8.4f %8.4f %7.2f%% %7.2f%% %8zu %9zu\n", r["sign"].get<std::string>().c_str(),
+                r["constraints"].get<std::size_t>(), r["min"].get<double>(), r["q01"].get<double>(),
+                r["q05"].get<double>(), r["median"].get<double>(), 100 * r["share_ge_0_99"].get<double>(),
+                100 * r["share_met"].get<double>(), r["key_postures"].get<std::size_t>(),
+                r["key_postures_all_met"].get<std::size_t>());
+  }
+  return 0;
+}
