@@ -6,6 +6,7 @@
 // whose every constraint is met.
 //
 //   build/bench/quality_bench [--seeds S] [--all] [--signs a,b,...] [--unmet] [--json]
+//                             [--explore N] [--refine M] [--iterations K] [--min-distance D] [--continuity C]
 //
 // --all: every examples/*.zbd. --unmet: list each unmet constraint (seed,
 // key posture, score, residual, source line): the diagnosis tool.
@@ -63,10 +64,16 @@ int main(int argc, char** argv) {
   int seeds = 100;
   bool all = false, unmet = false, json = false;
   std::vector<std::string> names = bench::thesis_signs();
+  solver::SolverParams base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) seeds = std::atoi(argv[++i]);
     else if (a == "--all") all = true;
+    else if (a == "--explore" && i + 1 < argc) base.exploration_count = std::atoi(argv[++i]);
+    else if (a == "--refine" && i + 1 < argc) base.refine_count = std::atoi(argv[++i]);
+    else if (a == "--iterations" && i + 1 < argc) base.max_iterations = std::atoi(argv[++i]);
+    else if (a == "--min-distance" && i + 1 < argc) base.min_distance_deg = std::atof(argv[++i]);
+    else if (a == "--continuity" && i + 1 < argc) base.continuity = std::atof(argv[++i]);
     else if (a == "--unmet") unmet = true;
     else if (a == "--json") json = true;
     else if (a == "--signs" && i + 1 < argc) {
@@ -74,7 +81,7 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
     } else {
-      std::fprintf(stderr, "usage: quality_bench [--seeds S] [--all] [--signs a,b] [--unmet] [--json]\n");
+      std::fprintf(stderr, "usage: quality_bench [--seeds S] [--all] [--signs a,b] [--unmet] [--json] [--explore N] [--refine M] [--iterations K] [--min-distance D] [--continuity C]\n");
       return 2;
     }
   }
@@ -97,7 +104,7 @@ int main(int argc, char** argv) {
     }
     Tally t;
     for (int seed = 1; seed <= seeds; ++seed) {
-      solver::SolverParams p;
+      solver::SolverParams p = base;
       p.seed = static_cast<std::uint64_t>(seed);
       const compile::SolvedModule solved = compile::solve_module(model, *f.module, p, comfort);
       for (const compile::SolvedSign& s : solved.signs) {
@@ -128,7 +135,8 @@ int main(int argc, char** argv) {
     std::printf("%s\n", rows.dump(2).c_str());
     return 0;
   }
-  std::printf("quality over %d seeds, default parameters, fitted comfort\n", seeds);
+  std::printf("quality over %d seeds, explore %d refine %d iterations %d min-distance %g continuity %g, fitted comfort\n",
+              seeds, base.exploration_count, base.refine_count, base.max_iterations, base.min_distance_deg, base.continuity);
   std::printf("%-12s %7s %8s %8s %8s %8s %8s %8s %8s %9s\n", "sign", "scores", "min", "q01", "q05", "median", ">=0.99",
               "met", "kp", "kp all");
   for (const auto& r : rows) {

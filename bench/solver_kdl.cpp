@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   params.place_tolerance_cm = 0;
   params.along_tolerance_deg = 0;
   params.perp_tolerance_deg = 0;
+  params.place_weight = 1;  // an exact pose: the weight changes nothing but the path
   params.stop_at_first_accepted = true;
   params.continuity = 0;
   params.exploration_count = 32;

@@ -56,11 +56,13 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
     w.all_met = w.all_met && within_tolerance(*g.params, c.kind,
                                               c.kind == ConstraintKind::place ? value.residual * m.unit_cm : value.residual);
     if (c.kind == ConstraintKind::place) {
-      w.residual.segment<3>(row) = t - kinematics::site_position(m, w.data, c.subject.site);
+      const double weight = g.params->place_weight;
+      w.residual.segment<3>(row) = weight * (t - kinematics::site_position(m, w.data, c.subject.site));
       if (with_jacobian) {
         kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
         w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
         if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+        w.full_jacobian.middleRows<3>(row) *= weight;
       }
     } else {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);

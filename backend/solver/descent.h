@@ -5,7 +5,7 @@
 // (Levenberg-Marquardt) and joint-limit locking. After every step the joint
 // dependencies are re-applied (ranges, dynamic ranges, distributions).
 //
-// Residual rows: Place, 3 (target - site, thesis units); OrientAlong, 3
+// Residual rows: Place, 3 (place_weight x (target - site), thesis units); OrientAlong, 3
 // (target - vector, unit vectors: about the angle in radians); OrientPerp, 1
 // (-(vector . target)). Columns: the stepped DOFs, per radian. Live targets
 // are re-evaluated at every iteration and held fixed within one.

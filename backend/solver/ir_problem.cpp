@@ -363,8 +363,8 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
       c.target = Target::expression(
           [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
           std::move(reads), rigid);
-      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, Eigen::Matrix3Xd& out) {
-        evaluator->eval_jacobian(m, d, target, out);
+      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, Eigen::Matrix3Xd& jacobian) {
+        evaluator->eval_jacobian(m, d, target, jacobian);
       };
     }
     out.problem.constraints.push_back(std::move(c));

@@ -29,6 +29,7 @@ std::optional<std::string> validate(const SolverParams& p) {
   for (double t : {p.place_tolerance_cm, p.along_tolerance_deg, p.perp_tolerance_deg}) {
     if (!(t >= 0) || !std::isfinite(t)) return bad("place/along/perp_tolerance", "must be >= 0");
   }
+  if (!(p.place_weight > 0) || !std::isfinite(p.place_weight)) return bad("place_weight", "must be > 0");
   if (p.jobs < 1) return bad("jobs", "must be >= 1");
   return std::nullopt;
 }

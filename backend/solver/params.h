@@ -45,8 +45,16 @@ struct SolverParams {
   // degrees (each keeps its score >= 0.99). A posture whose every constraint
   // is met is accepted as well, and the descent stops there.
   double place_tolerance_cm = 0.05;
-  double along_tolerance_deg = 2.0;
+  double along_tolerance_deg = 5.0;
   double perp_tolerance_deg = 0.5;
+  // Weight of a Place's residual rows against an Orient's in the descent (a
+  // Place row is in skeleton units, an Orient row about radians). The score
+  // of a Place falls linearly with the distance (exp(-d)), an OrientAlong's
+  // quadratically with the angle ((1 + cos a) / 2 ~ 1 - a^2/4): where a place
+  // and an orientation cannot both be met (a joint at its limit), the weight
+  // could put the compromise where it costs the score least; measured, 10
+  // made the examples worse (docs/solver.md), so 1 by default.
+  double place_weight = 1.0;
   Method method = Method::damped_least_squares;
   Selection selection = Selection::lexicographic;
   double w_comfort = 0.5, w_ik = 0.5;  // weighted selection only
