@@ -18,6 +18,12 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 int rows_of(ConstraintKind k) { return k == ConstraintKind::orient_perp ? 1 : 3; }
 
+// The chord (|target - vector| for unit vectors) of half the OrientAlong
+// tolerance: the dead band of an orientation's residual.
+double orient_slack(const SolverParams& p) {
+  return 2 * std::sin(0.25 * p.along_tolerance_deg * kRadPerDeg);
+}
+
 // The Jacobian of a site, bone-vector or differentiable expression target
 // into w.point_jacobian; false for a fixed target or an expression without a
 // Jacobian (held fixed within an iteration).
@@ -70,10 +76,31 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
       const Eigen::Vector3d dir = n > 0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d::Zero();
       if (with_jacobian) kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, w.point_jacobian);
       if (c.kind == ConstraintKind::orient_along) {
-        w.residual.segment<3>(row) = dir - v;
+        // A dead band of half the tolerance: an orientation that close to
+        // its target no longer pulls, so where a Place and an orientation
+        // cannot both be exact (a joint on its limit) the orientation gives
+        // way first, within its tolerance, and the Place is met. The rows are
+        // s e, s = max(0, |e| - slack) / |e|, with their exact derivative
+        // (the radial part at full weight).
+        const Eigen::Vector3d e = dir - v;
+        const double len = e.norm();
+        const double band = orient_slack(*g.params);
+        const double scale = band <= 0 ? 1.0 : (len > band ? (len - band) / len : 0.0);
+        w.residual.segment<3>(row) = scale * e;
         if (with_jacobian) {
           w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
           if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+          if (scale < 1) {
+            auto rows = w.full_jacobian.middleRows<3>(row);
+            if (scale <= 0 || len <= 0) {
+              rows.setZero();
+            } else {
+              const Eigen::Vector3d u = e / len;
+              const Eigen::RowVectorXd radial = u.transpose() * rows;
+              rows *= scale;
+              rows += (1 - scale) * u * radial;
+            }
+          }
         }
       } else {
         w.residual[row] = -v.dot(dir);
