@@ -84,7 +84,7 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
         // (the radial part at full weight).
         const Eigen::Vector3d e = dir - v;
         const double len = e.norm();
-        const double band = orient_slack(*g.params);
+        const double band = w.band ? orient_slack(*g.params) : 0.0;
         const double scale = band <= 0 ? 1.0 : (len > band ? (len - band) / len : 0.0);
         w.residual.segment<3>(row) = scale * e;
         if (with_jacobian) {
@@ -231,9 +231,12 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
   // damping, the non-linearity): it is dropped at the first step it spoils,
   // so that it never keeps a candidate from converging.
   double continuity = p.method == Method::damped_least_squares ? p.continuity_pull : 0.0;
-  int stalled = 0;
   int it = 0;
-  for (; it < p.max_iterations && score < p.acceptance && !w.all_met && !g.stepped.empty(); ++it) {
+  // One descent phase, up to `limit` iterations in all; `until_met` also
+  // stops it when every constraint is within its tolerance.
+  auto descend = [&](int limit, bool until_met) {
+  int stalled = 0;
+  for (; it < limit && score < p.acceptance && !(until_met && w.all_met) && !g.stepped.empty(); ++it) {
     const Eigen::VectorXd dq = p.method == Method::damped_least_squares ? dls_step(g, w, q, anchor, lambda, continuity, p)
                                                                         : jt_step(w, p);
     Posture next = apply_step(g, q, dq, p);
@@ -281,6 +284,24 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
       ++it;
       break;
     }
+  }
+  };
+  // Phase 1: exact convergence (a feasible problem ends at the acceptance
+  // score, as a round trip from the kinematics of a known posture must).
+  w.band = false;
+  descend(p.max_iterations, false);
+  // Phase 2, only when phase 1 ended short with a constraint unmet: the
+  // orientations' dead band (assemble), so that they give way within their
+  // tolerance where a Place and an orientation cannot both be exact.
+  assemble(g, w, q, false);
+  if (score < p.acceptance && !w.all_met && orient_slack(p) > 0 && !g.stepped.empty()) {
+    w.band = true;
+    score = assemble(g, w, q, true);
+    error = w.residual.squaredNorm();
+    lambda = p.damping;
+    continuity = 0;
+    descend(it + std::max(1, p.max_iterations / 2), true);
+    w.band = false;
   }
   out.posture = std::move(q);
   out.ik_score = score;

@@ -46,6 +46,7 @@ struct Workspace {
   Eigen::MatrixXd jacobian;       // rows x stepped
   Eigen::VectorXd residual;
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
+  bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };
 
 // Forward kinematics of `posture` and the IK score (product of the scores);

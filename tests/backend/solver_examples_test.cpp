@@ -67,8 +67,10 @@ TEST_P(SolverExamples, EveryConstraintMetWithinTheRanges) {
       for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
         const solver::ConstraintResult& r = k.solution.constraints[c];
         unmet += !r.met;
-        if (!known_unmet) EXPECT_TRUE(r.met) << module->signs[s.sign].name << " key posture " << k.key_posture + 1 << " constraint #"
+        if (!known_unmet) {
+          EXPECT_TRUE(r.met) << module->signs[s.sign].name << " key posture " << k.key_posture + 1 << " constraint #"
                            << k.problem.ids[c].index << " score " << r.score << " residual " << r.residual;
+        }
       }
     }
   }
@@ -76,8 +78,8 @@ TEST_P(SolverExamples, EveryConstraintMetWithinTheRanges) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, SolverExamples, ::testing::ValuesIn(example_files()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return std::filesystem::path(info.param).stem().string();
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           return std::filesystem::path(param.param).stem().string();
                          });
 
 }  // namespace

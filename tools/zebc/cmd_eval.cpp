@@ -81,8 +81,10 @@ struct Row {
   bool percent = true;
 };
 
-std::string cell(double v, bool percent) {
-  if (v < 0) return "-";
+// `v` < 0 marks a missing thesis figure (ours are always printed: a
+// correlation may be negative).
+std::string cell(double v, bool percent, bool ours = false) {
+  if (v < 0 && !ours) return "-";
   return percent ? fmt::format("{:.1f} %", 100 * v) : fmt::format("{:.4f}", v);
 }
 
@@ -101,7 +103,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
     svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"#3465a4\"/>", left, y,
                        ours * width, bar);
     svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\">{}</text>\n", left + ours * width + 4, y + bar - 2,
-                       cell(r.ours, r.percent));
+                       cell(r.ours, r.percent, true));
     y += bar;
     if (r.thesis >= 0) {
       const double thesis = std::clamp(r.thesis, 0.0, 1.0);
@@ -264,7 +266,7 @@ int run_eval(std::span<const std::string> args) {
   std::cout << fmt::format("| {:<48} | {:>10} | {:>10} |\n|{:-<50}|{:-<12}|{:-<12}|\n", "figure", "zebc", "thesis", "",
                            "", "");
   for (const Row& r : rows) {
-    std::cout << fmt::format("| {:<48} | {:>10} | {:>10} |\n", r.what, cell(r.ours, r.percent),
+    std::cout << fmt::format("| {:<48} | {:>10} | {:>10} |\n", r.what, cell(r.ours, r.percent, true),
                              cell(r.thesis, r.percent));
   }
   if (!per_handshape.empty()) {
