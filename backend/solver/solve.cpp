@@ -118,7 +118,13 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   int best = -1;
   double best_key = -std::numeric_limits<double>::infinity(), best_tie = 0;
   bool any_accepted = false;
-  for (int j = 0; j <= last; ++j) any_accepted = any_accepted || refined[static_cast<std::size_t>(j)].accepted;
+  // Accepted at the acceptance score (exactly converged) beats accepted by
+  // the tolerances only: the latter count only when no candidate converged.
+  bool any_exact = false;
+  for (int j = 0; j <= last; ++j) {
+    any_accepted = any_accepted || refined[static_cast<std::size_t>(j)].accepted;
+    any_exact = any_exact || refined[static_cast<std::size_t>(j)].ik_score >= p.acceptance;
+  }
   for (int j = 0; j <= last; ++j) {
     const Refined& r = refined[static_cast<std::size_t>(j)];
     out.refined += 1;
@@ -128,7 +134,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
     if (p.selection == Selection::weighted) {
       key = p.w_comfort * comfort(r.posture) + p.w_ik * r.ik_score - p.continuity * away;
     } else if (any_accepted) {
-      if (!r.accepted) continue;
+      if (!r.accepted || (any_exact && r.ik_score < p.acceptance)) continue;
       key = comfort(r.posture) - p.continuity * away;
       tie = -away;
     } else {
