@@ -18,8 +18,15 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 int rows_of(ConstraintKind k) { return k == ConstraintKind::orient_perp ? 1 : 3; }
 
-// The Jacobian of a site or bone-vector target into w.point_jacobian; false
-// for a fixed target or an expression (held fixed within an iteration).
+// The chord (|target - vector| for unit vectors) of half the OrientAlong
+// tolerance: the dead band of an orientation's residual.
+double orient_slack(const SolverParams& p) {
+  return 2 * std::sin(0.25 * p.along_tolerance_deg * kRadPerDeg);
+}
+
+// The Jacobian of a site, bone-vector or differentiable expression target
+// into w.point_jacobian; false for a fixed target or an expression without a
+// Jacobian (held fixed within an iteration).
 bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
   if (t.source == Target::Source::site) {
     kinematics::site_jacobian(m, w.data, t.site, w.point_jacobian);
@@ -27,6 +34,11 @@ bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
   }
   if (t.source == Target::Source::bone_vector) {
     kinematics::bone_vector_jacobian(m, w.data, t.bone, t.local, w.point_jacobian);
+    return true;
+  }
+  if (t.source == Target::Source::expression && t.jacobian) {
+    w.point_jacobian.setZero();
+    t.jacobian(m, w.data, w.point_jacobian);
     return true;
   }
   return false;
@@ -39,18 +51,24 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
   kinematics::forward_kinematics(m, w.data, q);
   double score = 1;
   int row = 0;
+  w.all_met = true;
   if (with_jacobian) w.full_jacobian.setZero();
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
     const Eigen::Vector3d t = c.target.evaluate(m, w.data);
     w.targets[i] = t;
-    score *= evaluate(m, w.data, c, t).score;
+    const ConstraintValue value = evaluate(m, w.data, c, t);
+    score *= value.score;
+    w.all_met = w.all_met && within_tolerance(*g.params, c.kind,
+                                              c.kind == ConstraintKind::place ? value.residual * m.unit_cm : value.residual);
     if (c.kind == ConstraintKind::place) {
-      w.residual.segment<3>(row) = t - kinematics::site_position(m, w.data, c.subject.site);
+      const double weight = g.params->place_weight;
+      w.residual.segment<3>(row) = weight * (t - kinematics::site_position(m, w.data, c.subject.site));
       if (with_jacobian) {
         kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
         w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
         if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+        w.full_jacobian.middleRows<3>(row) *= weight;
       }
     } else {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
@@ -58,10 +76,31 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
       const Eigen::Vector3d dir = n > 0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d::Zero();
       if (with_jacobian) kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, w.point_jacobian);
       if (c.kind == ConstraintKind::orient_along) {
-        w.residual.segment<3>(row) = dir - v;
+        // A dead band of half the tolerance: an orientation that close to
+        // its target no longer pulls, so where a Place and an orientation
+        // cannot both be exact (a joint on its limit) the orientation gives
+        // way first, within its tolerance, and the Place is met. The rows are
+        // s e, s = max(0, |e| - slack) / |e|, with their exact derivative
+        // (the radial part at full weight).
+        const Eigen::Vector3d e = dir - v;
+        const double len = e.norm();
+        const double band = w.band ? orient_slack(*g.params) : 0.0;
+        const double scale = band <= 0 ? 1.0 : (len > band ? (len - band) / len : 0.0);
+        w.residual.segment<3>(row) = scale * e;
         if (with_jacobian) {
           w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
           if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+          if (scale < 1) {
+            auto rows = w.full_jacobian.middleRows<3>(row);
+            if (scale <= 0 || len <= 0) {
+              rows.setZero();
+            } else {
+              const Eigen::Vector3d u = e / len;
+              const Eigen::RowVectorXd radial = u.transpose() * rows;
+              rows *= scale;
+              rows += (1 - scale) * u * radial;
+            }
+          }
         }
       } else {
         w.residual[row] = -v.dot(dir);
@@ -153,9 +192,11 @@ Eigen::VectorXd jt_step(const Workspace& w, const SolverParams& p) {
 }
 }  // namespace
 
-Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable) {
+Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable,
+                 const SolverParams& params) {
   Group g;
   g.model = &model;
+  g.params = &params;
   g.constraints = std::move(constraints);
   g.movable = std::move(movable);
   g.stepped = stepped_dofs(model, g.movable);
@@ -190,9 +231,12 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
   // damping, the non-linearity): it is dropped at the first step it spoils,
   // so that it never keeps a candidate from converging.
   double continuity = p.method == Method::damped_least_squares ? p.continuity_pull : 0.0;
-  int stalled = 0;
   int it = 0;
-  for (; it < p.max_iterations && score < p.acceptance && !g.stepped.empty(); ++it) {
+  // One descent phase, up to `limit` iterations in all; `until_met` also
+  // stops it when every constraint is within its tolerance.
+  auto descend = [&](int limit, bool until_met) {
+  int stalled = 0;
+  for (; it < limit && score < p.acceptance && !(until_met && w.all_met) && !g.stepped.empty(); ++it) {
     const Eigen::VectorXd dq = p.method == Method::damped_least_squares ? dls_step(g, w, q, anchor, lambda, continuity, p)
                                                                         : jt_step(w, p);
     Posture next = apply_step(g, q, dq, p);
@@ -241,10 +285,29 @@ Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, c
       break;
     }
   }
+  };
+  // Phase 1: exact convergence (a feasible problem ends at the acceptance
+  // score, as a round trip from the kinematics of a known posture must).
+  w.band = false;
+  descend(p.max_iterations, false);
+  // Phase 2, only when phase 1 ended short with a constraint unmet: the
+  // orientations' dead band (assemble), so that they give way within their
+  // tolerance where a Place and an orientation cannot both be exact.
+  assemble(g, w, q, false);
+  if (score < p.acceptance && !w.all_met && orient_slack(p) > 0 && !g.stepped.empty()) {
+    w.band = true;
+    score = assemble(g, w, q, true);
+    error = w.residual.squaredNorm();
+    lambda = p.damping;
+    continuity = 0;
+    descend(it + std::max(1, p.max_iterations / 2), true);
+    w.band = false;
+  }
   out.posture = std::move(q);
   out.ik_score = score;
   out.iterations = it;
-  out.accepted = score >= p.acceptance;
+  assemble(g, w, out.posture, false);
+  out.accepted = score >= p.acceptance || w.all_met;
   return out;
 }
 

@@ -39,6 +39,22 @@ struct SolverParams {
   // A posture is accepted when its IK score (product of constraint scores)
   // reaches this; descent stops there.
   double acceptance = 0.999;
+  // When each constraint counts as met (docs/solver.md, "Met"): a Place
+  // within place_tolerance_cm of its target, an OrientAlong within
+  // along_tolerance_deg, an OrientPerp within perp_tolerance_deg of 90
+  // degrees (each keeps its score >= 0.99). A posture whose every constraint
+  // is met is accepted as well, and the descent stops there.
+  double place_tolerance_cm = 0.05;
+  double along_tolerance_deg = 5.0;
+  double perp_tolerance_deg = 0.5;
+  // Weight of a Place's residual rows against an Orient's in the descent (a
+  // Place row is in skeleton units, an Orient row about radians). The score
+  // of a Place falls linearly with the distance (exp(-d)), an OrientAlong's
+  // quadratically with the angle ((1 + cos a) / 2 ~ 1 - a^2/4): where a place
+  // and an orientation cannot both be met (a joint at its limit), the weight
+  // could put the compromise where it costs the score least; measured, 10
+  // made the examples worse (docs/solver.md), so 1 by default.
+  double place_weight = 1.0;
   Method method = Method::damped_least_squares;
   Selection selection = Selection::lexicographic;
   double w_comfort = 0.5, w_ik = 0.5;  // weighted selection only
@@ -66,6 +82,11 @@ struct SolverParams {
 
 // The name and reason of the first invalid field, or nullopt.
 std::optional<std::string> validate(const SolverParams& p);
+
+// Whether a constraint's residual (cm for Place, degrees for Orient) is
+// within its tolerance: the constraint is met.
+enum class ConstraintKind : std::uint8_t;
+bool within_tolerance(const SolverParams& p, ConstraintKind kind, double residual_cm_or_deg);
 
 std::string_view method_name(Method m);
 std::string_view selection_name(Selection s);

@@ -139,8 +139,14 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   int best = -1;
   double best_key = -std::numeric_limits<double>::infinity(), best_tie = 0;
   bool any_accepted = false;
-  for (int j = 0; j <= last; ++j) any_accepted = any_accepted || refined[static_cast<std::size_t>(j)].accepted;
   kinematics::Data selection_data(model);
+  // Accepted at the acceptance score (exactly converged) beats accepted by
+  // the tolerances only: the latter count only when no candidate converged.
+  bool any_exact = false;
+  for (int j = 0; j <= last; ++j) {
+    any_accepted = any_accepted || refined[static_cast<std::size_t>(j)].accepted;
+    any_exact = any_exact || refined[static_cast<std::size_t>(j)].ik_score >= p.acceptance;
+  }
   for (int j = 0; j <= last; ++j) {
     const Refined& r = refined[static_cast<std::size_t>(j)];
     out.refined += 1;
@@ -155,7 +161,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
     if (p.selection == Selection::weighted) {
       key = p.w_comfort * comfort(r.posture) + p.w_ik * r.ik_score - p.continuity * away - kSelectPenalty * depth;
     } else if (any_accepted) {
-      if (!r.accepted) continue;
+      if (!r.accepted || (any_exact && r.ik_score < p.acceptance)) continue;
       key = comfort(r.posture) - p.continuity * away - kSelectPenalty * depth;
       tie = -away;
     } else {
@@ -211,7 +217,7 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
     r.kind = c.kind;
     r.score = v.score;
     r.residual = c.kind == ConstraintKind::place ? v.residual * model.unit_cm : v.residual;
-    r.met = v.score >= p.acceptance;
+    r.met = within_tolerance(p, c.kind, r.residual);
     double reach = 0;
     Eigen::Vector3d root;
     if (c.kind == ConstraintKind::place && !r.met && reach_of(model, data, c, moves, reach, root) &&
@@ -230,7 +236,8 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
       s.at_limit.push_back(skeleton::DofId(k));
     }
   }
-  s.accepted = s.ik_score >= p.acceptance;
+  s.accepted = s.ik_score >= p.acceptance ||
+               std::all_of(s.constraints.begin(), s.constraints.end(), [](const ConstraintResult& c) { return c.met; });
   s.comfort = comfort(posture);
   s.posture = std::move(posture);
   return s;
@@ -259,12 +266,12 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     std::vector<const Constraint*> members;
     for (int c : groups[gi].constraints) members.push_back(&problem.constraints[static_cast<std::size_t>(c)]);
-    const Group g = make_group(model, std::move(members), groups[gi].dofs);
     // Each group's share of the acceptance threshold, so that the product of
     // the groups' scores passes it when every group passes its own.
     SolverParams group_params = params;
-    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(g.constraints.size()) /
+    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(members.size()) /
                                                               static_cast<double>(problem.constraints.size()));
+    const Group g = make_group(model, std::move(members), groups[gi].dofs, group_params);
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
     // Only groups that place or orient a body part carrying a capsule (a
     // hand, an arm) are penalised: a group of finger constraints moves the
