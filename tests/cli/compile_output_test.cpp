@@ -84,6 +84,8 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
     ASSERT_EQ(r.exit_code, 0) << f << "\n" << r.err;
     ASSERT_TRUE(fs::is_regular_file(prefix + ".json")) << f;
     ASSERT_TRUE(fs::is_regular_file(prefix + ".svg")) << f;
+    ASSERT_TRUE(fs::is_regular_file(prefix + ".bvh")) << f;
+    EXPECT_EQ(read_file(prefix + ".bvh").rfind("HIERARCHY\nROOT ", 0), 0u) << f;
     const std::string document = read_file(prefix + ".json");
     auto [status, messages] = validate_json(kSchema, document);
     EXPECT_EQ(status, 0) << f << "\n" << messages;
@@ -96,7 +98,7 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
       EXPECT_NE(svg.find(">[" + s["name"].get<std::string>() + "]</text>"), std::string::npos) << f << s["name"];
   }
   // Nothing else was left in the folder (no temporary file).
-  EXPECT_EQ(out.entries(), 2 * files.size());
+  EXPECT_EQ(out.entries(), 3 * files.size());
 }
 
 TEST(ZebcCompile, TheSchemaRejectsAMalformedOutput) {

@@ -97,6 +97,9 @@ TEST(Lexicon, OneSignPerFileNamedByItsGloss) {
   }
 }
 
+// Where the compile tests write the JSON they do not read.
+std::string scratch_json() { return (fs::path(::testing::TempDir()) / "zebc_lexicon_test.json").string(); }
+
 // Every file compiles (exit 0) and reports one line per key posture. A
 // small search keeps this quick under the sanitizers: it checks that the
 // solver accepts every description, not how well it meets them.
@@ -108,8 +111,9 @@ TEST(Lexicon, EveryFileCompiles) {
     const std::string text = read_file(file);
     const auto postures = static_cast<std::size_t>(
         std::distance(std::sregex_iterator(text.begin(), text.end(), key_posture), std::sregex_iterator()));
+    // With -o, stdout carries the per-key-posture summary.
     auto r = run_zebc({"compile", "--stdlib", "stdlib", file.string(), "--explore", "8", "--refine", "1",
-                       "--iterations", "10", "-j", "1"});
+                       "--iterations", "10", "-j", "1", "-o", scratch_json()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.rfind(file.stem().string() + "\n", 0), 0u) << r.out;
     std::size_t reported = 0;
@@ -124,9 +128,17 @@ TEST(Lexicon, EveryFileCompiles) {
 // of the lexicon is not there yet (examples/lexicon/README.md, "Solving").
 TEST(Lexicon, FullySolvedSignsStaySolved) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  for (const char* sign : {"argent", "enfant", "grand", "lire", "nous", "velo", "venir"}) {
+  // The 49 signs met in full at seed 1 when this list was last measured.
+  const char* const kSolved[] = {
+      "aider", "aimer", "apprendre", "arreter", "bien", "boire", "bonjour", "cafe", "chaise", "chat",
+      "comprendre", "content", "demain", "donner", "enfant", "femme", "fenetre", "feu", "fleur", "grand",
+      "heure", "hier", "il", "lait", "lire", "manger", "matin", "medecin", "nous", "ordinateur", "oui", "pain",
+      "payer", "penser", "poisson", "regarder", "rencontrer", "savoir", "signer", "soir", "soleil", "sourd",
+      "telephone", "toi", "travail", "triste", "velo", "venir", "voir"};
+  for (const char* sign : kSolved) {
     SCOPED_TRACE(sign);
-    auto r = run_zebc({"compile", "--stdlib", "stdlib", "examples/lexicon/" + std::string(sign) + ".zbd"});
+    auto r = run_zebc({"compile", "--stdlib", "stdlib", "examples/lexicon/" + std::string(sign) + ".zbd", "-o",
+                       scratch_json()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.find("unmet"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("key posture 2:"), std::string::npos) << r.out;
