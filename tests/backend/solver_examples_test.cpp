@@ -37,7 +37,7 @@ const compile::StdlibModels& models() {
 // bench/quality_bench --all --unmet, docs/solver.md "Quality and speed on the
 // examples"): their joint ranges are checked, their constraints reported but
 // not asserted until the descriptions or the solver are fixed.
-const std::vector<std::string> kKnownUnmet = {"a_moi", "arbre", "ballon", "froid", "livre", "pluie", "voiture"};
+const std::vector<std::string> kKnownUnmet = {"arbre", "froid", "livre", "pluie", "voiture"};
 
 class SolverExamples : public ::testing::TestWithParam<std::string> {};
 
