@@ -129,6 +129,8 @@ class Writer {
             {"min_distance_deg", fixed_number(p.min_distance_deg)},
             {"refine_count", p.refine_count},
             {"max_iterations", p.max_iterations},
+            {"refine_round", p.refine_round},
+            {"refine_grace", p.refine_grace},
             {"step", fixed_number(p.step)},
             {"max_step_deg", fixed_number(p.max_step_deg)},
             {"damping", fixed_number(p.damping)},

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/Cholesky>
 
@@ -44,11 +46,11 @@ bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
   return false;
 }
 
-// FK, targets, residual and (optionally) the reduced Jacobian. Returns the
-// IK score.
-double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobian) {
+// FK (unless w.data already holds q's), targets, residual and (optionally)
+// the reduced Jacobian. Returns the IK score.
+double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobian, bool with_fk = true) {
   const Model& m = *g.model;
-  kinematics::forward_kinematics(m, w.data, q);
+  if (with_fk) kinematics::forward_kinematics(m, w.data, q);
   double score = 1;
   int row = 0;
   w.all_met = true;
@@ -135,28 +137,75 @@ Posture apply_step(const Group& g, const Posture& q, const Eigen::VectorXd& dq, 
   return next;
 }
 
+// The lower Cholesky factor of a symmetric positive definite matrix, in
+// place (the strict upper triangle is left as it was); false if a pivot is
+// not positive.
+bool cholesky_in_place(Eigen::MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double d = a(j, j) - a.row(j).head(j).squaredNorm();
+    if (!(d > 0) || !std::isfinite(d)) return false;
+    const double root = std::sqrt(d);
+    a(j, j) = root;
+    const Eigen::Index below = n - j - 1;
+    if (below > 0) {
+      a.col(j).tail(below).noalias() -= a.block(j + 1, 0, below, j) * a.row(j).head(j).transpose();
+      a.col(j).tail(below) /= root;
+    }
+  }
+  return true;
+}
+
 // Damped least squares with the DOFs that would leave their range locked on
 // the bound (their share of the residual moved to the others).
+//
+// dq = J^T (J J^T + l^2 I)^-1 r = (J^T J + l^2 I)^-1 J^T r: the same step,
+// solved in the DOFs' space (n x n) rather than the residual rows' (m x m).
+// A group of 20-30 constraints has 60-90 rows for 20-40 stepped DOFs, and the
+// m x m product and factorisation were three quarters of the solving time.
+// Locking DOF k moves its share to the residual (J^T r -= (J^T J) e_k
+// move_k) and takes its row and column out of the system.
 Eigen::VectorXd dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anchor, double lambda,
                          double continuity, const SolverParams& p) {
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
-  Eigen::MatrixXd j = w.jacobian;
-  Eigen::VectorXd r = w.residual;
+  const Eigen::MatrixXd& j = w.jacobian;
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+  normal.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
+  normal = normal.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd jtj = normal;  // before locking: the locked moves' effect on the others
+  Eigen::VectorXd jtr = j.transpose() * w.residual;
   Eigen::VectorXd locked_move = Eigen::VectorXd::Zero(n);
   std::vector<char> locked(static_cast<std::size_t>(n), 0);
   Eigen::VectorXd dq(n);
   for (int pass = 0; pass < 4; ++pass) {
-    const Eigen::MatrixXd a = j * j.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(j.rows(), j.rows());
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
-    dq = j.transpose() * ldlt.solve(r);
+    Eigen::MatrixXd a = normal;
+    a.diagonal().array() += lambda * lambda;
+    // Cholesky, unblocked (at 20-60 DOFs Eigen's blocked LLT and its LDLT
+    // spent about ten times the n^3/6 multiply-adds); the damping makes the
+    // system positive definite, and LDLT takes over where rounding says not.
+    const bool factored = cholesky_in_place(a);
+    std::optional<Eigen::LDLT<Eigen::MatrixXd>> ldlt;
+    if (!factored) {
+      a = normal;
+      a.diagonal().array() += lambda * lambda;
+      ldlt.emplace(a);
+    }
+    auto solve = [&](Eigen::VectorXd b) -> Eigen::VectorXd {
+      if (ldlt) return ldlt->solve(b);
+      a.triangularView<Eigen::Lower>().solveInPlace(b);
+      a.triangularView<Eigen::Lower>().transpose().solveInPlace(b);
+      return b;
+    };
+    dq = solve(jtr);
     if (continuity > 0) {
-      // Pull towards the anchor in the null space of the constraints.
+      // Pull towards the anchor in the null space of the constraints:
+      // z - J^T (J J^T + l^2 I)^-1 J z = z - (J^T J + l^2 I)^-1 J^T J z.
       Eigen::VectorXd z(n);
       for (Eigen::Index k = 0; k < n; ++k) {
         const int dof = g.stepped[static_cast<std::size_t>(k)];
         z[k] = locked[static_cast<std::size_t>(k)] ? 0.0 : continuity * (anchor[dof] - q[dof]) * kRadPerDeg;
       }
-      dq += z - j.transpose() * ldlt.solve(j * z);
+      dq += z - solve(normal * z);
     }
     dq *= p.step;
     bool more = false;
@@ -168,8 +217,10 @@ Eigen::VectorXd dls_step(const Group& g, Workspace& w, const Posture& q, const P
       if (target > b.max || target < b.min) {
         locked[static_cast<std::size_t>(k)] = 1;
         locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg;
-        r -= j.col(k) * locked_move[k];
-        j.col(k).setZero();
+        jtr -= jtj.col(k) * locked_move[k];
+        normal.row(k).setZero();
+        normal.col(k).setZero();
+        jtr[k] = 0;
         more = true;
       }
     }
@@ -189,6 +240,19 @@ Eigen::VectorXd jt_step(const Workspace& w, const SolverParams& p) {
   const double denom = jg.squaredNorm();
   const double alpha = denom > 0 ? w.residual.dot(jg) / denom : 0.0;
   return p.step * alpha * g;
+}
+// The part of the workspace a rejected trial overwrites (the residual and
+// whether every constraint was met); the Jacobian is left as it was.
+struct Trial {
+  bool all_met = false;
+};
+Trial save_trial(Workspace& w) {
+  w.saved_residual = w.residual;
+  return Trial{w.all_met};
+}
+void restore_trial(Workspace& w, const Trial& t) {
+  w.residual.swap(w.saved_residual);
+  w.all_met = t.all_met;
 }
 }  // namespace
 
@@ -222,93 +286,152 @@ double ik_score(const Group& group, Workspace& w, const Posture& posture) {
   return assemble(group, w, posture, false);
 }
 
-Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, const SolverParams& p) {
-  Refined out;
-  double score = assemble(g, w, q, true);
-  double error = w.residual.squaredNorm();
-  double lambda = p.damping;
+Refinement::Refinement(const Group& g, Workspace& w, Posture start, const Posture& anchor, const SolverParams& p)
+    : g_(g), w_(w), anchor_(anchor), p_(p), q_(std::move(start)) {
+  score_ = assemble(g_, w_, q_, true);
+  error_ = w_.residual.squaredNorm();
+  lambda_ = p_.damping;
   // The pull towards the anchor is only approximately in the null space (the
   // damping, the non-linearity): it is dropped at the first step it spoils,
   // so that it never keeps a candidate from converging.
-  double continuity = p.method == Method::damped_least_squares ? p.continuity_pull : 0.0;
-  int it = 0;
-  // One descent phase, up to `limit` iterations in all; `until_met` also
-  // stops it when every constraint is within its tolerance.
-  auto descend = [&](int limit, bool until_met) {
-  int stalled = 0;
-  for (; it < limit && score < p.acceptance && !(until_met && w.all_met) && !g.stepped.empty(); ++it) {
-    const Eigen::VectorXd dq = p.method == Method::damped_least_squares ? dls_step(g, w, q, anchor, lambda, continuity, p)
-                                                                        : jt_step(w, p);
-    Posture next = apply_step(g, q, dq, p);
-    const double next_score = assemble(g, w, next, true);
-    const double next_error = w.residual.squaredNorm();
-    if (next_error < error) {
-      if ((error - next_error) < 1e-3 * error) {
-        // Barely better: the pull fights convergence; without it, a stall.
-        if (continuity > 0) {
-          continuity = 0;
-        } else if ((error - next_error) < 1e-12 * (1 + error)) {
-          ++stalled;
-        }
-      } else {
-        stalled = 0;
-      }
-      q = std::move(next);
-      score = next_score;
-      error = next_error;
-      lambda = std::max(lambda * 0.5, 1e-6);
-    } else {
-      // A worse posture: keep the old one, damp harder (LM) or shorten (JT).
-      assemble(g, w, q, true);
-      if (continuity > 0) {
-        continuity = 0;
-      } else {
-        lambda = std::max(lambda * 4, 1e-3);
-        ++stalled;
-      }
-      if (p.method == Method::jacobian_transpose) {
-        const Eigen::VectorXd half = 0.25 * jt_step(w, p);
-        Posture shorter = apply_step(g, q, half, p);
-        const double s2 = assemble(g, w, shorter, true);
-        if (w.residual.squaredNorm() < error) {
-          q = std::move(shorter);
-          score = s2;
-          error = w.residual.squaredNorm();
-          stalled = 0;
-        } else {
-          assemble(g, w, q, true);
-        }
-      }
-    }
-    if (stalled >= 4 || lambda > 1e4) {
-      ++it;
-      break;
-    }
-  }
-  };
+  continuity_ = p_.method == Method::damped_least_squares ? p_.continuity_pull : 0.0;
   // Phase 1: exact convergence (a feasible problem ends at the acceptance
   // score, as a round trip from the kinematics of a known posture must).
-  w.band = false;
-  descend(p.max_iterations, false);
-  // Phase 2, only when phase 1 ended short with a constraint unmet: the
-  // orientations' dead band (assemble), so that they give way within their
-  // tolerance where a Place and an orientation cannot both be exact.
-  assemble(g, w, q, false);
-  if (score < p.acceptance && !w.all_met && orient_slack(p) > 0 && !g.stepped.empty()) {
-    w.band = true;
-    score = assemble(g, w, q, true);
-    error = w.residual.squaredNorm();
-    lambda = p.damping;
-    continuity = 0;
-    descend(it + std::max(1, p.max_iterations / 2), true);
-    w.band = false;
+  w_.band = false;
+  phase_ = Phase::exact;
+  limit_ = p_.max_iterations;
+  checkpoint_score_ = score_;
+}
+
+bool Refinement::phase_goes_on() const {
+  return it_ < limit_ && score_ < p_.acceptance && !(phase_ == Phase::banded && w_.all_met) && !g_.stepped.empty();
+}
+
+void Refinement::end_phase() {
+  if (phase_ == Phase::exact) {
+    // Phase 2, only when phase 1 ended short with a constraint unmet: the
+    // orientations' dead band (assemble), so that they give way within their
+    // tolerance where a Place and an orientation cannot both be exact.
+    assemble(g_, w_, q_, false);
+    if (score_ < p_.acceptance && !w_.all_met && orient_slack(p_) > 0 && !g_.stepped.empty()) {
+      w_.band = true;
+      score_ = assemble(g_, w_, q_, true);
+      error_ = w_.residual.squaredNorm();
+      lambda_ = p_.damping;
+      continuity_ = 0;
+      stalled_ = 0;
+      limit_ = it_ + std::max(1, p_.max_iterations / 2);
+      phase_ = Phase::banded;
+      checkpoint_it_ = it_;
+      checkpoint_score_ = score_;
+      return;
+    }
   }
-  out.posture = std::move(q);
-  out.ik_score = score;
-  out.iterations = it;
-  assemble(g, w, out.posture, false);
-  out.accepted = score >= p.acceptance || w.all_met;
-  return out;
+  w_.band = false;
+  phase_ = Phase::done;
+  assemble(g_, w_, q_, false);
+  accepted_ = score_ >= p_.acceptance || w_.all_met;
+}
+
+// One descent iteration; false when the phase must end (a stall).
+bool Refinement::iterate() {
+  const Group& g = g_;
+  Workspace& w = w_;
+  const SolverParams& p = p_;
+  const Eigen::VectorXd dq = p.method == Method::damped_least_squares
+                                 ? dls_step(g, w, q_, anchor_, lambda_, continuity_, p)
+                                 : jt_step(w, p);
+  Posture next = apply_step(g, q_, dq, p);
+  // A trial is judged on its residual alone; its Jacobian is computed only
+  // once it is kept, and a rejected trial restores q's residual (the
+  // Jacobian in w is still q's).
+  const Trial kept = save_trial(w);
+  const double next_score = assemble(g, w, next, false);
+  const double next_error = w.residual.squaredNorm();
+  if (next_error < error_) {
+    assemble(g, w, next, true, false);
+    if ((error_ - next_error) < 1e-3 * error_) {
+      // Barely better: the pull fights convergence; without it, a stall.
+      if (continuity_ > 0) {
+        continuity_ = 0;
+      } else if ((error_ - next_error) < 1e-12 * (1 + error_)) {
+        ++stalled_;
+      }
+    } else {
+      stalled_ = 0;
+    }
+    q_ = std::move(next);
+    score_ = next_score;
+    error_ = next_error;
+    lambda_ = std::max(lambda_ * 0.5, 1e-6);
+  } else {
+    // A worse posture: keep the old one, damp harder (LM) or shorten (JT).
+    restore_trial(w, kept);
+    if (continuity_ > 0) {
+      continuity_ = 0;
+    } else {
+      lambda_ = std::max(lambda_ * 4, 1e-3);
+      ++stalled_;
+    }
+    if (p.method == Method::jacobian_transpose) {
+      const Eigen::VectorXd half = 0.25 * jt_step(w, p);
+      Posture shorter = apply_step(g, q_, half, p);
+      const Trial before = save_trial(w);
+      const double s2 = assemble(g, w, shorter, false);
+      if (w.residual.squaredNorm() < error_) {
+        assemble(g, w, shorter, true, false);
+        q_ = std::move(shorter);
+        score_ = s2;
+        error_ = w.residual.squaredNorm();
+        stalled_ = 0;
+      } else {
+        restore_trial(w, before);
+      }
+    }
+  }
+  ++it_;
+  // A slow creep is a stall too: the IK score gained less than kCreep
+  // (relative) over the last kCreepWindow iterations, or fell (the dead
+  // band's phase trades score for its banded residual). Measured: the same
+  // constraints met, fewer iterations spent on candidates that never converge.
+  if (it_ - checkpoint_it_ >= kCreepWindow) {
+    const bool creeping = score_ > 0 && checkpoint_score_ > 0 && std::log(score_ / checkpoint_score_) < kCreep;
+    checkpoint_it_ = it_;
+    checkpoint_score_ = score_;
+    if (creeping) return false;
+  }
+  return stalled_ < 4 && lambda_ <= 1e4;
+}
+
+bool Refinement::run(int budget) {
+  for (int spent = 0; phase_ != Phase::done && spent < budget;) {
+    if (!phase_goes_on()) {
+      end_phase();
+      continue;
+    }
+    ++spent;
+    if (!iterate()) end_phase();
+  }
+  // A phase that ends exactly on the budget is closed now, so that a
+  // finished refinement reads as finished.
+  while (phase_ != Phase::done && !phase_goes_on()) end_phase();
+  return phase_ == Phase::done;
+}
+
+void Refinement::stop() {
+  if (phase_ == Phase::done) return;
+  phase_ = Phase::banded;  // ends for good
+  end_phase();
+}
+
+Refined Refinement::result() const {
+  return Refined{q_, score_, it_, accepted_};
+}
+
+Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, const SolverParams& p) {
+  Refinement r(g, w, std::move(q), anchor, p);
+  r.run(std::numeric_limits<int>::max());
+  return r.result();
 }
 
 }  // namespace zebc::solver

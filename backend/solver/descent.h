@@ -11,6 +11,7 @@
 // are re-evaluated at every iteration and held fixed within one.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,6 +46,7 @@ struct Workspace {
   Eigen::MatrixXd full_jacobian;  // rows x dof_count
   Eigen::MatrixXd jacobian;       // rows x stepped
   Eigen::VectorXd residual;
+  Eigen::VectorXd saved_residual;  // the kept posture's, while a trial step is judged
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
   bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };
@@ -60,8 +62,48 @@ struct Refined {
   bool accepted = false;
 };
 
-// Refines `posture` (already within its dependencies); `anchor` is the
+// The refinement of one candidate, resumable: `run` advances it by a budget
+// of iterations, so that several candidates can be refined in rounds and the
+// hopeless ones dropped between rounds (solve.cpp). Two phases: the exact
+// descent to the acceptance score, then, if a constraint is still unmet, a
+// descent with the orientations' dead band (descent.cpp). `anchor` is the
 // posture continuity pulls towards (DLS only, in the constraints' null space).
+// The workspace is the candidate's own for its whole life.
+class Refinement {
+ public:
+  Refinement(const Group& group, Workspace& w, Posture posture, const Posture& anchor, const SolverParams& params);
+  // Up to `budget` more iterations; true once the refinement has finished.
+  bool run(int budget);
+  bool finished() const { return phase_ == Phase::done; }
+  // Ends an unfinished refinement where it is (judged as if finished there).
+  void stop();
+  double ik_score() const { return score_; }
+  int iterations() const { return it_; }
+  // Valid once finished; before, the posture and score reached so far.
+  Refined result() const;
+
+ private:
+  enum class Phase : std::uint8_t { exact, banded, done };
+  bool phase_goes_on() const;
+  void end_phase();
+  bool iterate();
+
+  const Group& g_;
+  Workspace& w_;
+  const Posture& anchor_;
+  const SolverParams& p_;
+  Posture q_;
+  double score_ = 0, error_ = 0, lambda_ = 0, continuity_ = 0;
+  int it_ = 0, stalled_ = 0, limit_ = 0;
+  static constexpr int kCreepWindow = 10;
+  static constexpr double kCreep = 1e-3;
+  int checkpoint_it_ = 0;
+  double checkpoint_score_ = 0;
+  Phase phase_ = Phase::exact;
+  bool accepted_ = false;
+};
+
+// Refines `posture` (already within its dependencies) to the end.
 Refined refine(const Group& group, Workspace& w, Posture posture, const Posture& anchor,
                const SolverParams& params);
 

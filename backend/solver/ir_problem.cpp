@@ -33,6 +33,8 @@ struct Value {
 // live targets built from it.
 class Evaluator {
  public:
+  static constexpr int kMaxDepth = 64;  // deeper expressions are refused (a malformed IR)
+
   Evaluator(const Model& model, const ir::Sign& sign) : sign_(sign) {
     const std::size_t n = sign.exprs.size();
     sites_.resize(n);
@@ -78,6 +80,12 @@ class Evaluator {
     model_site_bone_.assign(sign_.exprs.size(), skeleton::BoneId());
     for (std::size_t i = 0; i < sites_.size(); ++i) {
       if (sites_[i]) model_site_bone_[i] = model.site(*sites_[i]).bone;
+    }
+    varies_.assign(sign_.exprs.size(), 0);
+    for (std::size_t i = 0; i < sign_.exprs.size(); ++i) {
+      std::vector<skeleton::BoneId> read;
+      reads(ir::ExprId{static_cast<std::uint32_t>(i)}, read);
+      varies_[i] = read.empty() ? 0 : 1;
     }
   }
 
@@ -147,12 +155,18 @@ class Evaluator {
 
   // The value and its Jacobian (3 x dof_count, per degree) on the posture in
   // `data`. Numbers do not depend on the posture (they are constants and
-  // DEPs), so only vectors carry a derivative.
+  // DEPs), so only vectors carry a derivative. Runs at every descent
+  // iteration: the sub-expressions' Jacobians live in per-thread scratch
+  // matrices (two per depth), so that no call allocates once they are sized.
   Value eval_jacobian(const Model& model, const kinematics::Data& data, ir::ExprId id, Eigen::Matrix3Xd& jac,
                       int depth = 0) const {
-    if (depth > 64) throw std::runtime_error("expression nested too deep");
+    if (depth > kMaxDepth) throw std::runtime_error("expression nested too deep");
     const ir::Expr& e = sign_.expr(id);
-    jac.setZero(3, model.dof_count());
+    if (!varies(id)) {
+      // Constants and DEPs: no derivative, nothing to build below.
+      jac.setZero(3, model.dof_count());
+      return eval(model, data, id, depth);
+    }
     Value v;
     std::visit(
         [&](const auto& n) {
@@ -175,50 +189,64 @@ class Evaluator {
             v.vec = Eigen::Vector3d(eval(model, data, n.x, depth + 1).scalar, eval(model, data, n.y, depth + 1).scalar,
                                     eval(model, data, n.z, depth + 1).scalar);
           } else if constexpr (std::is_same_v<T, ir::Scaled>) {
-            Eigen::Matrix3Xd dj;
+            Eigen::Matrix3Xd& dj = scratch(depth, 0);
             const Eigen::Vector3d dir = eval_jacobian(model, data, n.vector, dj, depth + 1).vec;
             const double len = eval(model, data, n.length, depth + 1).scalar;
             const double norm = dir.norm();
             if (norm > 0) {
               const Eigen::Vector3d u = dir / norm;
               v.vec = u * len;
-              jac = (len / norm) * (Eigen::Matrix3d::Identity() - u * u.transpose()) * dj;
+              const Eigen::Matrix3d project = (len / norm) * (Eigen::Matrix3d::Identity() - u * u.transpose());
+              jac.noalias() = project * dj;
             }
           } else if constexpr (std::is_same_v<T, ir::Arith>) {
-            Eigen::Matrix3Xd ja;
-            const Value a = eval_jacobian(model, data, n.lhs, ja, depth + 1);
-            if (n.op == ir::Op::Neg) {
-              v = a;
-              v.scalar = -a.scalar;
-              v.vec = -a.vec;
-              jac = -ja;
+            // The varying side's Jacobian is built in `jac` itself when the
+            // other side is a constant (a site plus a fixed offset: most
+            // targets), so that nothing is copied or zeroed twice.
+            const bool both = n.op != ir::Op::Neg && varies(n.lhs) && varies(n.rhs);
+            if (!both) {
+              const bool left = n.op == ir::Op::Neg || varies(n.lhs);
+              const Value a = left ? eval_jacobian(model, data, n.lhs, jac, depth + 1) : eval(model, data, n.lhs, depth + 1);
+              const Value b = n.op == ir::Op::Neg ? Value{}
+                              : left             ? eval(model, data, n.rhs, depth + 1)
+                                                 : eval_jacobian(model, data, n.rhs, jac, depth + 1);
+              switch (n.op) {
+                case ir::Op::Neg:
+                  v = a;
+                  v.scalar = -a.scalar;
+                  v.vec = -a.vec;
+                  jac = -jac;
+                  break;
+                case ir::Op::Add:
+                  v.vec = a.vec + b.vec;
+                  break;
+                case ir::Op::Sub:
+                  v.vec = a.vec - b.vec;
+                  if (!left) jac = -jac;
+                  break;
+                case ir::Op::Mul:
+                  // Numbers do not vary: the varying side is the vector.
+                  v.vec = a.number ? Eigen::Vector3d(a.scalar * b.vec) : Eigen::Vector3d(a.vec * b.scalar);
+                  jac *= a.number ? a.scalar : b.scalar;
+                  break;
+              }
             } else {
-              Eigen::Matrix3Xd jb;
+              Eigen::Matrix3Xd& ja = scratch(depth, 0);
+              Eigen::Matrix3Xd& jb = scratch(depth, 1);
+              const Value a = eval_jacobian(model, data, n.lhs, ja, depth + 1);
               const Value b = eval_jacobian(model, data, n.rhs, jb, depth + 1);
               switch (n.op) {
                 case ir::Op::Add:
-                  v.number = a.number && b.number;
-                  v.scalar = a.scalar + b.scalar;
                   v.vec = a.vec + b.vec;
                   jac = ja + jb;
                   break;
                 case ir::Op::Sub:
-                  v.number = a.number && b.number;
-                  v.scalar = a.scalar - b.scalar;
                   v.vec = a.vec - b.vec;
                   jac = ja - jb;
                   break;
                 case ir::Op::Mul:
-                  if (a.number && b.number) {
-                    v.number = true;
-                    v.scalar = a.scalar * b.scalar;
-                  } else if (a.number) {
-                    v.vec = a.scalar * b.vec;
-                    jac = a.scalar * jb;
-                  } else {
-                    v.vec = a.vec * b.scalar;
-                    jac = b.scalar * ja;
-                  }
+                  // Two varying operands are two vectors: not a valid product.
+                  jac.setZero(3, model.dof_count());
                   break;
                 case ir::Op::Neg: break;
               }
@@ -232,7 +260,9 @@ class Evaluator {
       const double norm = v.vec.norm();
       if (norm > 0) {
         const Eigen::Vector3d u = v.vec / norm;
-        jac = ((Eigen::Matrix3d::Identity() - u * u.transpose()) / norm) * jac;
+        const Eigen::Matrix3d project = (Eigen::Matrix3d::Identity() - u * u.transpose()) / norm;
+        // In place, column by column: each column only reads itself.
+        for (Eigen::Index k = 0; k < jac.cols(); ++k) jac.col(k) = project * jac.col(k).eval();
         v.vec = u;
       }
     }
@@ -287,7 +317,18 @@ class Evaluator {
         sign_.exprs[id.index].node);
   }
 
+  // Two scratch Jacobians per recursion depth, per thread (the evaluator is
+  // shared read-only by the solver's threads). Never resized after creation,
+  // so references to its matrices stay valid through the recursion.
+  static Eigen::Matrix3Xd& scratch(int depth, int which) {
+    thread_local std::vector<Eigen::Matrix3Xd> pool(2 * (kMaxDepth + 1));
+    return pool[static_cast<std::size_t>(2 * depth + which)];
+  }
+
+  bool varies(ir::ExprId id) const { return varies_[id.index] != 0; }
+
   const ir::Sign& sign_;
+  std::vector<char> varies_;  // whether each expression reads the posture (bind_bones)
   std::vector<std::optional<skeleton::SiteId>> sites_;
   std::vector<std::optional<skeleton::BoneVectorRef>> vectors_;
   std::vector<skeleton::BoneId> model_site_bone_;

@@ -30,6 +30,12 @@ struct SolverParams {
   // Candidates refined by gradient descent (the best by IK score, kept diverse).
   int refine_count = 4;
   int max_iterations = 60;
+  // The candidates are refined side by side in rounds of this many
+  // iterations; once one is accepted, the unaccepted others get
+  // `refine_grace` more rounds and are stopped there (most of the descent's
+  // time went into candidates that never converge: docs/solver.md).
+  int refine_round = 10;
+  int refine_grace = 1;
   // Scales each descent step (1 = the full Gauss-Newton / optimal JT step).
   double step = 1.0;
   // Largest change of one DOF in one step (degrees): keeps linearisation honest.

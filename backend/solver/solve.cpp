@@ -1,7 +1,6 @@
 #include "backend/solver/solve.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -117,22 +116,53 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   // 2-3. The M best, diverse, refined.
   const std::vector<int> picked = diverse_best(model, g, candidates, scores, p);
   const int m = static_cast<int>(picked.size());
-  std::vector<Refined> refined(static_cast<std::size_t>(m));
-  std::vector<char> done(static_cast<std::size_t>(m), 0);
-  std::atomic<int> first_accepted{std::numeric_limits<int>::max()};
-  parallel_for(m, jobs, [&](int j, int w) {
-    if (p.stop_at_first_accepted && j > first_accepted.load()) return;
-    refined[static_cast<std::size_t>(j)] =
-        refine(g, *spaces[static_cast<std::size_t>(w)], candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p);
-    done[static_cast<std::size_t>(j)] = 1;
-    if (p.stop_at_first_accepted && refined[static_cast<std::size_t>(j)].accepted) {
-      int seen = first_accepted.load();
-      while (j < seen && !first_accepted.compare_exchange_weak(seen, j)) {
+  // Refined in rounds of `refine_round` iterations, every candidate with its
+  // own workspace (a candidate may move to another thread between rounds).
+  // Between rounds, on the states every thread count reaches alike: once a
+  // candidate is accepted, the others that are not get `refine_grace` more
+  // rounds and are then stopped where they are; with stop_at_first_accepted,
+  // the candidates after the first accepted one are stopped at once.
+  std::vector<std::unique_ptr<Workspace>> own;
+  std::vector<std::unique_ptr<Refinement>> runs;
+  for (int j = 0; j < m; ++j) {
+    own.push_back(std::make_unique<Workspace>(g));
+    runs.push_back(std::make_unique<Refinement>(g, *own.back(),
+                                                candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])],
+                                                anchor, p));
+  }
+  int grace = -1;  // rounds left to the unaccepted candidates, once one is accepted
+  int first_accepted = std::numeric_limits<int>::max();
+  for (;;) {
+    std::vector<int> active;
+    for (int j = 0; j < m; ++j) {
+      if (!runs[static_cast<std::size_t>(j)]->finished()) active.push_back(j);
+    }
+    if (active.empty()) break;
+    parallel_for(static_cast<int>(active.size()), jobs, [&](int i, int) {
+      runs[static_cast<std::size_t>(active[static_cast<std::size_t>(i)])]->run(p.refine_round);
+    });
+    for (int j = 0; j < m; ++j) {
+      const Refinement& r = *runs[static_cast<std::size_t>(j)];
+      if (r.finished() && r.result().accepted) first_accepted = std::min(first_accepted, j);
+    }
+    if (first_accepted < m) {
+      if (p.stop_at_first_accepted) {
+        for (int j = first_accepted + 1; j < m; ++j) runs[static_cast<std::size_t>(j)]->stop();
+      }
+      grace = grace < 0 ? p.refine_grace : grace - 1;
+      if (grace <= 0) {
+        for (auto& r : runs) r->stop();
       }
     }
-  });
+  }
+  std::vector<Refined> refined;
+  for (int j = 0; j < m; ++j) refined.push_back(runs[static_cast<std::size_t>(j)]->result());
+  std::vector<char> done(static_cast<std::size_t>(m), 1);
+  if (p.stop_at_first_accepted) {
+    for (int j = first_accepted + 1; j < m; ++j) done[static_cast<std::size_t>(j)] = 0;
+  }
   // Only the candidates every thread count refines are counted and compared.
-  const int last = p.stop_at_first_accepted ? std::min(m - 1, first_accepted.load()) : m - 1;
+  const int last = p.stop_at_first_accepted ? std::min(m - 1, first_accepted) : m - 1;
 
   // 4. Selection.
   const Eigen::Matrix3Xd anchor_t = directing_vectors(model, anchor, g.bones);

@@ -33,6 +33,10 @@ void add_solver_options(ArgParser& p, SolverArgs& a) {
   p.option("--min-distance", &a.min_distance, "DEG", "least posture distance between refined candidates (default 10)");
   p.option("--refine", &a.refine, "M", "candidates refined by gradient descent (default 4)");
   p.option("--iterations", &a.iterations, "K", "descent iteration limit per candidate (default 60)");
+  p.option("--refine-round", &a.refine_round, "K",
+           "candidates are refined side by side in rounds of K iterations (default 10)");
+  p.option("--refine-grace", &a.refine_grace, "R",
+           "rounds left to the unaccepted candidates once one is accepted (default 1)");
   p.option("--step", &a.step, "S", "descent step scale, 1 = full step (default 1)");
   p.option("--acceptance", &a.acceptance, "T", "IK score at which a posture is accepted (default 0.999)");
   p.option("--method", &a.method, "dls|jt", "descent: damped least squares (default) or Jacobian transpose");
@@ -64,6 +68,8 @@ std::optional<solver::SolverParams> solver_params(const std::string& command, co
   real(a.min_distance, p.min_distance_deg, "--min-distance");
   integer(a.refine, p.refine_count, "--refine");
   integer(a.iterations, p.max_iterations, "--iterations");
+  integer(a.refine_round, p.refine_round, "--refine-round");
+  integer(a.refine_grace, p.refine_grace, "--refine-grace");
   real(a.step, p.step, "--step");
   real(a.acceptance, p.acceptance, "--acceptance");
   real(a.w_comfort, p.w_comfort, "--w-comfort");

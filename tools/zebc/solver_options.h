@@ -12,12 +12,12 @@
 namespace zebc::driver {
 
 struct SolverArgs {
-  std::string exploration, min_distance, refine, iterations, step, acceptance;
+  std::string exploration, min_distance, refine, iterations, refine_round, refine_grace, step, acceptance;
   std::string method, selection, w_comfort, w_ik, continuity, seed, jobs;
   bool no_comfort = false;  // neutral comfort instead of stdlib/comfort.json
 };
 
-// Declares --explore, --min-distance, --refine, --iterations, --step,
+// Declares --explore, --min-distance, --refine, --iterations, --refine-round, --refine-grace, --step,
 // --acceptance, --method, --selection, --w-comfort, --w-ik, --continuity,
 // --seed, --jobs (-j) and --no-comfort.
 void add_solver_options(ArgParser& parser, SolverArgs& args);
