@@ -143,6 +143,7 @@ class Writer {
             {"continuity_pull", fixed_number(p.continuity_pull)},
             {"stop_at_first_accepted", p.stop_at_first_accepted},
             {"split_subproblems", p.split_subproblems},
+            {"upright_first", p.upright_first},
             {"seed", p.seed}};
   }
 

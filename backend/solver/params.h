@@ -79,6 +79,9 @@ struct SolverParams {
   // Solve independent sub-problems (e.g. a hand's fingers relative to its palm,
   // the arms and spine) separately.
   bool split_subproblems = true;
+  // Solve each group with the trunk held still first (where the key posture
+  // starts), and free the trunk only when that is not accepted.
+  bool upright_first = true;
   std::uint64_t seed = 1;
   int jobs = 1;  // threads; results are identical for any value
   // Penalise candidates whose arms pass through the body or each other

@@ -42,7 +42,27 @@ struct GroupOutcome {
   Posture posture;
   int explored = 0, refined = 0, iterations = 0;
   bool from_exploration = false;
+  bool accepted = false;
 };
+
+// The trunk's DOFs (the bones of block `trunk` and of its sub-blocks): what
+// the upright attempt holds still (SolverParams::upright_first).
+std::vector<char> trunk_dofs(const Model& model) {
+  std::vector<char> out(static_cast<std::size_t>(model.dof_count()), 0);
+  const auto trunk = skeleton::find_block(model, "trunk");
+  if (!trunk) return out;
+  for (int b = 0; b < model.bone_count(); ++b) {
+    for (skeleton::BlockId k = model.bone_block[static_cast<std::size_t>(b)]; k.valid(); k = model.blocks[k].parent) {
+      if (k == *trunk) {
+        for (int d = model.bone_dof_begin[static_cast<std::size_t>(b)]; d < model.bone_dof_end[static_cast<std::size_t>(b)]; ++d) {
+          out[static_cast<std::size_t>(d)] = 1;
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 // A random posture: the movable DOFs uniform in their simple ranges, the
 // others as in `base`, then every dependency.
@@ -205,6 +225,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   }
   out.posture = refined[static_cast<std::size_t>(best)].posture;
   out.from_exploration = refined[static_cast<std::size_t>(best)].accepted && refined[static_cast<std::size_t>(best)].iterations == 0;
+  out.accepted = refined[static_cast<std::size_t>(best)].accepted;
   return out;
 }
 
@@ -286,6 +307,7 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   const std::vector<ConstraintGroup> groups = split_problem(model, problem, params.split_subproblems);
   const CapsuleSet capsules = capsules_from_model(model);
   Collisions collisions{&capsules, {}};
+  const std::vector<char> trunk = trunk_dofs(model);
   for (const Constraint& c : problem.constraints) collisions.constraints.push_back(&c);
   const std::uint64_t problem_seed = derive_seed(params.seed, static_cast<std::uint64_t>(problem.stream));
   Posture current = start;
@@ -301,19 +323,46 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
     SolverParams group_params = params;
     group_params.acceptance = std::pow(params.acceptance, static_cast<double>(members.size()) /
                                                               static_cast<double>(problem.constraints.size()));
-    const Group g = make_group(model, std::move(members), groups[gi].dofs, group_params);
+    const Group g = make_group(model, members, groups[gi].dofs, group_params);
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
     // Only groups that place or orient a body part carrying a capsule (a
     // hand, an arm) are penalised: a group of finger constraints moves the
     // arm only as noise (its targets follow the palm), and judging its
     // candidates by that noise spoils them.
-    const bool can_collide =
-        params.avoid_collisions && moves_capsules(capsules, model, g.movable) &&
-        std::any_of(g.constraints.begin(), g.constraints.end(), [&](const Constraint* c) {
-          return c->subject.bone.valid() && capsules.moves_capsule[c->subject.bone.index()];
-        });
-    const GroupOutcome o = solve_group(model, g, current, start, derive_seed(problem_seed, gi), group_params, hook,
-                                       can_collide ? &collisions : nullptr);
+    auto can_collide = [&](const Group& group) {
+      return params.avoid_collisions && moves_capsules(capsules, model, group.movable) &&
+             std::any_of(group.constraints.begin(), group.constraints.end(), [&](const Constraint* c) {
+               return c->subject.bone.valid() && capsules.moves_capsule[c->subject.bone.index()];
+             });
+    };
+    const std::uint64_t group_seed = derive_seed(problem_seed, gi);
+    // Upright first: the arms alone, the trunk held where it starts (the
+    // previous key posture, or upright); the trunk joins only if that cannot
+    // be accepted. The descent would otherwise bend the trunk freely, the
+    // cheapest way to bring both hands towards a target (docs/solver.md,
+    // "Naturalness").
+    GroupOutcome o;
+    bool solved = false;
+    if (params.upright_first) {
+      std::vector<int> arms;
+      for (int k : groups[gi].dofs) {
+        if (!trunk[static_cast<std::size_t>(k)]) arms.push_back(k);
+      }
+      if (arms.size() < groups[gi].dofs.size() && !arms.empty()) {
+        const Group upright = make_group(model, members, std::move(arms), group_params);
+        o = solve_group(model, upright, current, start, group_seed, group_params, hook,
+                        can_collide(upright) ? &collisions : nullptr);
+        solved = o.accepted;
+        if (!solved) {
+          stats.explored += o.explored;
+          stats.refined += o.refined;
+          stats.iterations += o.iterations;
+        }
+      }
+    }
+    if (!solved) {
+      o = solve_group(model, g, current, start, group_seed, group_params, hook, can_collide(g) ? &collisions : nullptr);
+    }
     current = o.posture;
     stats.explored += o.explored;
     stats.refined += o.refined;

@@ -48,6 +48,7 @@ void add_solver_options(ArgParser& p, SolverArgs& a) {
   p.option("--jobs", &a.jobs, "N", "threads (default: the number of cores); never changes the output");
   p.alias("-j", "--jobs");
   p.flag("--no-comfort", &a.no_comfort, "select with a neutral comfort instead of stdlib/comfort.json");
+  p.flag("--free-trunk", &a.free_trunk, "move the trunk from the start, without the upright attempt first");
 }
 
 std::optional<solver::SolverParams> solver_params(const std::string& command, const SolverArgs& a) {
@@ -76,6 +77,7 @@ std::optional<solver::SolverParams> solver_params(const std::string& command, co
   real(a.w_ik, p.w_ik, "--w-ik");
   real(a.continuity, p.continuity, "--continuity");
   integer(a.jobs, p.jobs, "--jobs");
+  p.upright_first = !a.free_trunk;
   if (!a.seed.empty() && !parse_number(a.seed, p.seed)) bad("--seed", a.seed, "a non-negative integer");
   if (!a.method.empty()) {
     if (auto m = solver::parse_method(a.method)) p.method = *m;

@@ -15,6 +15,7 @@ struct SolverArgs {
   std::string exploration, min_distance, refine, iterations, refine_round, refine_grace, step, acceptance;
   std::string method, selection, w_comfort, w_ik, continuity, seed, jobs;
   bool no_comfort = false;  // neutral comfort instead of stdlib/comfort.json
+  bool free_trunk = false;  // no upright attempt first
 };
 
 // Declares --explore, --min-distance, --refine, --iterations, --refine-round, --refine-grace, --step,
