@@ -34,6 +34,11 @@ struct Collisions {
 // any comfort difference), so a collision-free posture wins when there is one.
 constexpr double kExplorePenalty = 10.0;
 constexpr double kSelectPenalty = 10.0;
+// Refinement rounds of M candidates each while none is accepted: a group
+// that the best M explored postures do not solve often has a solution among
+// the next ones (measured on the lexicon: docs/solver.md, "Refinement
+// rounds"), and a group solved in the first round costs nothing more.
+constexpr int kRefineRounds = 4;
 
 double collision_depth(const Model& model, const Collisions* c, const kinematics::Data& data) {
   return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
@@ -60,13 +65,13 @@ Posture draw(const Model& model, const Group& g, const Posture& base, std::uint6
 
 // Best first; ties keep the candidate order.
 std::vector<int> diverse_best(const Model& model, const Group& g, const std::vector<Posture>& candidates,
-                              const std::vector<double>& scores, const SolverParams& p) {
+                              const std::vector<double>& scores, const SolverParams& p, int count) {
   std::vector<int> order(candidates.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return scores[static_cast<std::size_t>(a)] > scores[static_cast<std::size_t>(b)];
   });
-  const std::size_t m = std::min(static_cast<std::size_t>(p.refine_count), order.size());
+  const std::size_t m = std::min(static_cast<std::size_t>(count), order.size());
   const double threshold = p.min_distance_deg * kRadPerDeg;
   std::vector<int> picked;
   std::vector<Eigen::Matrix3Xd> picked_t;
@@ -114,23 +119,31 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   });
   out.explored = count;
 
-  // 2-3. The M best, diverse, refined.
-  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p);
-  const int m = static_cast<int>(picked.size());
-  std::vector<Refined> refined(static_cast<std::size_t>(m));
-  std::vector<char> done(static_cast<std::size_t>(m), 0);
+  // 2-3. The M best, diverse, refined; while none of them is accepted, the
+  // next M diverse ones, up to kRefineRounds rounds. A round is whole (every
+  // thread count refines the same candidates), so the output does not depend
+  // on --jobs, and a group accepted in the first round is solved as before.
+  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * kRefineRounds);
+  const int available = static_cast<int>(picked.size());
+  std::vector<Refined> refined(static_cast<std::size_t>(available));
   std::atomic<int> first_accepted{std::numeric_limits<int>::max()};
-  parallel_for(m, jobs, [&](int j, int w) {
-    if (p.stop_at_first_accepted && j > first_accepted.load()) return;
-    refined[static_cast<std::size_t>(j)] =
-        refine(g, *spaces[static_cast<std::size_t>(w)], candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p);
-    done[static_cast<std::size_t>(j)] = 1;
-    if (p.stop_at_first_accepted && refined[static_cast<std::size_t>(j)].accepted) {
-      int seen = first_accepted.load();
-      while (j < seen && !first_accepted.compare_exchange_weak(seen, j)) {
+  int m = 0;
+  for (int round = 0; round < kRefineRounds && m < available; ++round) {
+    const int begin = m;
+    m = std::min(available, m + p.refine_count);
+    parallel_for(m - begin, jobs, [&](int i, int w) {
+      const int j = begin + i;
+      if (p.stop_at_first_accepted && j > first_accepted.load()) return;
+      refined[static_cast<std::size_t>(j)] = refine(g, *spaces[static_cast<std::size_t>(w)],
+                                                    candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p);
+      if (p.stop_at_first_accepted && refined[static_cast<std::size_t>(j)].accepted) {
+        int seen = first_accepted.load();
+        while (j < seen && !first_accepted.compare_exchange_weak(seen, j)) {
+        }
       }
-    }
-  });
+    });
+    if (std::any_of(refined.begin(), refined.begin() + m, [](const Refined& r) { return r.accepted; })) break;
+  }
   // Only the candidates every thread count refines are counted and compared.
   const int last = p.stop_at_first_accepted ? std::min(m - 1, first_accepted.load()) : m - 1;
 
