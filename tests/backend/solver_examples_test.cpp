@@ -36,8 +36,10 @@ const compile::StdlibModels& models() {
 // Examples with a constraint still unmet at the default seed (measured with
 // bench/quality_bench --all --unmet, docs/solver.md "Quality and speed on the
 // examples"): their joint ranges are checked, their constraints reported but
-// not asserted until the descriptions or the solver are fixed.
-const std::vector<std::string> kKnownUnmet = {"arbre", "froid", "livre", "pluie", "voiture"};
+// not asserted until the descriptions or the solver are fixed. Empty since
+// arbre, froid, livre and voiture were rewritten and pluie is met by the
+// refinement rounds (2026-12-17).
+const std::vector<std::string> kKnownUnmet = {};
 
 class SolverExamples : public ::testing::TestWithParam<std::string> {};
 
