@@ -128,12 +128,14 @@ TEST(Lexicon, EveryFileCompiles) {
 // of the lexicon is not there yet (examples/lexicon/README.md, "Solving").
 TEST(Lexicon, FullySolvedSignsStaySolved) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  // The 49 signs met in full at seed 1 when this list was last measured.
+  // The 60 signs met in full at seed 1 when this list was last measured
+  // (2026-12-17; examples/lexicon/README.md, "Solving").
   const char* const kSolved[] = {
-      "aider", "aimer", "apprendre", "arreter", "bien", "boire", "bonjour", "cafe", "chaise", "chat",
-      "comprendre", "content", "demain", "donner", "enfant", "femme", "fenetre", "feu", "fleur", "grand",
-      "heure", "hier", "il", "lait", "lire", "manger", "matin", "medecin", "nous", "ordinateur", "oui", "pain",
-      "payer", "penser", "poisson", "regarder", "rencontrer", "savoir", "signer", "soir", "soleil", "sourd",
+      "acheter", "aider", "aimer", "aller", "annee", "apprendre", "arreter", "aujourdhui", "bebe", "bien",
+      "boire", "bonjour", "cafe", "chaise", "chat", "comprendre", "content", "demain", "donner", "dormir",
+      "enfant", "femme", "fenetre", "feu", "fini", "fleur", "grand", "heure", "hier", "homme", "il", "lait",
+      "lire", "manger", "matin", "medecin", "nous", "oiseau", "ordinateur", "oui", "pain", "payer", "penser",
+      "pleurer", "poisson", "question", "regarder", "rencontrer", "savoir", "signer", "soir", "soleil", "sourd",
       "telephone", "toi", "travail", "triste", "velo", "venir", "voir"};
   for (const char* sign : kSolved) {
     SCOPED_TRACE(sign);
