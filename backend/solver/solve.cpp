@@ -119,8 +119,9 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   });
   out.explored = count;
 
-  // 2-3. The M best, diverse, refined; while none of them is accepted, the
-  // next M diverse ones, up to kRefineRounds rounds. A round is whole (every
+  // 2-3. The M best, diverse, refined; while none of them is accepted (or
+  // every accepted one collides), the next M diverse ones, up to
+  // kRefineRounds rounds. A round is whole (every
   // thread count refines the same candidates), so the output does not depend
   // on --jobs, and a group accepted in the first round is solved as before.
   const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * kRefineRounds);
@@ -128,6 +129,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   std::vector<Refined> refined(static_cast<std::size_t>(available));
   std::atomic<int> first_accepted{std::numeric_limits<int>::max()};
   int m = 0;
+  kinematics::Data round_data(model);
   for (int round = 0; round < kRefineRounds && m < available; ++round) {
     const int begin = m;
     m = std::min(available, m + p.refine_count);
@@ -142,7 +144,16 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
         }
       }
     });
-    if (std::any_of(refined.begin(), refined.begin() + m, [](const Refined& r) { return r.accepted; })) break;
+    // Settled: an accepted candidate that collides with nothing (the
+    // selection prefers those; accepted ones that all collide ask for more).
+    if (std::any_of(refined.begin(), refined.begin() + m, [&](const Refined& r) {
+          if (!r.accepted) return false;
+          if (!collisions) return true;
+          kinematics::forward_kinematics(model, round_data, r.posture);
+          return collision_depth(model, collisions, round_data) <= 0;
+        })) {
+      break;
+    }
   }
   // Only the candidates every thread count refines are counted and compared.
   const int last = p.stop_at_first_accepted ? std::min(m - 1, first_accepted.load()) : m - 1;
