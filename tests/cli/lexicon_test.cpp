@@ -128,15 +128,16 @@ TEST(Lexicon, EveryFileCompiles) {
 // of the lexicon is not there yet (examples/lexicon/README.md, "Solving").
 TEST(Lexicon, FullySolvedSignsStaySolved) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  // The 63 signs met in full at seed 1 when this list was last measured
+  // The 66 signs met in full at seed 1 when this list was last measured
   // (2026-12-17; examples/lexicon/README.md, "Solving").
   const char* const kSolved[] = {
       "acheter", "aider", "aimer", "aller", "annee", "apprendre", "arreter", "aujourdhui", "bebe", "bien",
       "boire", "bonjour", "cafe", "chaise", "chat", "comprendre", "content", "demain", "donner", "dormir",
       "ecrire", "enfant", "famille", "femme", "fenetre", "feu", "fini", "fleur", "grand", "heure", "hier",
-      "homme", "il", "lait", "lire", "manger", "matin", "medecin", "nous", "nuit", "oiseau", "ordinateur", "oui",
-      "pain", "payer", "penser", "pleurer", "poisson", "question", "regarder", "rencontrer", "savoir", "signer",
-      "soir", "soleil", "sourd", "telephone", "toi", "travail", "triste", "velo", "venir", "voir"};
+      "homme", "il", "lait", "lire", "lune", "lunettes", "manger", "matin", "medecin", "nous", "nuit", "oiseau",
+      "ordinateur", "oui", "pain", "payer", "penser", "petit", "pleurer", "poisson", "question", "regarder",
+      "rencontrer", "savoir", "signer", "soir", "soleil", "sourd", "telephone", "toi", "travail", "triste",
+      "velo", "venir", "voir"};
   for (const char* sign : kSolved) {
     SCOPED_TRACE(sign);
     auto r = run_zebc({"compile", "--stdlib", "stdlib", "examples/lexicon/" + std::string(sign) + ".zbd", "-o",
