@@ -83,6 +83,9 @@ solver::SolverParams frame_params(const AnimationOptions& options) {
   // max_step_deg per DOF, so the solved frames cannot jump to another solution.
   p.max_step_deg = options.frame_step_deg;
   p.jobs = 1;
+  // A frame corrects an interpolation whose trunk the key postures already
+  // chose: one descent with everything free, no upright attempt first.
+  p.upright_first = false;
   return p;
 }
 

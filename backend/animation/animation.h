@@ -33,8 +33,8 @@ struct AnimationOptions {
   double time_unit_s = 0.04;  // seconds per abstract duration unit (zebedee.md: 0.04 by default)
   // Descent iterations per solved frame and the largest change of a DOF in
   // one of them (degrees): together they bound a frame's correction.
-  int frame_iterations = 10;
-  double frame_step_deg = 2.0;
+  int frame_iterations = 30;
+  double frame_step_deg = 3.0;
 };
 
 // The name and reason of the first invalid option, or nullopt: fps and

@@ -33,6 +33,11 @@ struct Collisions {
 // any comfort difference), so a collision-free posture wins when there is one.
 constexpr double kExplorePenalty = 10.0;
 constexpr double kSelectPenalty = 10.0;
+// Refinement rounds of M candidates each while none is accepted: a group
+// that the best M explored postures do not solve often has a solution among
+// the next ones (measured on the lexicon: docs/solver.md, "Refinement
+// rounds"), and a group solved in the first round costs nothing more.
+constexpr int kRefineRounds = 4;
 
 double collision_depth(const Model& model, const Collisions* c, const kinematics::Data& data) {
   return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
@@ -43,6 +48,7 @@ struct GroupOutcome {
   int explored = 0, refined = 0, iterations = 0;
   bool from_exploration = false;
   bool accepted = false;
+  double ik_score = 0;
 };
 
 // The trunk's DOFs (the bones of block `trunk` and of its sub-blocks): what
@@ -79,13 +85,13 @@ Posture draw(const Model& model, const Group& g, const Posture& base, std::uint6
 
 // Best first; ties keep the candidate order.
 std::vector<int> diverse_best(const Model& model, const Group& g, const std::vector<Posture>& candidates,
-                              const std::vector<double>& scores, const SolverParams& p) {
+                              const std::vector<double>& scores, const SolverParams& p, int count) {
   std::vector<int> order(candidates.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return scores[static_cast<std::size_t>(a)] > scores[static_cast<std::size_t>(b)];
   });
-  const std::size_t m = std::min(static_cast<std::size_t>(p.refine_count), order.size());
+  const std::size_t m = std::min(static_cast<std::size_t>(count), order.size());
   const double threshold = p.min_distance_deg * kRadPerDeg;
   std::vector<int> picked;
   std::vector<Eigen::Matrix3Xd> picked_t;
@@ -133,54 +139,69 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   });
   out.explored = count;
 
-  // 2-3. The M best, diverse, refined.
-  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p);
-  const int m = static_cast<int>(picked.size());
-  // Refined in rounds of `refine_round` iterations, every candidate with its
-  // own workspace (a candidate may move to another thread between rounds).
-  // Between rounds, on the states every thread count reaches alike: once a
-  // candidate is accepted, the others that are not get `refine_grace` more
-  // rounds and are then stopped where they are; with stop_at_first_accepted,
-  // the candidates after the first accepted one are stopped at once.
+  // 2-3. The M best, diverse, refined; while none of them is settled (an
+  // accepted candidate that collides with nothing: the selection prefers
+  // those), the next M diverse ones, up to kRefineRounds batches.
+  //
+  // The candidates of a batch are refined side by side in rounds of
+  // `refine_round` iterations, each with its own workspace (a candidate may
+  // move to another thread between rounds). Between rounds, on states every
+  // thread count reaches alike: once a candidate is settled, the unaccepted
+  // others get `refine_grace` more rounds and are then stopped where they
+  // are; with stop_at_first_accepted, the candidates after the first
+  // accepted one are stopped at once. A group settled in its first batch
+  // costs nothing more.
+  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * kRefineRounds);
+  const int available = static_cast<int>(picked.size());
   std::vector<std::unique_ptr<Workspace>> own;
   std::vector<std::unique_ptr<Refinement>> runs;
-  for (int j = 0; j < m; ++j) {
-    own.push_back(std::make_unique<Workspace>(g));
-    runs.push_back(std::make_unique<Refinement>(g, *own.back(),
-                                                candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])],
-                                                anchor, p));
-  }
-  int grace = -1;  // rounds left to the unaccepted candidates, once one is accepted
+  kinematics::Data round_data(model);
+  auto settled = [&](const Refinement& r) {
+    if (!r.finished() || !r.result().accepted) return false;
+    if (!collisions) return true;
+    kinematics::forward_kinematics(model, round_data, r.result().posture);
+    return collision_depth(model, collisions, round_data) <= 0;
+  };
   int first_accepted = std::numeric_limits<int>::max();
-  for (;;) {
-    std::vector<int> active;
-    for (int j = 0; j < m; ++j) {
-      if (!runs[static_cast<std::size_t>(j)]->finished()) active.push_back(j);
+  int m = 0;
+  for (int batch = 0; batch < kRefineRounds && m < available; ++batch) {
+    const int begin = m;
+    m = std::min(available, m + p.refine_count);
+    for (int j = begin; j < m; ++j) {
+      own.push_back(std::make_unique<Workspace>(g));
+      runs.push_back(std::make_unique<Refinement>(
+          g, *own.back(), candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p));
     }
-    if (active.empty()) break;
-    parallel_for(static_cast<int>(active.size()), jobs, [&](int i, int) {
-      runs[static_cast<std::size_t>(active[static_cast<std::size_t>(i)])]->run(p.refine_round);
-    });
-    for (int j = 0; j < m; ++j) {
-      const Refinement& r = *runs[static_cast<std::size_t>(j)];
-      if (r.finished() && r.result().accepted) first_accepted = std::min(first_accepted, j);
-    }
-    if (first_accepted < m) {
-      if (p.stop_at_first_accepted) {
+    int grace = -1;  // rounds left to the unaccepted candidates, once one is settled
+    bool any_settled = false;
+    for (;;) {
+      std::vector<int> active;
+      for (int j = begin; j < m; ++j) {
+        if (!runs[static_cast<std::size_t>(j)]->finished()) active.push_back(j);
+      }
+      if (active.empty()) break;
+      parallel_for(static_cast<int>(active.size()), jobs, [&](int i, int) {
+        runs[static_cast<std::size_t>(active[static_cast<std::size_t>(i)])]->run(p.refine_round);
+      });
+      for (int j = begin; j < m; ++j) {
+        const Refinement& r = *runs[static_cast<std::size_t>(j)];
+        if (r.finished() && r.result().accepted) first_accepted = std::min(first_accepted, j);
+      }
+      if (p.stop_at_first_accepted && first_accepted < m) {
         for (int j = first_accepted + 1; j < m; ++j) runs[static_cast<std::size_t>(j)]->stop();
       }
-      grace = grace < 0 ? p.refine_grace : grace - 1;
-      if (grace <= 0) {
-        for (auto& r : runs) r->stop();
+      for (int j = begin; j < m && !any_settled; ++j) any_settled = settled(*runs[static_cast<std::size_t>(j)]);
+      if (any_settled) {
+        grace = grace < 0 ? p.refine_grace : grace - 1;
+        if (grace <= 0) {
+          for (int j = begin; j < m; ++j) runs[static_cast<std::size_t>(j)]->stop();
+        }
       }
     }
+    if (any_settled || (p.stop_at_first_accepted && first_accepted < m)) break;
   }
   std::vector<Refined> refined;
   for (int j = 0; j < m; ++j) refined.push_back(runs[static_cast<std::size_t>(j)]->result());
-  std::vector<char> done(static_cast<std::size_t>(m), 1);
-  if (p.stop_at_first_accepted) {
-    for (int j = first_accepted + 1; j < m; ++j) done[static_cast<std::size_t>(j)] = 0;
-  }
   // Only the candidates every thread count refines are counted and compared.
   const int last = p.stop_at_first_accepted ? std::min(m - 1, first_accepted) : m - 1;
 
@@ -226,6 +247,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   out.posture = refined[static_cast<std::size_t>(best)].posture;
   out.from_exploration = refined[static_cast<std::size_t>(best)].accepted && refined[static_cast<std::size_t>(best)].iterations == 0;
   out.accepted = refined[static_cast<std::size_t>(best)].accepted;
+  out.ik_score = refined[static_cast<std::size_t>(best)].ik_score;
   return out;
 }
 
@@ -308,6 +330,7 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   const CapsuleSet capsules = capsules_from_model(model);
   Collisions collisions{&capsules, {}};
   const std::vector<char> trunk = trunk_dofs(model);
+  const Posture rest = skeleton::rest_posture(model);
   for (const Constraint& c : problem.constraints) collisions.constraints.push_back(&c);
   const std::uint64_t problem_seed = derive_seed(params.seed, static_cast<std::uint64_t>(problem.stream));
   Posture current = start;
@@ -336,13 +359,22 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
              });
     };
     const std::uint64_t group_seed = derive_seed(problem_seed, gi);
-    // Upright first: the arms alone, the trunk held where it starts (the
-    // previous key posture, or upright); the trunk joins only if that cannot
-    // be accepted. The descent would otherwise bend the trunk freely, the
+    // Upright first: the arms alone, the trunk held upright (at rest); the
+    // trunk joins only if that cannot be accepted without going through the
+    // body. The descent would otherwise bend the trunk freely, the
     // cheapest way to bring both hands towards a target (docs/solver.md,
     // "Naturalness").
     GroupOutcome o;
     bool solved = false;
+    kinematics::Data judge(model);
+    auto depth_of = [&](const GroupOutcome& outcome, const Group& group) {
+      if (!can_collide(group)) return 0.0;
+      kinematics::forward_kinematics(model, judge, outcome.posture);
+      return collision_depth(model, &collisions, judge);
+    };
+    GroupOutcome held;
+    double held_depth = 0;
+    bool tried_upright = false;
     if (params.upright_first) {
       std::vector<int> arms;
       for (int k : groups[gi].dofs) {
@@ -350,23 +382,40 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
       }
       if (arms.size() < groups[gi].dofs.size() && !arms.empty()) {
         const Group upright = make_group(model, members, std::move(arms), group_params);
-        o = solve_group(model, upright, current, start, group_seed, group_params, hook,
-                        can_collide(upright) ? &collisions : nullptr);
-        solved = o.accepted;
-        if (!solved) {
-          stats.explored += o.explored;
-          stats.refined += o.refined;
-          stats.iterations += o.iterations;
+        // The trunk at rest: upright, whatever the previous key posture
+        // needed (a trunk bent for one key posture is not kept for the next).
+        Posture straight = current;
+        for (int k = 0; k < model.dof_count(); ++k) {
+          if (trunk[static_cast<std::size_t>(k)]) straight[k] = rest[k];
         }
+        dependencies::apply_all_dependencies(model, straight);
+        held = solve_group(model, upright, straight, start, group_seed, group_params, hook,
+                           can_collide(upright) ? &collisions : nullptr);
+        held_depth = depth_of(held, upright);
+        tried_upright = true;
+        // Settled upright: accepted, through nothing.
+        solved = held.accepted && held_depth <= 0;
+        o = held;
+        stats.explored += held.explored;
+        stats.refined += held.refined;
+        stats.iterations += held.iterations;
       }
     }
     if (!solved) {
-      o = solve_group(model, g, current, start, group_seed, group_params, hook, can_collide(g) ? &collisions : nullptr);
+      GroupOutcome freed = solve_group(model, g, current, start, group_seed, group_params, hook,
+                                       can_collide(g) ? &collisions : nullptr);
+      stats.explored += freed.explored;
+      stats.refined += freed.refined;
+      stats.iterations += freed.iterations;
+      // The trunk-free posture replaces the upright one when it is accepted
+      // and the upright one is not, when both are and it goes through the
+      // body less, or when neither is and its IK score is higher.
+      const bool better = !tried_upright || (freed.accepted && !held.accepted) ||
+                          (freed.accepted && held.accepted && depth_of(freed, g) < held_depth) ||
+                          (!freed.accepted && !held.accepted && freed.ik_score > held.ik_score);
+      if (better) o = std::move(freed);
     }
     current = o.posture;
-    stats.explored += o.explored;
-    stats.refined += o.refined;
-    stats.iterations += o.iterations;
     stats.from_exploration = stats.from_exploration && o.from_exploration;
   }
   Solution s = report(model, problem, moves, std::move(current), params, hook, collisions);
