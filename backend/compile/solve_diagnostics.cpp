@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "backend/compile/solve_figures.h"
+#include "backend/solver/collision.h"
 #include "ir/passes/names.h"
 #include "ir/passes/notes.h"
 
@@ -22,6 +23,11 @@ constexpr std::size_t kWorstListed = 3;
 // diagnostic, so a thumb stretched towards a far target does not bury the
 // warnings under one note per phalanx.
 constexpr std::size_t kHeldJointsReported = 3;
+// Body collisions deeper than this are reported (cm, beyond the soft
+// tissue's give the solver already allows, solver/collision.h): the capsules
+// are a crude skin, so a shallower overlap is within their own error, and the
+// solver's penalty leaves a millimetre or so where arms are brought to touch.
+constexpr double kReportedCollisionCm = 1.0;
 
 bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::place; }
 
@@ -157,6 +163,22 @@ diag::Diagnostic below_threshold(const PostureContext& p, const ir::KeyPosture& 
   return d;
 }
 
+diag::Diagnostic body_collision(const PostureContext& p, const ir::KeyPosture& key,
+                                const solver::CollisionResult& c) {
+  diag::Diagnostic d = diag::Diagnostic::make(
+      diag::Code::BodyCollision,
+      fmt::format("`{}` and `{}` interpenetrate by {:.1f} cm in {}", c.first, c.second, c.depth_cm, p.where),
+      key.range.valid() ? std::optional(key.range) : std::nullopt);
+  d.note(fmt::format("the body is approximated by capsules (docs/solver.md, \"Collisions\"); overlaps up to "
+                     "{:.1f} cm beyond the soft tissue's {:.1f} cm are not reported, nor the contacts a `Place` "
+                     "on the body asks for",
+                     kReportedCollisionCm, solver::kSoftTissueCm));
+  d.note(fmt::format("suggestion: move the targets that bring `{}` and `{}` together out of the body, or check "
+                     "the sides (`s`, `w`) of the sites placed",
+                     c.first, c.second));
+  return d;
+}
+
 std::string collapse(std::string_view text) {
   std::string out;
   bool space = false;
@@ -237,7 +259,10 @@ std::vector<diag::Diagnostic> sign_diagnostics(const skeleton::Model& model, con
       if (k < kHeldJointsReported) out.push_back(joint_at_limit(p, held[k]));
       else unreported.push_back(held[k]);
     }
-    if (!s.accepted) out.push_back(below_threshold(p, sign.key_postures[kp.key_posture], unreported));
+    const ir::KeyPosture& key = sign.key_postures[kp.key_posture];
+    for (const solver::CollisionResult& c : s.collisions)
+      if (c.depth_cm > kReportedCollisionCm) out.push_back(body_collision(p, key, c));
+    if (!s.accepted) out.push_back(below_threshold(p, key, unreported));
   }
   return out;
 }

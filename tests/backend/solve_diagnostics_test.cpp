@@ -95,13 +95,25 @@ TEST(SolveDiagnostics, TheSolversVerdictDecidesNotAThresholdRecomputedHere) {
   EXPECT_TRUE(compile::sign_diagnostics(m, l.module->signs[0], solved, params(), l.sources).empty());
 }
 
+// A sign `name` whose one key posture (line 2) places the palm in front of
+// the chest (line 3), which the solver meets.
+std::string palm_in_front(const std::string& name) {
+  return "SEQUENCE \"" + name + "\"\n  KEY_POSTURE(0) {\n    Place @PA(s) at @ST + <FWD | 3>\n  }\nEnd \"" + name + "\"\n";
+}
+
+// Lowers `text` into `l` and solves its one sign.
+compile::SolvedSign lower_and_solve(Lowered& l, const std::string& name, const std::string& text) {
+  lower(l, name, text);
+  if (::testing::Test::HasFatalFailure()) return {};
+  return compile::solve_sign(stdlib_skeleton(), l.module->signs[0], 0, params());
+}
+
 TEST(SolveDiagnostics, AConstraintTheSolverCouldNotTakeIsAnError) {
   Lowered l;
-  lower(l, "unmapped.zbd",
-        "SEQUENCE \"unmapped\"\n  KEY_POSTURE(0) {\n    Place @PA(s) at @ST + <FWD | 3>\n  }\nEnd \"unmapped\"\n");
+  compile::SolvedSign solved = lower_and_solve(l, "unmapped.zbd", palm_in_front("unmapped"));
+  ASSERT_FALSE(HasFatalFailure());
   const skeleton::Model& m = stdlib_skeleton();
   const ir::Sign& sign = l.module->signs[0];
-  compile::SolvedSign solved = compile::solve_sign(m, sign, 0, params());
   compile::SolvedKeyPosture& kp = solved.key_postures[0];
   // Pretend the mapping failed, as it does for a site the skeleton lacks.
   kp.problem.errors.push_back({kp.problem.ids[0], "no site `PA(r)` in the skeleton"});
@@ -118,6 +130,27 @@ TEST(SolveDiagnostics, AConstraintTheSolverCouldNotTakeIsAnError) {
             "key posture 1 of `unmapped`");
   ASSERT_TRUE(ds[0].range);
   EXPECT_EQ(l.sources.line_column(ds[0].range->file, ds[0].range->begin).line, 3u);
+}
+
+// Z0606: a collision left at the posture deeper than 1 cm (beyond the
+// solver's soft-tissue allowance) is a warning at the key posture naming the
+// two parts; a shallower one is within the capsules' error and is not.
+TEST(SolveDiagnostics, ACollisionDeeperThanOneCentimetreIsAWarningAtTheKeyPosture) {
+  Lowered l;
+  compile::SolvedSign solved = lower_and_solve(l, "near.zbd", palm_in_front("near"));
+  ASSERT_FALSE(HasFatalFailure());
+  solver::Solution& s = solved.key_postures[0].solution;
+  ASSERT_TRUE(s.accepted);
+  s.collisions = {{"hand(r)", "torso", 0.9}, {"forearm(r)", "forearm(l)", 2.46}};
+  const auto ds = compile::sign_diagnostics(stdlib_skeleton(), l.module->signs[0], solved, params(), l.sources);
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].code, diag::Code::BodyCollision);
+  EXPECT_EQ(ds[0].severity, diag::Severity::Warning);
+  EXPECT_EQ(ds[0].message, "`forearm(r)` and `forearm(l)` interpenetrate by 2.5 cm in key posture 1 of `near`");
+  ASSERT_TRUE(ds[0].range);
+  EXPECT_EQ(l.sources.line_column(ds[0].range->file, ds[0].range->begin).line, 2u);  // KEY_POSTURE(0)
+  ASSERT_EQ(ds[0].notes.size(), 2u);
+  EXPECT_EQ(ds[0].notes[1].message.rfind("suggestion: ", 0), 0u) << ds[0].notes[1].message;
 }
 
 TEST(SolveDiagnostics, ScoresShowTheDigitsThatPutThemUnderTheThreshold) {

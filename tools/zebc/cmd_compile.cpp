@@ -70,8 +70,6 @@ void print_summary(const ir::Module& module, const compile::SolvedModule& solved
                                  compile::quote_constraint(sources, sign.constraint(k.problem.ids[i])), c.score,
                                  c.residual, c.kind == solver::ConstraintKind::place ? "cm" : "deg");
       }
-      for (const auto& c : k.solution.collisions)
-        std::cout << fmt::format("    collision: {} / {} {:.2f} cm\n", c.first, c.second, c.depth_cm);
     }
   }
 }
