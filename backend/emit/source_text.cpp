@@ -1,24 +1,16 @@
 #include "backend/emit/source_text.h"
 
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include "frontend/source/stdlib_name.h"
 
 namespace zebc::emit {
 namespace {
 
 std::string file_name(const SourceManager& sources, FileId f, const std::string& stdlib_dir) {
   const std::string& name = sources.name(f);
-  if (stdlib_dir.empty()) return name;
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path file = fs::weakly_canonical(fs::path(name), ec);
-  if (ec) return name;
-  const fs::path root = fs::weakly_canonical(fs::path(stdlib_dir), ec);
-  if (ec) return name;
-  const fs::path rel = file.lexically_relative(root);
-  if (rel.empty() || *rel.begin() == "..") return name;
-  return "<stdlib>/" + rel.generic_string();
+  std::string in_stdlib = stdlib_name(name, stdlib_dir);
+  return in_stdlib.empty() ? name : in_stdlib;
 }
 
 bool known(const SourceManager& sources, const SourceRange& range) {

@@ -1,12 +1,16 @@
 // The machine renderers: JSON Lines and SARIF 2.1.0.
-#include <ostream>
 #include <cctype>
+#include <filesystem>
+#include <optional>
+#include <ostream>
 #include <string>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "frontend/diagnostics/render.h"
 #include "frontend/source/source_manager.h"
+#include "frontend/source/stdlib_name.h"
 
 namespace zebc::diag {
 namespace {
@@ -18,7 +22,7 @@ json position(const SourceManager& sm, FileId f, std::uint32_t offset) {
 }
 
 json range_json(const SourceManager& sm, SourceRange r) {
-  return {{"file", sm.name(r.file)},
+  return {{"file", sm.display_name(r.file)},
           {"begin", position(sm, r.file, r.begin)},
           {"end", position(sm, r.file, r.end)}};
 }
@@ -43,7 +47,7 @@ json diagnostic_json(const Diagnostic& d, const SourceManager& sm) {
   j["severity"] = severity_name(d.severity);
   j["message"] = d.message;
   if (d.range && d.range->valid()) {
-    j["file"] = sm.name(d.range->file);
+    j["file"] = sm.display_name(d.range->file);
     j["range"] = range_json(sm, *d.range);
   } else {
     j["file"] = nullptr;
@@ -91,10 +95,53 @@ std::string uri_of(const std::string& path) {
   return out;
 }
 
+// A stdlib file (`<stdlib>/REL`) is REL against the base `STDLIB`, which
+// the run's originalUriBaseIds resolves (stdlib_base_uri); other files
+// keep the path they were given.
+constexpr const char* kStdlibBase = "STDLIB";
+
+json artifact_location(const SourceManager& sm, FileId f) {
+  if (auto rel = stdlib_relative(sm.display_name(f)))
+    return {{"uri", uri_of(std::string(*rel))}, {"uriBaseId", kStdlibBase}};
+  return {{"uri", uri_of(sm.name(f))}};
+}
+
+// The stdlib directory as an absolute `file://` URI ending in `/`, from
+// `f`'s path less its REL.
+std::optional<std::string> stdlib_base_uri(const SourceManager& sm, FileId f) {
+  namespace fs = std::filesystem;
+  const auto rel = stdlib_relative(sm.display_name(f));
+  if (!rel) return std::nullopt;
+  std::error_code ec;
+  fs::path root = fs::absolute(sm.name(f), ec);
+  if (!ec) root = fs::weakly_canonical(root, ec);
+  if (ec) return std::nullopt;
+  const fs::path below{std::string(*rel)};
+  for (auto it = below.begin(); it != below.end(); ++it) root = root.parent_path();
+  std::string uri = "file://" + uri_of(root.generic_string());
+  if (uri.back() != '/') uri += '/';
+  return uri;
+}
+
+// The base of the stdlib files the diagnostics point at, if any does.
+std::optional<std::string> sarif_stdlib_base(const std::vector<Diagnostic>& ds, const SourceManager& sm) {
+  for (const auto& d : ds) {
+    std::vector<SourceRange> ranges;
+    if (d.range && d.range->valid()) ranges.push_back(*d.range);
+    for (const auto& n : d.notes)
+      if (n.range && n.range->valid()) ranges.push_back(*n.range);
+    for (const auto& l : d.labels)
+      if (l.range.valid()) ranges.push_back(l.range);
+    for (const SourceRange& r : ranges)
+      if (auto base = stdlib_base_uri(sm, r.file)) return base;
+  }
+  return std::nullopt;
+}
+
 json sarif_location(const SourceManager& sm, SourceRange r) {
   LineColumn b = sm.line_column(r.file, r.begin), e = sm.line_column(r.file, r.end);
   return {{"physicalLocation",
-           {{"artifactLocation", {{"uri", uri_of(sm.name(r.file))}}},
+           {{"artifactLocation", artifact_location(sm, r.file)},
             {"region",
              {{"startLine", b.line},
               {"startColumn", b.column},
@@ -154,6 +201,8 @@ std::string render_sarif(const std::vector<Diagnostic>& ds, const SourceManager&
                           {"version", ZEBC_VERSION},
                           {"rules", rules}}}}},
                      {"results", results}}})}};
+  if (const auto base = sarif_stdlib_base(ds, sm))
+    log["runs"][0]["originalUriBaseIds"] = {{kStdlibBase, {{"uri", *base}}}};
   return dump(log, 2);
 }
 

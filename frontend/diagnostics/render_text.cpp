@@ -19,7 +19,7 @@ constexpr std::uint32_t kContextBytes = 120;
 
 std::string location(const SourceManager& sm, SourceRange r) {
   LineColumn lc = sm.line_column(r.file, r.begin);
-  return fmt::format("{}:{}:{}", sm.name(r.file), lc.line, lc.column);
+  return fmt::format("{}:{}:{}", sm.display_name(r.file), lc.line, lc.column);
 }
 
 // Echoes the line holding `r.begin` and underlines `r` (to the end of that

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "frontend/parse/parser.h"
+#include "frontend/source/stdlib_name.h"
 
 namespace zebc::load {
 namespace fs = std::filesystem;
@@ -33,8 +34,9 @@ class Loader {
 
   // Loads one file (registered as `file`, known as `path`) and its USEs.
   // `path` is the canonical key; the file's name in `sources_` (as written
-  // by the user, relative or not) is what diagnostics print and what its
-  // own USEs are resolved against.
+  // by the user, relative or not) is what its own USEs are resolved
+  // against, and what diagnostics print unless it lies in the stdlib
+  // (name_for_display).
   void load(FileId file, const std::string& path, bool from_stdlib) {
     done_.insert(path);  // claimed now; completed when pushed to files_
     stack_.push_back({path, {}});
@@ -51,6 +53,13 @@ class Loader {
 
   Program take() { return std::move(program_); }
 
+  // A file inside the stdlib is shown as `<stdlib>/REL` in diagnostics (not
+  // the main file: that one keeps the name the user gave it).
+  void name_for_display(FileId file) {
+    std::string in_stdlib = stdlib_name(sources_.name(file), stdlib_.string());
+    if (!in_stdlib.empty()) sources_.set_display_name(file, std::move(in_stdlib));
+  }
+
  private:
   struct Active {
     std::string path;
@@ -61,13 +70,13 @@ class Loader {
     fs::path relative = (fs::path(user_path).parent_path() / use.path).lexically_normal();
     fs::path in_stdlib = (stdlib_ / use.path).lexically_normal();
     std::string found;
-    fs::path shown;  // the name the file gets in diagnostics
+    fs::path shown;  // the path it is read from (its name in `sources_`)
     if (is_file(relative)) found = canonical_path(shown = relative);
     else if (is_file(in_stdlib)) found = canonical_path(shown = in_stdlib);
     if (found.empty()) {
       auto d = diag::Diagnostic::make(diag::Code::UseNotFound,
                                       fmt::format("cannot find `{}` used here", use.path), use.path_range);
-      d.note(fmt::format("looked for `{}` and `{}`", relative.string(), in_stdlib.string()));
+      d.note(fmt::format("looked for `{}` and `{}`", relative.string(), shown_name(in_stdlib.string())));
       diags_.report(std::move(d));
       return;
     }
@@ -94,7 +103,14 @@ class Loader {
                                            use.path_range));
       return;
     }
+    name_for_display(*r.file);
     load(*r.file, found, from_stdlib);
+  }
+
+  // `<stdlib>/REL` for a path inside the stdlib, the path otherwise.
+  std::string shown_name(const std::string& path) const {
+    std::string in_stdlib = stdlib_name(path, stdlib_.string());
+    return in_stdlib.empty() ? path : in_stdlib;
   }
 
   fs::path stdlib_;
@@ -138,6 +154,7 @@ std::optional<Program> load_program(FileId main, const std::string& stdlib_dir, 
                                           fmt::format("cannot read `{}`: {}", p.string(), r.error->reason)));
       return std::nullopt;
     }
+    loader.name_for_display(*r.file);
     loader.load(*r.file, path, /*from_stdlib=*/true);
   }
   loader.load(main, main_path, /*from_stdlib=*/false);

@@ -32,7 +32,7 @@ void Reporter::flush() {
   if (too_many_) {
     diags_.report(diag::Diagnostic::make(
         diag::Code::TooManyErrors,
-        fmt::format("too many errors in `{}`, stopped after {}", sm_.name(file_), max_errors_)));
+        fmt::format("too many errors in `{}`, stopped after {}", sm_.display_name(file_), max_errors_)));
     too_many_ = false;
   }
 }

@@ -15,6 +15,7 @@ namespace zebc {
 
 struct SourceManager::File {
   std::string name;
+  std::string display_name;  // empty: `name`
   std::string contents;
   std::vector<std::uint32_t> line_starts;  // offset of the first byte of each line
 };
@@ -75,6 +76,15 @@ const SourceManager::File& SourceManager::file(FileId id) const {
 }
 
 const std::string& SourceManager::name(FileId id) const { return file(id).name; }
+
+const std::string& SourceManager::display_name(FileId id) const {
+  const File& f = file(id);
+  return f.display_name.empty() ? f.name : f.display_name;
+}
+
+void SourceManager::set_display_name(FileId id, std::string name) {
+  files_.at(id.index)->display_name = std::move(name);
+}
 
 std::string_view SourceManager::contents(FileId id) const { return file(id).contents; }
 

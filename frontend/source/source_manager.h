@@ -53,7 +53,12 @@ class SourceManager {
   LoadResult load_file(const std::string& path);
 
   std::size_t file_count() const;
+  // The name the file was registered under: the path it was read from.
   const std::string& name(FileId file) const;
+  // The name diagnostics print: `name` unless set_display_name gave another
+  // (the loader names stdlib files `<stdlib>/fingers.zbd`, stdlib_name.h).
+  const std::string& display_name(FileId file) const;
+  void set_display_name(FileId file, std::string name);
   std::string_view contents(FileId file) const;
 
   // Offsets past the end clamp to the end of the file.

@@ -1,10 +1,11 @@
 #include "ir/dump/json.h"
 
 #include <cmath>
-#include <filesystem>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "frontend/source/stdlib_name.h"
 #include "ir/passes/names.h"
 
 namespace zebc::ir {
@@ -52,16 +53,8 @@ class Dumper {
 
   std::string file_name(FileId f) const {
     const std::string& name = sources_.name(f);
-    if (options_.stdlib_dir.empty()) return name;
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::path file = fs::weakly_canonical(fs::path(name), ec);
-    if (ec) return name;
-    fs::path root = fs::weakly_canonical(fs::path(options_.stdlib_dir), ec);
-    if (ec) return name;
-    fs::path rel = file.lexically_relative(root);
-    if (rel.empty() || *rel.begin() == "..") return name;
-    return "<stdlib>/" + rel.generic_string();
+    std::string in_stdlib = stdlib_name(name, options_.stdlib_dir);
+    return in_stdlib.empty() ? name : in_stdlib;
   }
 
   json range(const SourceRange& r) const {

@@ -112,7 +112,7 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
     if (o.matched || !reported.insert(o.name).second) continue;
     auto d = diag::Diagnostic::make(diag::Code::UnknownDepOverride,
                                     fmt::format("`{}` overrides `{}`, which no sequence of `{}` declares", o.source,
-                                                o.name, sources.name(file)),
+                                                o.name, sources.display_name(file)),
                                     o.file->range);
     if (auto best = closest(o.name, declared)) d.message += fmt::format("; did you mean `{}`?", *best);
     diags.report(std::move(d));

@@ -248,6 +248,34 @@ TEST(CheckLexicon, AFileWithAnErrorFailsInEveryFormat) {
   EXPECT_NE(broken["cases"][0]["text"].get<std::string>().find("error[Z0201]: unknown site `@PX`"), std::string::npos);
 }
 
+// A stdlib file is `<stdlib>/NAME` in the text and the JSON wherever the
+// stdlib is, and in SARIF NAME against the base STDLIB, which the run
+// resolves to the stdlib directory (a valid 2.1.0 log).
+TEST(CheckStdlibNames, StdlibFilesAreNamedTheSameWhereverTheStdlibIs) {
+  const std::string input = "tests/golden/check/conflict_with_macro.zbd";
+  RunResult relative = check({"--no-solve", input});
+  fs::current_path(ZEBC_SOURCE_DIR);
+  RunResult absolute = run_zebc({"check", "--no-time", "--no-solve", "--stdlib", std::string(ZEBC_SOURCE_DIR) + "/stdlib", input});
+  RunResult beside = run_zebc({"check", "--no-time", "--no-solve", input});  // the stdlib beside the binary
+  EXPECT_NE(relative.err.find("\n<stdlib>/fingers.zbd:56:3: note: first oriented here\n"), std::string::npos)
+      << relative.err;
+  EXPECT_EQ(absolute.err, relative.err);
+  EXPECT_EQ(beside.err, relative.err);
+
+  json doc = json::parse(check({"--no-solve", "--format", "json", input}).out);
+  EXPECT_EQ(doc["diagnostics"][0]["notes"][0]["range"]["file"], "<stdlib>/fingers.zbd") << doc.dump(2);
+
+  RunResult sarif = check({"--no-solve", "--format", "sarif", input});
+  json log = json::parse(sarif.out);
+  const json& note = log["runs"][0]["results"][0]["relatedLocations"][0]["physicalLocation"]["artifactLocation"];
+  EXPECT_EQ(note["uri"], "fingers.zbd") << note.dump();
+  EXPECT_EQ(note["uriBaseId"], "STDLIB") << note.dump();
+  const std::string base = log["runs"][0]["originalUriBaseIds"]["STDLIB"]["uri"].get<std::string>();
+  EXPECT_EQ(base, "file://" + fs::weakly_canonical(fs::path(ZEBC_SOURCE_DIR) / "stdlib").generic_string() + "/");
+  Checked valid = validate_sarif(sarif.out);
+  EXPECT_EQ(valid.status, 0) << valid.err;
+}
+
 // One test case per sign, failures carrying the diagnostics; warnings fail
 // a case only with --werror.
 TEST(CheckJunit, OneSuitePerFileOneCasePerSignCountsRight) {

@@ -211,6 +211,9 @@ std::string sarif_report(const CheckRun& run) {
     if (r.diagnostics().empty()) continue;
     json file_log = json::parse(diag::render_sarif(r.diagnostics(), *r.sources));
     for (auto& result : file_log["runs"][0]["results"]) results.push_back(std::move(result));
+    // Every file has the same stdlib: the first one to point into it names it.
+    if (file_log["runs"][0].contains("originalUriBaseIds") && !log["runs"][0].contains("originalUriBaseIds"))
+      log["runs"][0]["originalUriBaseIds"] = file_log["runs"][0]["originalUriBaseIds"];
   }
   return dump(log, 2);
 }

@@ -21,7 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 std::string location(const SourceManager& sources, SourceRange r) {
   if (!r.valid()) return "";
   LineColumn lc = sources.line_column(r.file, r.begin);
-  return fmt::format("{}:{}:{}", sources.name(r.file), lc.line, lc.column);
+  return fmt::format("{}:{}:{}", sources.display_name(r.file), lc.line, lc.column);
 }
 
 SignReport sign_report(std::string name, SourceRange range) {
