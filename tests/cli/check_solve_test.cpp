@@ -18,10 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/support/process.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using zebc::testing::compare_or_update_golden;
 using zebc::testing::read_file;
 using zebc::testing::run_zebc;
 using zebc::testing::RunResult;
@@ -32,18 +33,7 @@ namespace {
 const char* kGoldenDir = "tests/golden/solve";
 const char* kLexicon = "tests/data/lexicon_with_error";
 
-bool updating() {
-  const char* v = std::getenv("ZEBC_UPDATE_GOLDEN");
-  return v && std::string(v) == "1";
-}
-
-std::vector<std::string> golden_inputs() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(ZEBC_SOURCE_DIR) / kGoldenDir))
-    if (e.path().extension() == ".zbd") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> golden_inputs() { return zebc::testing::golden_stems(kGoldenDir); }
 
 // A reproducible check: fixed seed, one job unless told, no time.
 RunResult check(std::vector<std::string> args, const std::string& jobs = "1") {
@@ -51,14 +41,6 @@ RunResult check(std::vector<std::string> args, const std::string& jobs = "1") {
   std::vector<std::string> all{"check", "--no-time", "--seed", "1", "--jobs", jobs, "--stdlib", "stdlib"};
   all.insert(all.end(), args.begin(), args.end());
   return run_zebc(all, 300);
-}
-
-void compare_or_update(const std::string& path, const std::string& actual) {
-  if (updating()) {
-    std::ofstream(path, std::ios::binary) << actual;
-    return;
-  }
-  EXPECT_EQ(actual, read_file(path)) << path << ": regenerate with scripts/update-golden.sh if the change is intended";
 }
 
 // Runs a python checker on `document`: its exit code, stdout and stderr.
@@ -107,12 +89,12 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
   EXPECT_EQ(text.signal, 0);
   EXPECT_TRUE(text.exit_code == 0 || text.exit_code == 1) << text.err;
   EXPECT_TRUE(text.out.empty());
-  compare_or_update(base + ".expected", text.err);
+  compare_or_update_golden(base + ".expected", text.err);
 
   RunResult as_json = check({"--format", "json", input});
   EXPECT_EQ(as_json.exit_code, text.exit_code);
   EXPECT_TRUE(json::accept(as_json.out)) << as_json.out;
-  compare_or_update(base + ".json", as_json.out);
+  compare_or_update_golden(base + ".json", as_json.out);
 
   RunResult sarif = check({"--format", "sarif", input});
   EXPECT_EQ(sarif.exit_code, text.exit_code);
@@ -121,13 +103,12 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
   // another stage adds a code, so the golden leaves it out (ruleId stays).
   json results = log["runs"][0]["results"];
   for (auto& r : results) r.erase("ruleIndex");
-  compare_or_update(base + ".sarif.json", results.dump(2) + "\n");
+  compare_or_update_golden(base + ".sarif.json", results.dump(2) + "\n");
   Checked valid = validate_sarif(sarif.out);
   EXPECT_EQ(valid.status, 0) << valid.err;
 }
 
-INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSolve, ::testing::ValuesIn(golden_inputs()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSolve, ::testing::ValuesIn(golden_inputs()), zebc::testing::golden_test_name);
 
 TEST(GoldenSolveSet, EverySolvingCodeHasAGolden) {
   std::string all;

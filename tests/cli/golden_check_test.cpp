@@ -4,13 +4,12 @@
 // scripts/update-golden.sh and review the diff.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
 
-#include "tests/support/process.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
 using zebc::testing::read_file;
@@ -18,13 +17,7 @@ using zebc::testing::run_zebc;
 
 namespace {
 
-std::vector<std::string> golden_inputs() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(ZEBC_SOURCE_DIR) / "tests/golden/check"))
-    if (e.path().extension() == ".zbd") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> golden_inputs() { return zebc::testing::golden_stems("tests/golden/check"); }
 
 class GoldenCheck : public ::testing::TestWithParam<std::string> {};
 
@@ -51,12 +44,10 @@ TEST_P(GoldenCheck, DiagnosticsMatchByteForByte) {
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err, read_file("tests/golden/check/" + name + ".expected"))
-      << "regenerate with scripts/update-golden.sh if the change is intended";
+  zebc::testing::compare_or_update_golden("tests/golden/check/" + name + ".expected", r.err);
 }
 
-INSTANTIATE_TEST_SUITE_P(Inputs, GoldenCheck, ::testing::ValuesIn(golden_inputs()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Inputs, GoldenCheck, ::testing::ValuesIn(golden_inputs()), zebc::testing::golden_test_name);
 
 // A cycle's error names every member: each `Place`/`Orient` of the ring has
 // a note at its own line, and the constraint that only reads the ring has none.

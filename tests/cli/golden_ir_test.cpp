@@ -4,29 +4,19 @@
 // scripts/update-golden.sh and review the diff.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "tests/support/process.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
-using zebc::testing::read_file;
+using zebc::testing::golden_stems;
 using zebc::testing::run_zebc;
 
 namespace {
 
-std::vector<std::string> stems(const fs::path& dir, const std::string& extension) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == extension) out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::vector<std::string> examples() { return stems(fs::path(ZEBC_SOURCE_DIR) / "examples", ".zbd"); }
+std::vector<std::string> examples() { return golden_stems("examples"); }
 
 class GoldenIr : public ::testing::TestWithParam<std::string> {};
 
@@ -35,7 +25,7 @@ class GoldenIr : public ::testing::TestWithParam<std::string> {};
 TEST(GoldenIrSet, EveryExampleHasAnIrGoldenAndNoGoldenIsStale) {
   auto inputs = examples();
   ASSERT_FALSE(inputs.empty());
-  EXPECT_EQ(stems(fs::path(ZEBC_SOURCE_DIR) / "tests/golden/ir", ".json"), inputs);
+  EXPECT_EQ(golden_stems("tests/golden/ir", ".json"), inputs);
 }
 
 TEST_P(GoldenIr, DumpMatchesByteForByte) {
@@ -45,8 +35,7 @@ TEST_P(GoldenIr, DumpMatchesByteForByte) {
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out, read_file("tests/golden/ir/" + name + ".json"))
-      << "regenerate with scripts/update-golden.sh if the change is intended";
+  zebc::testing::compare_or_update_golden("tests/golden/ir/" + name + ".json", r.out);
 }
 
 TEST(GoldenIr, TheDumpIsTheSameWhereverTheStdlibIs) {
@@ -58,5 +47,4 @@ TEST(GoldenIr, TheDumpIsTheSameWhereverTheStdlibIs) {
   EXPECT_NE(relative.out.find("\"<stdlib>/fingers.zbd:"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, GoldenIr, ::testing::ValuesIn(examples()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Examples, GoldenIr, ::testing::ValuesIn(examples()), zebc::testing::golden_test_name);

@@ -5,12 +5,11 @@
 // scripts/update-golden.sh and review the diff.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "tests/support/process.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
 using zebc::testing::read_file;
@@ -18,14 +17,7 @@ using zebc::testing::run_zebc;
 
 namespace {
 
-std::vector<std::string> golden_inputs() {
-  std::vector<std::string> out;
-  fs::path dir = fs::path(ZEBC_SOURCE_DIR) / "tests/golden/parse";
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".zbd") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> golden_inputs() { return zebc::testing::golden_stems("tests/golden/parse"); }
 
 class GoldenParse : public ::testing::TestWithParam<std::string> {};
 
@@ -42,15 +34,13 @@ TEST_P(GoldenParse, DiagnosticsMatchByteForByte) {
   const std::string name = GetParam();
   fs::current_path(ZEBC_SOURCE_DIR);
   std::string input = "tests/golden/parse/" + name + ".zbd";
-  std::string expected = read_file("tests/golden/parse/" + name + ".expected");
   auto r = run_zebc({"parse", input});
   EXPECT_EQ(r.signal, 0) << "zebc was killed";
   EXPECT_EQ(r.exit_code, 1) << "an invalid input must exit 1";
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err, expected) << "regenerate with scripts/update-golden.sh if the change is intended";
+  zebc::testing::compare_or_update_golden("tests/golden/parse/" + name + ".expected", r.err);
   // Every diagnostic line points into the file: line numbers within range.
   EXPECT_NE(r.err.find(input + ":"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Inputs, GoldenParse, ::testing::ValuesIn(golden_inputs()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Inputs, GoldenParse, ::testing::ValuesIn(golden_inputs()), zebc::testing::golden_test_name);

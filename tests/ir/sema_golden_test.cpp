@@ -10,10 +10,7 @@
 // scripts/update-golden.sh (it sets ZEBC_UPDATE_GOLDEN=1) and review the diff.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,27 +19,16 @@
 #include "frontend/diagnostics/catalogue.h"
 #include "frontend/diagnostics/render.h"
 #include "ir/sema/lower.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
+using zebc::testing::read_file;
 
 namespace {
 
 const char* kDir = "tests/golden/sema";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> golden_inputs() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(ZEBC_SOURCE_DIR) / kDir))
-    if (e.path().extension() == ".zbd") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> golden_inputs() { return zebc::testing::golden_stems(kDir); }
 
 zebc::sema::LowerOptions options_of(const std::string& text) {
   zebc::sema::LowerOptions o;
@@ -80,7 +66,7 @@ Outcome lower_golden(const std::string& name) {
   std::ostringstream out;
   zebc::diag::TextRenderer renderer(out);
   diags.add_consumer(&renderer);
-  auto module = zebc::sema::lower_file(input, options_of(slurp(input)), sources, diags);
+  auto module = zebc::sema::lower_file(input, options_of(read_file(input)), sources, diags);
   diags.finish();
   if (!module) out << "(no module: I/O failure)\n";
   return {out.str(), diags.diagnostics()};
@@ -93,18 +79,11 @@ class GoldenSema : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenSema, DiagnosticsMatchByteForByte) {
   const std::string name = GetParam();
   Outcome got = lower_golden(name);
-  fs::path expected_path = fs::path(ZEBC_SOURCE_DIR) / kDir / (name + ".expected");
-  if (std::getenv("ZEBC_UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(expected_path, std::ios::binary) << got.text;
-    GTEST_SKIP() << "updated " << expected_path;
-  }
-  ASSERT_TRUE(fs::exists(expected_path)) << "no golden for " << name << " (run scripts/update-golden.sh)";
   EXPECT_FALSE(got.diagnostics.empty()) << "a golden input must report something";
-  EXPECT_EQ(got.text, slurp(expected_path)) << "regenerate with scripts/update-golden.sh if the change is intended";
+  zebc::testing::compare_or_update_golden(fs::path(ZEBC_SOURCE_DIR) / kDir / (name + ".expected"), got.text);
 }
 
-INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSema, ::testing::ValuesIn(golden_inputs()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSema, ::testing::ValuesIn(golden_inputs()), zebc::testing::golden_test_name);
 
 // At least 30 cases, and every code of the sema sections (Z02xx-Z04xx, and
 // Z0501-Z0529) reported by at least one of them.
