@@ -9,7 +9,7 @@
 #include "backend/compile/solve_module.h"
 #include "frontend/parse/parser.h"
 #include "ir/passes/notes.h"
-#include "ir/passes/passes.h"
+#include "ir/passes/lower_and_check.h"
 
 namespace zebc::driver {
 namespace {
@@ -112,13 +112,12 @@ FileReport check_file(const std::string& path, const CheckSettings& settings) {
   report.path = path;
   report.sources = std::make_unique<SourceManager>();
   report.diags = std::make_unique<diag::DiagnosticEngine>(*report.sources);
-  auto module = sema::lower_file(path, settings.lower, *report.sources, *report.diags);
+  auto module = ir::lower_and_check(path, settings.lower, *report.sources, *report.diags);
   if (!module) {
     report.io_failure = true;
     report.seconds = seconds_since(t0);
     return report;
   }
-  for (auto& d : ir::run_passes(*module)) report.diags->report(std::move(d));
   const std::size_t before_solving = report.diags->diagnostics().size();
 
   // One report per sign of the module, or per SEQUENCE of the file.

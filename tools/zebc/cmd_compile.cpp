@@ -34,8 +34,7 @@
 #include "backend/emit/output_files.h"
 #include "backend/emit/svg_sheet.h"
 #include "frontend/diagnostics/render.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "ir/passes/lower_and_check.h"
 #include "tools/zebc/animation_options.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/compile_outputs.h"
@@ -124,12 +123,11 @@ int run_compile(std::span<const std::string> args) {
   diag::DiagnosticEngine diags(sources);
   diag::TextRenderer text(std::cerr);
   diags.add_consumer(&text);
-  auto module = sema::lower_file(files[0], *options, sources, diags);
+  auto module = ir::lower_and_check(files[0], *options, sources, diags);
   if (!module) {
     diags.finish();
     return kExitUsage;
   }
-  for (auto& d : ir::run_passes(*module)) diags.report(std::move(d));
   if (diags.has_errors()) {
     diags.finish();
     return kExitInputErrors;

@@ -9,8 +9,7 @@
 
 #include "frontend/diagnostics/render.h"
 #include "ir/dump/json.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "ir/passes/lower_and_check.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/sema_options.h"
 
@@ -36,13 +35,9 @@ int run_ir(std::span<const std::string> args) {
   diag::TextRenderer text(std::cerr);
   diags.add_consumer(&text);
 
-  auto module = sema::lower_file(files[0], *options, sources, diags);
-  if (!module) {
-    diags.finish();
-    return kExitUsage;
-  }
-  for (auto& d : ir::run_passes(*module)) diags.report(std::move(d));
+  auto module = ir::lower_and_check(files[0], *options, sources, diags);
   diags.finish();
+  if (!module) return kExitUsage;
   if (diags.has_errors()) return kExitInputErrors;
 
   ir::DumpOptions dump;
