@@ -1,7 +1,8 @@
-// Shared by the solver benches (solve_bench, quality_bench): the stdlib
-// models and the examples lowered to IR (sema::lower_file + ir::run_passes),
-// the way `zebc compile` does it, and a readable name for a constraint
-// (its source line and text) for the reports.
+// Shared by the solver benches (solve_bench, quality_bench): the examples
+// lowered to IR (ir::lower_and_check, the way `zebc compile` does it) and a
+// readable name for a constraint (its source line and text) for the reports.
+// The thesis' signs and the statistics are backend/compile/evaluation.h's,
+// shared with `zebc eval`.
 #pragma once
 
 #include <algorithm>
@@ -14,21 +15,15 @@
 #include <fmt/format.h>
 
 #include "backend/compile/comfort_hook.h"
+#include "backend/compile/evaluation.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
 #include "frontend/diagnostics/engine.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "ir/passes/lower_and_check.h"
 
 namespace zebc::bench {
 
 inline std::filesystem::path source_dir() { return ZEBC_SOURCE_DIR; }
-
-// The seven signs of the thesis' evaluation (anatomy.md section 6).
-inline const std::vector<std::string>& thesis_signs() {
-  static const std::vector<std::string> names = {"table", "miroir", "appartement", "froid", "arbre", "a_moi", "vingt"};
-  return names;
-}
 
 // Every examples/*.zbd, sorted by name (not examples/lexicon or lib).
 inline std::vector<std::string> all_examples() {
@@ -67,10 +62,7 @@ inline LoweredFile lower_example(const std::string& name, const std::filesystem:
   diag::DiagnosticEngine diags(*out.sources);
   sema::LowerOptions options;
   options.stdlib_dir = (source_dir() / "stdlib").string();
-  out.module = sema::lower_file(path.string(), options, *out.sources, diags);
-  if (out.module) {
-    for (auto& d : ir::run_passes(*out.module)) diags.report(std::move(d));
-  }
+  out.module = ir::lower_and_check(path.string(), options, *out.sources, diags);
   out.errors = !out.module || diags.has_errors();
   return out;
 }

@@ -23,14 +23,7 @@ using namespace zebc;
 
 namespace {
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
+using compile::quantile;
 
 struct Tally {
   std::vector<double> scores;
@@ -43,7 +36,6 @@ struct Tally {
   }
   nlohmann::json json(const std::string& name) const {
     const auto n = static_cast<double>(scores.size());
-    const auto good = static_cast<double>(std::count_if(scores.begin(), scores.end(), [](double s) { return s >= 0.99; }));
     return {{"sign", name},
             {"constraints", scores.size()},
             {"min", quantile(scores, 0)},
@@ -51,7 +43,7 @@ struct Tally {
             {"q05", quantile(scores, 0.05)},
             {"q10", quantile(scores, 0.10)},
             {"median", quantile(scores, 0.5)},
-            {"share_ge_0_99", n > 0 ? good / n : 0},
+            {"share_ge_0_99", compile::share_at_least(scores, 0.99)},
             {"share_met", n > 0 ? static_cast<double>(met) / n : 0},
             {"key_postures", postures},
             {"key_postures_all_met", postures_met}};
@@ -63,7 +55,7 @@ struct Tally {
 int main(int argc, char** argv) {
   int seeds = 100;
   bool all = false, unmet = false, json = false;
-  std::vector<std::string> names = bench::thesis_signs();
+  std::vector<std::string> names = compile::thesis_evaluation_signs();
   solver::SolverParams base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -27,11 +27,11 @@
 #include <fmt/format.h>
 
 #include "backend/compile/comfort_hook.h"
+#include "backend/compile/evaluation.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
 #include "frontend/diagnostics/engine.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "ir/passes/lower_and_check.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/sema_options.h"
 #include "tools/zebc/solver_options.h"
@@ -39,21 +39,9 @@
 namespace zebc::driver {
 namespace {
 
-const char* const kSevenSigns[] = {"table", "miroir", "appartement", "froid", "arbre", "a_moi", "vingt"};
+using compile::quantile;
+using compile::share_at_least;
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-double share(const std::vector<double>& v, double at_least) {
-  if (v.empty()) return 0;
-  return static_cast<double>(std::count_if(v.begin(), v.end(), [&](double s) { return s >= at_least; })) /
-         static_cast<double>(v.size());
-}
 double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   const auto n = static_cast<double>(x.size());
   if (x.size() < 2) return 0;
@@ -124,17 +112,6 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
   std::filesystem::rename(tmp, path);
 }
 
-std::optional<ir::Module> lower_quietly(const std::string& path, const sema::LowerOptions& options,
-                                        SourceManager& sources, std::size_t& errors) {
-  diag::DiagnosticEngine diags(sources);
-  auto module = sema::lower_file(path, options, sources, diags);
-  if (module) {
-    for (auto& d : ir::run_passes(*module)) diags.report(std::move(d));
-  }
-  errors = diags.has_errors() ? 1 : 0;
-  return module;
-}
-
 int run_eval(std::span<const std::string> args) {
   std::string examples = "examples", handshapes = "tests/eval/handshapes.zbd", seeds_text, hs_text, svg;
   SemaArgs sema_args;
@@ -176,13 +153,13 @@ int run_eval(std::span<const std::string> args) {
   // The seven signs.
   std::vector<double> ik, comforts, constraint_scores;
   std::size_t accepted_explore = 0, accepted_descent = 0, solutions = 0;
-  for (const char* name : kSevenSigns) {
-    const std::string path = (std::filesystem::path(examples) / (std::string(name) + ".zbd")).string();
+  for (const std::string& name : compile::thesis_evaluation_signs()) {
+    const std::string path = (std::filesystem::path(examples) / (name + ".zbd")).string();
     SourceManager sources;
-    std::size_t errors = 0;
-    auto module = lower_quietly(path, *options, sources, errors);
+    diag::DiagnosticEngine quiet(sources);  // no consumer: `zebc check` is where to read them
+    auto module = ir::lower_and_check(path, *options, sources, quiet);
     if (!module) return kExitUsage;
-    if (errors || module->signs.empty()) {
+    if (quiet.has_errors() || module->signs.empty()) {
       std::cerr << fmt::format("zebc eval: error: {} does not compile (run zebc check {})\n", path, path);
       return kExitInputErrors;
     }
@@ -203,13 +180,13 @@ int run_eval(std::span<const std::string> args) {
   }
   const auto n = static_cast<double>(std::max<std::size_t>(1, solutions));
   std::vector<Row> rows = {
-      {"signs: key postures, IK score >= 0.99", share(ik, 0.99), 0.70},
-      {"signs: key postures, IK score >= 0.95", share(ik, 0.95), 0.75},
-      {"signs: key postures, IK score < 0.5", 1 - share(ik, 0.5), 0.10},
+      {"signs: key postures, IK score >= 0.99", share_at_least(ik, 0.99), 0.70},
+      {"signs: key postures, IK score >= 0.95", share_at_least(ik, 0.95), 0.75},
+      {"signs: key postures, IK score < 0.5", 1 - share_at_least(ik, 0.5), 0.10},
       {"signs: accepted straight from exploration", static_cast<double>(accepted_explore) / n, 0.42},
       {"signs: accepted after descent", static_cast<double>(accepted_descent) / n, 0.33},
-      {"signs: constraint scores >= 0.99", share(constraint_scores, 0.99), -1},
-      {"signs: constraint scores < 0.5", 1 - share(constraint_scores, 0.5), -1},
+      {"signs: constraint scores >= 0.99", share_at_least(constraint_scores, 0.99), -1},
+      {"signs: constraint scores < 0.5", 1 - share_at_least(constraint_scores, 0.5), -1},
       {"signs: Pearson r (IK score, comfort)", pearson(ik, comforts), 0.0113, false},
       {"signs: IK score, minimum", quantile(ik, 0), -1, false},
       {"signs: IK score, 10 % quantile", quantile(ik, 0.1), -1, false},
@@ -225,8 +202,8 @@ int run_eval(std::span<const std::string> args) {
     hs_note = fmt::format("handshapes: {} not found: part left out", handshapes);
   } else {
     SourceManager sources;
-    std::size_t errors = 0;
-    auto module = lower_quietly(handshapes, *options, sources, errors);
+    diag::DiagnosticEngine quiet(sources);
+    auto module = ir::lower_and_check(handshapes, *options, sources, quiet);
     if (!module) return kExitUsage;
     // A sign that did not lower (a macro missing from the stdlib) is not in the module.
     std::ifstream in(handshapes);
@@ -254,9 +231,9 @@ int run_eval(std::span<const std::string> args) {
     }
     if (!thumb.empty()) {
       rows.push_back({"handshapes: thumb score, minimum", quantile(thumb, 0), 0.694, false});
-      rows.push_back({"handshapes: thumb scores > 0.92", share(thumb, 0.92 + 1e-12), 0.90});
-      rows.push_back({"handshapes: thumb scores > 0.98", share(thumb, 0.98 + 1e-12), 0.70});
-      rows.push_back({"handshapes: thumb scores >= 0.98 (goal 100 %)", share(thumb, 0.98), -1});
+      rows.push_back({"handshapes: thumb scores > 0.92", share_at_least(thumb, 0.92 + 1e-12), 0.90});
+      rows.push_back({"handshapes: thumb scores > 0.98", share_at_least(thumb, 0.98 + 1e-12), 0.70});
+      rows.push_back({"handshapes: thumb scores >= 0.98 (goal 100 %)", share_at_least(thumb, 0.98), -1});
       rows.push_back({"handshapes: thumb score, median", quantile(thumb, 0.5), -1, false});
     }
   }
