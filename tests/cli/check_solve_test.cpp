@@ -18,10 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/support/process.h"
+#include "tests/support/golden.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using zebc::testing::compare_or_update_golden;
 using zebc::testing::read_file;
 using zebc::testing::run_zebc;
 using zebc::testing::RunResult;
@@ -32,18 +33,7 @@ namespace {
 const char* kGoldenDir = "tests/golden/solve";
 const char* kLexicon = "tests/data/lexicon_with_error";
 
-bool updating() {
-  const char* v = std::getenv("ZEBC_UPDATE_GOLDEN");
-  return v && std::string(v) == "1";
-}
-
-std::vector<std::string> golden_inputs() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(ZEBC_SOURCE_DIR) / kGoldenDir))
-    if (e.path().extension() == ".zbd") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> golden_inputs() { return zebc::testing::golden_stems(kGoldenDir); }
 
 // A reproducible check: fixed seed, one job unless told, no time.
 RunResult check(std::vector<std::string> args, const std::string& jobs = "1") {
@@ -51,14 +41,6 @@ RunResult check(std::vector<std::string> args, const std::string& jobs = "1") {
   std::vector<std::string> all{"check", "--no-time", "--seed", "1", "--jobs", jobs, "--stdlib", "stdlib"};
   all.insert(all.end(), args.begin(), args.end());
   return run_zebc(all, 300);
-}
-
-void compare_or_update(const std::string& path, const std::string& actual) {
-  if (updating()) {
-    std::ofstream(path, std::ios::binary) << actual;
-    return;
-  }
-  EXPECT_EQ(actual, read_file(path)) << path << ": regenerate with scripts/update-golden.sh if the change is intended";
 }
 
 // Runs a python checker on `document`: its exit code, stdout and stderr.
@@ -107,12 +89,12 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
   EXPECT_EQ(text.signal, 0);
   EXPECT_TRUE(text.exit_code == 0 || text.exit_code == 1) << text.err;
   EXPECT_TRUE(text.out.empty());
-  compare_or_update(base + ".expected", text.err);
+  compare_or_update_golden(base + ".expected", text.err);
 
   RunResult as_json = check({"--format", "json", input});
   EXPECT_EQ(as_json.exit_code, text.exit_code);
   EXPECT_TRUE(json::accept(as_json.out)) << as_json.out;
-  compare_or_update(base + ".json", as_json.out);
+  compare_or_update_golden(base + ".json", as_json.out);
 
   RunResult sarif = check({"--format", "sarif", input});
   EXPECT_EQ(sarif.exit_code, text.exit_code);
@@ -121,19 +103,18 @@ TEST_P(GoldenSolve, TextJsonAndSarifMatchTheGoldens) {
   // another stage adds a code, so the golden leaves it out (ruleId stays).
   json results = log["runs"][0]["results"];
   for (auto& r : results) r.erase("ruleIndex");
-  compare_or_update(base + ".sarif.json", results.dump(2) + "\n");
+  compare_or_update_golden(base + ".sarif.json", results.dump(2) + "\n");
   Checked valid = validate_sarif(sarif.out);
   EXPECT_EQ(valid.status, 0) << valid.err;
 }
 
-INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSolve, ::testing::ValuesIn(golden_inputs()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(Inputs, GoldenSolve, ::testing::ValuesIn(golden_inputs()), zebc::testing::golden_test_name);
 
 TEST(GoldenSolveSet, EverySolvingCodeHasAGolden) {
   std::string all;
   for (const auto& n : golden_inputs())
     all += read_file(fs::path(ZEBC_SOURCE_DIR) / kGoldenDir / (n + ".expected"));
-  for (const char* code : {"error[Z0601]", "warning[Z0602]", "note[Z0603]", "warning[Z0604]"})
+  for (const char* code : {"error[Z0601]", "warning[Z0602]", "note[Z0603]", "warning[Z0604]", "warning[Z0606]"})
     EXPECT_NE(all.find(code), std::string::npos) << code << " has no golden";
 }
 
@@ -169,7 +150,7 @@ TEST(CheckSolve, WarningsFailOnlyWithWerror) {
 
 TEST(CheckSolve, TheSummaryGivesTheWorstConstraintAndWhere) {
   RunResult r = check({"tests/golden/solve"});
-  EXPECT_NE(r.err.find("zebc check: 4 files, 4 signs, 4 key postures: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("zebc check: 5 files, 5 signs, 5 key postures: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("zebc check: worst constraint score 0.0000 ("), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(") at tests/golden/solve/out_of_reach.zbd:4:5 in key posture 1 of `out_of_reach`"),
             std::string::npos)
@@ -198,7 +179,7 @@ TEST(CheckSolve, TheOutputIsTheSameWithOneAndTwoJobs) {
 TEST(CheckSolve, NoSolveStopsBeforeSolving) {
   RunResult r = check({"--no-solve", "tests/golden/solve"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "zebc check: 4 files, 4 signs, 4 key postures: 0 errors, 0 warnings\n");
+  EXPECT_EQ(r.err, "zebc check: 5 files, 5 signs, 5 key postures: 0 errors, 0 warnings\n");
 }
 
 // Issue 8: "a lexicon file with an error makes zebc check exit 1 with that
@@ -248,6 +229,34 @@ TEST(CheckLexicon, AFileWithAnErrorFailsInEveryFormat) {
   EXPECT_NE(broken["cases"][0]["text"].get<std::string>().find("error[Z0201]: unknown site `@PX`"), std::string::npos);
 }
 
+// A stdlib file is `<stdlib>/NAME` in the text and the JSON wherever the
+// stdlib is, and in SARIF NAME against the base STDLIB, which the run
+// resolves to the stdlib directory (a valid 2.1.0 log).
+TEST(CheckStdlibNames, StdlibFilesAreNamedTheSameWhereverTheStdlibIs) {
+  const std::string input = "tests/golden/check/conflict_with_macro.zbd";
+  RunResult relative = check({"--no-solve", input});
+  fs::current_path(ZEBC_SOURCE_DIR);
+  RunResult absolute = run_zebc({"check", "--no-time", "--no-solve", "--stdlib", std::string(ZEBC_SOURCE_DIR) + "/stdlib", input});
+  RunResult beside = run_zebc({"check", "--no-time", "--no-solve", input});  // the stdlib beside the binary
+  EXPECT_NE(relative.err.find("\n<stdlib>/fingers.zbd:56:3: note: first oriented here\n"), std::string::npos)
+      << relative.err;
+  EXPECT_EQ(absolute.err, relative.err);
+  EXPECT_EQ(beside.err, relative.err);
+
+  json doc = json::parse(check({"--no-solve", "--format", "json", input}).out);
+  EXPECT_EQ(doc["diagnostics"][0]["notes"][0]["range"]["file"], "<stdlib>/fingers.zbd") << doc.dump(2);
+
+  RunResult sarif = check({"--no-solve", "--format", "sarif", input});
+  json log = json::parse(sarif.out);
+  const json& note = log["runs"][0]["results"][0]["relatedLocations"][0]["physicalLocation"]["artifactLocation"];
+  EXPECT_EQ(note["uri"], "fingers.zbd") << note.dump();
+  EXPECT_EQ(note["uriBaseId"], "STDLIB") << note.dump();
+  const std::string base = log["runs"][0]["originalUriBaseIds"]["STDLIB"]["uri"].get<std::string>();
+  EXPECT_EQ(base, "file://" + fs::weakly_canonical(fs::path(ZEBC_SOURCE_DIR) / "stdlib").generic_string() + "/");
+  Checked valid = validate_sarif(sarif.out);
+  EXPECT_EQ(valid.status, 0) << valid.err;
+}
+
 // One test case per sign, failures carrying the diagnostics; warnings fail
 // a case only with --werror.
 TEST(CheckJunit, OneSuitePerFileOneCasePerSignCountsRight) {
@@ -255,8 +264,8 @@ TEST(CheckJunit, OneSuitePerFileOneCasePerSignCountsRight) {
   Checked structure = validate_junit(r.out);
   ASSERT_EQ(structure.status, 0) << structure.err << r.out;
   json counts = json::parse(structure.out);
-  EXPECT_EQ(counts["tests"], 6);
-  ASSERT_EQ(counts["suites"].size(), 6u);
+  EXPECT_EQ(counts["tests"], 7);
+  ASSERT_EQ(counts["suites"].size(), 7u);
   for (const auto& s : counts["suites"]) EXPECT_EQ(s["tests"], 1) << s["name"];
   // Errors: the two unreachable targets and the unknown site.
   EXPECT_EQ(counts["failures"], 3) << structure.out;
@@ -264,7 +273,7 @@ TEST(CheckJunit, OneSuitePerFileOneCasePerSignCountsRight) {
   RunResult strict = check({"--format", "junit", "--werror", "tests/golden/solve", kLexicon});
   Checked strict_structure = validate_junit(strict.out);
   ASSERT_EQ(strict_structure.status, 0) << strict_structure.err;
-  EXPECT_EQ(json::parse(strict_structure.out)["failures"], 5);
+  EXPECT_EQ(json::parse(strict_structure.out)["failures"], 6);
 }
 
 TEST(CheckJunit, TheValidatorRejectsWrongCounts) {
