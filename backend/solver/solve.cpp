@@ -120,7 +120,7 @@ std::vector<int> diverse_best(const Model& model, const Group& g, const std::vec
 
 GroupOutcome solve_group(const Model& model, const Group& g, const Posture& current, const Posture& anchor,
                          std::uint64_t seed, const SolverParams& p, const Comfort& comfort,
-                         const Collisions* collisions) {
+                         const Collisions* collisions, int batches = kRefineRounds) {
   GroupOutcome out;
   const int jobs = p.jobs;
   std::vector<std::unique_ptr<Workspace>> spaces;
@@ -151,7 +151,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   // are; with stop_at_first_accepted, the candidates after the first
   // accepted one are stopped at once. A group settled in its first batch
   // costs nothing more.
-  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * kRefineRounds);
+  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * batches);
   const int available = static_cast<int>(picked.size());
   std::vector<std::unique_ptr<Workspace>> own;
   std::vector<std::unique_ptr<Refinement>> runs;
@@ -164,7 +164,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   };
   int first_accepted = std::numeric_limits<int>::max();
   int m = 0;
-  for (int batch = 0; batch < kRefineRounds && m < available; ++batch) {
+  for (int batch = 0; batch < batches && m < available; ++batch) {
     const int begin = m;
     m = std::min(available, m + p.refine_count);
     for (int j = begin; j < m; ++j) {
@@ -389,8 +389,10 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
           if (trunk[static_cast<std::size_t>(k)]) straight[k] = rest[k];
         }
         dependencies::apply_all_dependencies(model, straight);
+        // One batch: a group the arms alone do not settle among the M best
+        // is left to the trunk-free solve and its further batches.
         held = solve_group(model, upright, straight, start, group_seed, group_params, hook,
-                           can_collide(upright) ? &collisions : nullptr);
+                           can_collide(upright) ? &collisions : nullptr, 1);
         held_depth = depth_of(held, upright);
         tried_upright = true;
         // Settled upright: accepted, through nothing.
