@@ -151,8 +151,6 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   // are; with stop_at_first_accepted, the candidates after the first
   // accepted one are stopped at once. A group settled in its first batch
   // costs nothing more.
-  const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * batches);
-  const int available = static_cast<int>(picked.size());
   std::vector<std::unique_ptr<Workspace>> own;
   std::vector<std::unique_ptr<Refinement>> runs;
   kinematics::Data round_data(model);
@@ -164,14 +162,37 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   };
   int first_accepted = std::numeric_limits<int>::max();
   int m = 0;
-  for (int batch = 0; batch < batches && m < available; ++batch) {
+  for (int batch = 0; batch < batches; ++batch) {
+    // Picked batch by batch: the greedy choice of the first k diverse
+    // candidates does not depend on how many are asked for after them, and
+    // most groups need one batch.
+    const std::vector<int> picked = diverse_best(model, g, candidates, scores, p, p.refine_count * (batch + 1));
+    const int available = static_cast<int>(picked.size());
+    if (m >= available) break;
     const int begin = m;
     m = std::min(available, m + p.refine_count);
-    for (int j = begin; j < m; ++j) {
+    auto launch = [&](int j) {
       own.push_back(std::make_unique<Workspace>(g));
       runs.push_back(std::make_unique<Refinement>(
           g, *own.back(), candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p));
+    };
+    if (p.stop_at_first_accepted) {
+      // One candidate after the other, each to its end, up to the first
+      // accepted one (the order is the candidates': the same for any
+      // thread count).
+      for (int j = begin; j < m; ++j) {
+        launch(j);
+        runs.back()->run(std::numeric_limits<int>::max());
+        if (runs.back()->result().accepted) {
+          first_accepted = j;
+          m = j + 1;
+          break;
+        }
+      }
+      if (first_accepted < m) break;
+      continue;
     }
+    for (int j = begin; j < m; ++j) launch(j);
     int grace = -1;  // rounds left to the unaccepted candidates, once one is settled
     bool any_settled = false;
     for (;;) {
