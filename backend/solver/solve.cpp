@@ -37,7 +37,7 @@ constexpr double kSelectPenalty = 10.0;
 // that the best M explored postures do not solve often has a solution among
 // the next ones (measured on the lexicon: docs/solver.md, "Refinement
 // rounds"), and a group solved in the first round costs nothing more.
-constexpr int kRefineRounds = 4;
+constexpr int kRefineBatches = 4;
 
 double collision_depth(const Model& model, const Collisions* c, const kinematics::Data& data) {
   return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
@@ -120,7 +120,7 @@ std::vector<int> diverse_best(const Model& model, const Group& g, const std::vec
 
 GroupOutcome solve_group(const Model& model, const Group& g, const Posture& current, const Posture& anchor,
                          std::uint64_t seed, const SolverParams& p, const Comfort& comfort,
-                         const Collisions* collisions, int batches = kRefineRounds) {
+                         const Collisions* collisions, int batches = kRefineBatches) {
   GroupOutcome out;
   const int jobs = p.jobs;
   std::vector<std::unique_ptr<Workspace>> spaces;
@@ -141,7 +141,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
 
   // 2-3. The M best, diverse, refined; while none of them is settled (an
   // accepted candidate that collides with nothing: the selection prefers
-  // those), the next M diverse ones, up to kRefineRounds batches.
+  // those), the next M diverse ones, up to kRefineBatches batches.
   //
   // The candidates of a batch are refined side by side in rounds of
   // `refine_round` iterations, each with its own workspace (a candidate may
