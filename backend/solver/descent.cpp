@@ -428,10 +428,4 @@ Refined Refinement::result() const {
   return Refined{q_, score_, it_, accepted_};
 }
 
-Refined refine(const Group& g, Workspace& w, Posture q, const Posture& anchor, const SolverParams& p) {
-  Refinement r(g, w, std::move(q), anchor, p);
-  r.run(std::numeric_limits<int>::max());
-  return r.result();
-}
-
 }  // namespace zebc::solver

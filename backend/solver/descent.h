@@ -103,8 +103,5 @@ class Refinement {
   bool accepted_ = false;
 };
 
-// Refines `posture` (already within its dependencies) to the end.
-Refined refine(const Group& group, Workspace& w, Posture posture, const Posture& anchor,
-               const SolverParams& params);
 
 }  // namespace zebc::solver

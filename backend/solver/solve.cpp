@@ -148,8 +148,8 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   // move to another thread between rounds). Between rounds, on states every
   // thread count reaches alike: once a candidate is settled, the unaccepted
   // others get `refine_grace` more rounds and are then stopped where they
-  // are; with stop_at_first_accepted, the candidates after the first
-  // accepted one are stopped at once. A group settled in its first batch
+  // are. With stop_at_first_accepted, candidates are refined one after the
+  // other up to the first accepted one. A group settled in its first batch
   // costs nothing more.
   std::vector<std::unique_ptr<Workspace>> own;
   std::vector<std::unique_ptr<Refinement>> runs;
@@ -204,13 +204,6 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
       parallel_for(static_cast<int>(active.size()), jobs, [&](int i, int) {
         runs[static_cast<std::size_t>(active[static_cast<std::size_t>(i)])]->run(p.refine_round);
       });
-      for (int j = begin; j < m; ++j) {
-        const Refinement& r = *runs[static_cast<std::size_t>(j)];
-        if (r.finished() && r.result().accepted) first_accepted = std::min(first_accepted, j);
-      }
-      if (p.stop_at_first_accepted && first_accepted < m) {
-        for (int j = first_accepted + 1; j < m; ++j) runs[static_cast<std::size_t>(j)]->stop();
-      }
       for (int j = begin; j < m && !any_settled; ++j) any_settled = settled(*runs[static_cast<std::size_t>(j)]);
       if (any_settled) {
         grace = grace < 0 ? p.refine_grace : grace - 1;
@@ -219,7 +212,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
         }
       }
     }
-    if (any_settled || (p.stop_at_first_accepted && first_accepted < m)) break;
+    if (any_settled) break;
   }
   std::vector<Refined> refined;
   for (int j = 0; j < m; ++j) refined.push_back(runs[static_cast<std::size_t>(j)]->result());

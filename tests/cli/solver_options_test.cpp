@@ -31,6 +31,8 @@ TEST(SolverOptions, BadValuesAreUsageErrorsThatNameTheOption) {
       {{"--explore", "-1"}, "exploration_count must be >= 0"},
       {{"--explore", "4.5"}, "invalid --explore `4.5`: expected an integer"},
       {{"--refine", "0"}, "refine_count must be >= 1"},
+      {{"--refine-round", "0"}, "refine_round must be >= 1"},
+      {{"--refine-grace", "-1"}, "refine_grace must be >= 0"},
       {{"--acceptance", "1.5"}, "acceptance must be in (0, 1]"},
       {{"--step", "nan"}, "invalid --step `nan`: expected a number"},
       {{"--method", "newton"}, "invalid --method `newton`: expected dls or jt"},
@@ -64,6 +66,12 @@ TEST(SolverOptions, GoodValuesAreTaken) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"seed\": 7"), std::string::npos);
   EXPECT_NE(r.out.find("\"exploration_count\": 16"), std::string::npos);
+  auto tuned = run_zebc({"compile", "--stdlib", "stdlib", "examples/moi.zbd", "--refine-round", "3", "--refine-grace",
+                         "0", "--free-trunk"});
+  EXPECT_EQ(tuned.exit_code, 0) << tuned.err;
+  EXPECT_NE(tuned.out.find("\"refine_round\": 3"), std::string::npos);
+  EXPECT_NE(tuned.out.find("\"refine_grace\": 0"), std::string::npos);
+  EXPECT_NE(tuned.out.find("\"upright_first\": false"), std::string::npos);
 }
 
 }  // namespace
