@@ -124,20 +124,20 @@ TEST(Lexicon, EveryFileCompiles) {
 }
 
 // Signs that the default solver settings (seed 1) solve with every
-// constraint met, key posture by key posture: a regression guard. The rest
-// of the lexicon is not there yet (examples/lexicon/README.md, "Solving").
+// constraint met, key posture by key posture: a regression guard. Today that
+// is the whole lexicon (examples/lexicon/README.md, "Solving").
 TEST(Lexicon, FullySolvedSignsStaySolved) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  // The 66 signs met in full at seed 1 when this list was last measured
+  // The 72 signs met in full at seed 1 when this list was last measured
   // (2026-12-17; examples/lexicon/README.md, "Solving").
   const char* const kSolved[] = {
-      "acheter", "aider", "aimer", "aller", "annee", "apprendre", "arreter", "aujourdhui", "bebe", "bien",
-      "boire", "bonjour", "cafe", "chaise", "chat", "comprendre", "content", "demain", "donner", "dormir",
-      "ecrire", "enfant", "famille", "femme", "fenetre", "feu", "fini", "fleur", "grand", "heure", "hier",
-      "homme", "il", "lait", "lire", "lune", "lunettes", "manger", "matin", "medecin", "nous", "nuit", "oiseau",
-      "ordinateur", "oui", "pain", "payer", "penser", "petit", "pleurer", "poisson", "question", "regarder",
-      "rencontrer", "savoir", "signer", "soir", "soleil", "sourd", "telephone", "toi", "travail", "triste",
-      "velo", "venir", "voir"};
+      "acheter", "aider", "aimer", "aller", "annee", "apprendre", "argent", "arreter", "au_revoir", "aujourdhui",
+      "bebe", "bien", "boire", "bonjour", "cafe", "chaise", "chat", "comprendre", "content", "demain", "donner",
+      "dormir", "ecrire", "enfant", "famille", "fatigue", "femme", "fenetre", "feu", "fini", "fleur", "grand", "heure",
+      "hier", "homme", "il", "lait", "lire", "lune", "lunettes", "manger", "matin", "medecin", "non", "nous", "nuit",
+      "oiseau", "ordinateur", "oui", "pain", "payer", "penser", "petit", "pleurer", "poisson", "porte", "prendre",
+      "question", "regarder", "rencontrer", "savoir", "signer", "soir", "soleil", "sourd", "telephone", "toi",
+      "travail", "triste", "velo", "venir", "voir"};
   for (const char* sign : kSolved) {
     SCOPED_TRACE(sign);
     auto r = run_zebc({"compile", "--stdlib", "stdlib", "examples/lexicon/" + std::string(sign) + ".zbd", "-o",
