@@ -25,6 +25,12 @@ struct Data {
   // Per DOF: its world rotation axis (unit, sign included) through the joint
   // of its bone, for the Jacobians.
   Eigen::Matrix3Xd dof_axis;
+
+  // The posture the frames above were computed for (empty until the first
+  // forward_kinematics), and per bone whether the last call recomputed it:
+  // what the incremental forward_kinematics compares against.
+  Posture computed;
+  std::vector<char> recomputed;
 };
 
 }  // namespace zebc::kinematics

@@ -1,5 +1,6 @@
 #include "backend/kinematics/forward_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -28,29 +29,35 @@ Eigen::Quaterniond local_rotation(const Model& model, const Posture& posture, Bo
   return q;
 }
 
+namespace {
+// One bone's frame from its parent's and its DOFs (data.posture).
+void bone_frame(const Model& model, Data& data, std::size_t b) {
+  const int parent = model.bone_parent[b];
+  Eigen::Quaterniond q;
+  if (parent < 0) {
+    q = model.bone_rest[b];
+    data.joint_position[b] = model.bone_offset[b];
+  } else {
+    const auto p = static_cast<std::size_t>(parent);
+    q = data.joint_rotation[p] * model.bone_rest[b];
+    data.joint_position[b] = data.joint_position[p] + data.joint_rotation[p] * model.bone_offset[b];
+  }
+  // Each DOF turns about its axis as carried by the rotations before it
+  // (q_rest * qZ * qY * qX): record that world axis for the Jacobians.
+  for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b]; ++k) {
+    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(k)];
+    data.dof_axis.col(k) = q * (dof.sign * unit_axis(dof.axis));
+    q = q * axis_rotation(dof.axis, dof.sign * data.posture[k]);
+  }
+  data.joint_rotation[b] = q.normalized();
+}
+}  // namespace
+
 void forward_kinematics(const Model& model, Data& data) {
   const int n = model.bone_count();
-  for (int i = 0; i < n; ++i) {
-    const auto b = static_cast<std::size_t>(i);
-    const int parent = model.bone_parent[b];
-    Eigen::Quaterniond q;
-    if (parent < 0) {
-      q = model.bone_rest[b];
-      data.joint_position[b] = model.bone_offset[b];
-    } else {
-      const auto p = static_cast<std::size_t>(parent);
-      q = data.joint_rotation[p] * model.bone_rest[b];
-      data.joint_position[b] = data.joint_position[p] + data.joint_rotation[p] * model.bone_offset[b];
-    }
-    // Each DOF turns about its axis as carried by the rotations before it
-    // (q_rest * qZ * qY * qX): record that world axis for the Jacobians.
-    for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b]; ++k) {
-      const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(k)];
-      data.dof_axis.col(k) = q * (dof.sign * unit_axis(dof.axis));
-      q = q * axis_rotation(dof.axis, dof.sign * data.posture[k]);
-    }
-    data.joint_rotation[b] = q.normalized();
-  }
+  for (int i = 0; i < n; ++i) bone_frame(model, data, static_cast<std::size_t>(i));
+  data.computed = data.posture;
+  std::fill(data.recomputed.begin(), data.recomputed.end(), 1);
 }
 
 void forward_kinematics(const Model& model, Data& data, const Posture& posture) {
@@ -58,7 +65,24 @@ void forward_kinematics(const Model& model, Data& data, const Posture& posture) 
     throw std::invalid_argument("forward_kinematics: the posture or the data was not made for this model");
   }
   data.posture = posture;
-  forward_kinematics(model, data);
+  if (data.computed.size() != posture.size()) {
+    forward_kinematics(model, data);
+    return;
+  }
+  // Bones come parents first: a bone is recomputed when one of its DOFs
+  // changed or its parent was.
+  const int n = model.bone_count();
+  for (int i = 0; i < n; ++i) {
+    const auto b = static_cast<std::size_t>(i);
+    const int parent = model.bone_parent[b];
+    bool changed = parent >= 0 && data.recomputed[static_cast<std::size_t>(parent)];
+    for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b] && !changed; ++k) {
+      changed = !(posture[k] == data.computed[k]);
+    }
+    data.recomputed[b] = changed ? 1 : 0;
+    if (changed) bone_frame(model, data, b);
+  }
+  data.computed = posture;
 }
 
 Eigen::Vector3d joint_position(const Data& data, BoneId bone) { return data.joint_position[bone.index()]; }

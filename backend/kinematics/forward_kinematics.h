@@ -22,7 +22,12 @@ Eigen::Quaterniond local_rotation(const Model& model, const Posture& posture, Bo
 // Fills data.joint_rotation / joint_position / dof_axis from data.posture.
 void forward_kinematics(const Model& model, Data& data);
 // Same, after copying `posture` into data.posture; throws std::invalid_argument
-// if the posture's size or the data do not match the model.
+// if the posture's size or the data do not match the model. Incremental: only
+// the bones whose DOFs differ from the posture of the previous call on `data`
+// (data.computed), and the bones below them, are recomputed, with the same
+// arithmetic, so the frames are bit for bit those of a full pass. (The
+// solver's candidates move one group's DOFs: a hand's fingers are 4 bones
+// of 70.)
 void forward_kinematics(const Model& model, Data& data, const Posture& posture);
 
 // These read the frames of the last forward_kinematics call.
