@@ -138,9 +138,13 @@ ConstraintValue evaluate(const Model& model, const kinematics::Data& data, const
 std::vector<int> constraint_dofs(const Model& model, const Constraint& c) {
   std::vector<int> dofs;
   skeleton::BoneId stop;
-  const skeleton::BoneId rigid = c.target.rigid_in;
-  if (c.target.is_live() && rigid.valid() && skeleton::is_ancestor_or_self(model, rigid, c.subject.bone)) {
-    stop = rigid;  // relative to B: invariant to B's own and its ancestors' DOFs
+  if (c.target.is_live() && c.target.rigid_in.valid()) {
+    // The subject and a target rigid in B both move rigidly with their
+    // lowest common ancestor A (B itself when B carries the subject; the
+    // palm for a thumb pad placed on the index pad): the constraint is
+    // invariant to A's own and its ancestors' DOFs.
+    stop = c.target.rigid_in;
+    while (stop.valid() && !skeleton::is_ancestor_or_self(model, stop, c.subject.bone)) stop = model.parent(stop);
   }
   add_chain(model, c.subject.bone, stop, dofs);
   if (c.target.is_live()) {

@@ -57,10 +57,10 @@ struct Target {
   // target is held fixed within an iteration.
   LiveJacobian jacobian;
   // The bone the target is rigidly attached to, if any (a site or vector of
-  // that bone; declared for an expression). When it is an ancestor of the
-  // subject, the constraint only depends on the DOFs between them, which lets
-  // the solver split a hand's fingers from the arm (subproblems.h). The bones
-  // the target reads must then all lie at or below B (a thumb pad placed
+  // that bone; declared for an expression). The constraint then only depends
+  // on the DOFs below the lowest common ancestor of B and the subject, which
+  // lets the solver split a hand's fingers from the arm (subproblems.h). The
+  // bones the target reads must all lie at or below B (a thumb pad placed
   // relative to the index tip and the palm: B = the palm).
   skeleton::BoneId rigid_in;
   // Every bone the target reads: their chains are movable and couple groups.

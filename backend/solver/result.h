@@ -25,7 +25,7 @@ struct ConstraintResult {
 };
 
 struct SolveStatistics {
-  int subproblems = 0;  // independent groups of constraints solved separately
+  int subproblems = 0;  // groups solved one after the other: independent ones, and a group's arm and hand stages
   int explored = 0;     // candidate postures scored (random draws + the start)
   int refined = 0;      // candidates refined by gradient descent
   int iterations = 0;   // descent iterations over all refined candidates

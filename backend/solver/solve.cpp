@@ -350,18 +350,27 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
   Posture current = start;
   std::vector<char> moves(static_cast<std::size_t>(model.dof_count()), 0);
   SolveStatistics stats;
-  stats.subproblems = static_cast<int>(groups.size());
   stats.from_exploration = !groups.empty();
-  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
-    std::vector<const Constraint*> members;
-    for (int c : groups[gi].constraints) members.push_back(&problem.constraints[static_cast<std::size_t>(c)]);
-    // Each group's share of the acceptance threshold, so that the product of
-    // the groups' scores passes it when every group passes its own.
+  // Each group's share of the acceptance threshold, so that the product of
+  // the groups' scores passes it when every group passes its own.
+  auto params_for = [&](std::size_t members) {
     SolverParams group_params = params;
-    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(members.size()) /
+    group_params.acceptance = std::pow(params.acceptance, static_cast<double>(members) /
                                                               static_cast<double>(problem.constraints.size()));
-    const Group g = make_group(model, members, groups[gi].dofs, group_params);
+    return group_params;
+  };
+  auto members_of = [&](const ConstraintGroup& cg) {
+    std::vector<const Constraint*> members;
+    for (int c : cg.constraints) members.push_back(&problem.constraints[static_cast<std::size_t>(c)]);
+    return members;
+  };
+  // Solves one group from `current` and moves `current` to its posture.
+  auto solve_one = [&](const ConstraintGroup& cg, std::uint64_t group_seed) {
+    const std::vector<const Constraint*> members = members_of(cg);
+    const SolverParams group_params = params_for(members.size());
+    const Group g = make_group(model, members, cg.dofs, group_params);
     for (int k : g.movable) moves[static_cast<std::size_t>(k)] = 1;
+    ++stats.subproblems;
     // Only groups that place or orient a body part carrying a capsule (a
     // hand, an arm) are penalised: a group of finger constraints moves the
     // arm only as noise (its targets follow the palm), and judging its
@@ -372,7 +381,6 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
                return c->subject.bone.valid() && capsules.moves_capsule[c->subject.bone.index()];
              });
     };
-    const std::uint64_t group_seed = derive_seed(problem_seed, gi);
     // Upright first: the arms alone, the trunk held upright (at rest); the
     // trunk joins only if that cannot be accepted without going through the
     // body. The descent would otherwise bend the trunk freely, the
@@ -386,15 +394,20 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
       kinematics::forward_kinematics(model, judge, outcome.posture);
       return collision_depth(model, &collisions, judge);
     };
+    auto count = [&](const GroupOutcome& outcome) {
+      stats.explored += outcome.explored;
+      stats.refined += outcome.refined;
+      stats.iterations += outcome.iterations;
+    };
     GroupOutcome held;
     double held_depth = 0;
     bool tried_upright = false;
     if (params.upright_first) {
       std::vector<int> arms;
-      for (int k : groups[gi].dofs) {
+      for (int k : cg.dofs) {
         if (!trunk[static_cast<std::size_t>(k)]) arms.push_back(k);
       }
-      if (arms.size() < groups[gi].dofs.size() && !arms.empty()) {
+      if (arms.size() < cg.dofs.size() && !arms.empty()) {
         const Group upright = make_group(model, members, std::move(arms), group_params);
         // The trunk at rest: upright, whatever the previous key posture
         // needed (a trunk bent for one key posture is not kept for the next).
@@ -412,17 +425,13 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
         // Settled upright: accepted, through nothing.
         solved = held.accepted && held_depth <= 0;
         o = held;
-        stats.explored += held.explored;
-        stats.refined += held.refined;
-        stats.iterations += held.iterations;
+        count(held);
       }
     }
     if (!solved) {
       GroupOutcome freed = solve_group(model, g, current, start, group_seed, group_params, hook,
                                        can_collide(g) ? &collisions : nullptr);
-      stats.explored += freed.explored;
-      stats.refined += freed.refined;
-      stats.iterations += freed.iterations;
+      count(freed);
       // The trunk-free posture replaces the upright one when it is accepted
       // and the upright one is not, when both are and it goes through the
       // body less, or when neither is and its IK score is higher.
@@ -433,6 +442,41 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
     }
     current = o.posture;
     stats.from_exploration = stats.from_exploration && o.from_exploration;
+    return o;
+  };
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const std::uint64_t group_seed = derive_seed(problem_seed, gi);
+    // The arm, then each hand's fingers (subproblems.h, stage_hands); the
+    // whole group together only if the stages do not meet it.
+    if (const auto staged = params.split_subproblems ? stage_hands(model, problem, groups[gi]) : std::nullopt) {
+      const Posture before = current;
+      const SolveStatistics stats_before = stats;
+      solve_one(staged->arm, group_seed);
+      for (std::size_t h = 0; h < staged->hands.size(); ++h) {
+        solve_one(staged->hands[h], derive_seed(group_seed, h + 1));
+      }
+      const std::vector<const Constraint*> members = members_of(groups[gi]);
+      const SolverParams group_params = params_for(members.size());
+      const Group whole = make_group(model, members, groups[gi].dofs, group_params);
+      Workspace w(whole);
+      const double staged_score = ik_score(whole, w, current);
+      if (staged_score >= group_params.acceptance || w.all_met) continue;
+      // Not met in stages: the whole group from the start posture, as if
+      // the stages had not run, keeping the staged posture if it scores
+      // higher than an unaccepted joint solve.
+      const Posture staged_posture = current;
+      const bool from_exploration = stats.from_exploration;
+      current = before;
+      stats.from_exploration = stats_before.from_exploration;
+      const GroupOutcome joint = solve_one(groups[gi], group_seed);
+      stats.subproblems -= 1;  // the stages counted; the joint solve is a retry
+      if (!joint.accepted && joint.ik_score < staged_score) {
+        current = staged_posture;
+        stats.from_exploration = from_exploration;
+      }
+      continue;
+    }
+    solve_one(groups[gi], group_seed);
   }
   Solution s = report(model, problem, moves, std::move(current), params, hook, collisions);
   s.stats = stats;

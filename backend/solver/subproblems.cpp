@@ -12,6 +12,33 @@ int find_root(std::vector<int>& parent, int i) {
   }
   return i;
 }
+
+// Per bone, the hand whose finger or thumb it belongs to (the bone lies in a
+// sub-block of `hand_l`/`hand_r` other than the hand's entry, the wrist and
+// palm), as that hand block's index; -1 for every other bone.
+std::vector<int> finger_hand(const Model& model) {
+  std::vector<int> out(static_cast<std::size_t>(model.bone_count()), -1);
+  for (const char* name : {"hand_l", "hand_r"}) {
+    const auto hand = skeleton::find_block(model, name);
+    if (!hand) continue;
+    for (int b = 0; b < model.bone_count(); ++b) {
+      skeleton::BlockId below;
+      for (skeleton::BlockId k = model.bone_block[static_cast<std::size_t>(b)]; k.valid(); k = model.blocks[k].parent) {
+        if (k == *hand) {
+          if (below.valid() && below != model.blocks[*hand].entry) out[static_cast<std::size_t>(b)] = hand->value;
+          break;
+        }
+        below = k;
+      }
+    }
+  }
+  return out;
+}
+
+void sort_unique(std::vector<int>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
 }  // namespace
 
 std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& problem, bool split) {
@@ -52,11 +79,114 @@ std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& pr
     g.constraints.push_back(i);
     g.dofs.insert(g.dofs.end(), dofs[static_cast<std::size_t>(i)].begin(), dofs[static_cast<std::size_t>(i)].end());
   }
-  for (ConstraintGroup& g : groups) {
-    std::sort(g.dofs.begin(), g.dofs.end());
-    g.dofs.erase(std::unique(g.dofs.begin(), g.dofs.end()), g.dofs.end());
-  }
+  for (ConstraintGroup& g : groups) sort_unique(g.dofs);
   return groups;
+}
+
+std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group) {
+  const std::vector<int> hand_of = finger_hand(model);
+  std::vector<int> dof_hand(static_cast<std::size_t>(model.dof_count()), -1);
+  for (int b = 0; b < model.bone_count(); ++b) {
+    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
+      dof_hand[static_cast<std::size_t>(k)] = hand_of[static_cast<std::size_t>(b)];
+    }
+  }
+  const std::size_t n = group.constraints.size();
+  std::vector<int> hand(n, -1);  // the finger stage a constraint goes to, or -1 (the arm)
+  std::vector<std::vector<int>> dofs(n), finger_dofs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Constraint& c = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
+    dofs[i] = constraint_dofs(model, c);
+    if (!c.subject.bone.valid()) continue;
+    const int h = hand_of[c.subject.bone.index()];
+    if (h < 0) continue;
+    bool other_fingers = false;
+    for (int k : dofs[i]) {
+      const int dh = dof_hand[static_cast<std::size_t>(k)];
+      if (dh == h) finger_dofs[i].push_back(k);
+      other_fingers = other_fingers || (dh >= 0 && dh != h);
+    }
+    // A Place that needs more than the fingers (a fingertip on the body, on
+    // the other hand) is the arm's; so is anything reading the other hand's
+    // fingers. An orientation is met by the fingers once the palm is placed.
+    if (other_fingers || finger_dofs[i].empty()) continue;
+    if (c.kind == ConstraintKind::place && finger_dofs[i].size() < dofs[i].size()) continue;
+    hand[i] = h;
+  }
+  // Fingers aimed at world directions are met by the fingers alone only
+  // once the palm's whole frame is set: such a constraint is staged only if
+  // the group orients its palm by two vectors that are not parallel (DIR!
+  // and NRM!). Otherwise ([PLUIE]: fingers along DOWN + FWD, only the palm's
+  // normal given) the fingers themselves point the palm, and the group is
+  // one. A target that reads the hand (DIR!palm with the given NRM!palm's
+  // target substituted, [ARBRE]) follows the palm wherever the arm puts it.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (hand[i] < 0) continue;
+    const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
+    if (fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
+          return hand_of[b.index()] == hand[i] || model.bone_block[b.index()] ==
+                 skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
+        })) {
+      continue;
+    }
+    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
+    std::vector<Eigen::Vector3d> palm_vectors;
+    for (int ci : group.constraints) {
+      const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
+      if (c.kind != ConstraintKind::place && c.subject.bone.valid() &&
+          model.bone_block[c.subject.bone.index()] == palm_block) {
+        palm_vectors.push_back(c.subject.local);
+      }
+    }
+    bool framed = false;
+    for (std::size_t a = 0; a < palm_vectors.size() && !framed; ++a) {
+      for (std::size_t b = a + 1; b < palm_vectors.size() && !framed; ++b) {
+        framed = palm_vectors[a].cross(palm_vectors[b]).norm() > 0.5;
+      }
+    }
+    if (!framed) hand[i] = -1;
+  }
+  // A finger constraint whose finger DOFs an arm constraint moves joins the
+  // arm (its finger would otherwise be moved again after the arm's stage).
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<char> arm_moves(static_cast<std::size_t>(model.dof_count()), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hand[i] >= 0) continue;
+      for (int k : dofs[i]) arm_moves[static_cast<std::size_t>(k)] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hand[i] < 0) continue;
+      if (std::any_of(finger_dofs[i].begin(), finger_dofs[i].end(),
+                      [&](int k) { return arm_moves[static_cast<std::size_t>(k)] != 0; })) {
+        hand[i] = -1;
+        changed = true;
+      }
+    }
+  }
+  StagedGroup staged;
+  std::vector<int> hand_stage;  // hand block index of each stage in staged.hands
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = group.constraints[i];
+    if (hand[i] < 0) {
+      staged.arm.constraints.push_back(c);
+      staged.arm.dofs.insert(staged.arm.dofs.end(), dofs[i].begin(), dofs[i].end());
+      continue;
+    }
+    const auto at = std::find(hand_stage.begin(), hand_stage.end(), hand[i]);
+    if (at == hand_stage.end()) {
+      hand_stage.push_back(hand[i]);
+      staged.hands.emplace_back();
+    }
+    ConstraintGroup& g = staged.hands[static_cast<std::size_t>(std::find(hand_stage.begin(), hand_stage.end(), hand[i]) -
+                                                               hand_stage.begin())];
+    g.constraints.push_back(c);
+    g.dofs.insert(g.dofs.end(), finger_dofs[i].begin(), finger_dofs[i].end());
+  }
+  if (staged.arm.constraints.empty() || staged.hands.empty()) return std::nullopt;
+  sort_unique(staged.arm.dofs);
+  for (ConstraintGroup& g : staged.hands) sort_unique(g.dofs);
+  return staged;
 }
 
 }  // namespace zebc::solver

@@ -5,6 +5,7 @@
 // explores far better with the same number of random draws.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "backend/solver/problem.h"
@@ -19,5 +20,24 @@ struct ConstraintGroup {
 // Groups in a fixed order (by their first constraint). With `split` false,
 // one group holding everything, moving movable_dofs(problem).
 std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& problem, bool split);
+
+// A group solved in stages, the arm before the fingers (thesis III.3: each
+// hand's fingers relative to its palm). A handshape's finger targets are
+// derived from the palm's when the key posture orients the palm (the IR
+// replaces DIR!palm by its target), so they are world directions and tie
+// every finger to the whole arm in one large group; once the arm has put the
+// palm on its targets, they are met by the finger DOFs alone.
+//  - `arm`: every constraint but the fingers', with its DOFs;
+//  - `hands`: per hand, the constraints on its finger and thumb bones that
+//    no arm constraint's DOFs reach (a fingertip placed on the body stays in
+//    `arm` with the finger it moves), moving that hand's finger DOFs only.
+struct StagedGroup {
+  ConstraintGroup arm;
+  std::vector<ConstraintGroup> hands;
+};
+
+// Nothing when the group does not separate so (no finger constraint, or
+// nothing else), or the skeleton has no `hand_l`/`hand_r` block.
+std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group);
 
 }  // namespace zebc::solver

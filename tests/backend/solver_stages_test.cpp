@@ -1,0 +1,102 @@
+// The arm before the fingers (subproblems.h, stage_hands): a handshape whose
+// finger targets are world directions (the IR substitutes the palm's
+// targets) is solved by the arm, then by the fingers alone; and a target
+// rigid in another finger moves the hand only (constraint_dofs).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "backend/solver/subproblems.h"
+#include "solver_fixture.h"
+
+namespace zebc::testing {
+namespace {
+
+bool is_finger_dof(const skeleton::Model& m, int k) {
+  const std::string& name = m.dofs[static_cast<std::size_t>(k)].name;
+  for (const char* finger : {"index", "middle", "ring", "little", "thumb", "scaphoid"}) {
+    if (name.rfind(finger, 0) == 0) return true;
+  }
+  return false;
+}
+
+solver::ConstraintGroup whole(const skeleton::Model& m, const solver::Problem& p) {
+  const auto groups = solver::split_problem(m, p, true);
+  EXPECT_EQ(groups.size(), 1u);
+  return groups.front();
+}
+
+// The right palm placed and fully oriented, and index and middle phalanges
+// aimed at the known posture's world directions.
+solver::Problem flat_hand(const KnownPosture& known, bool palm_direction) {
+  solver::Problem p;
+  p.constraints = {known.place("PA(r)"), known.along_nrm("palm(r)")};
+  if (palm_direction) p.constraints.push_back(known.along_dir("palm(r)"));
+  for (const char* phalanx : {"index(r,1)", "index(r,2)", "middle(r,1)", "middle(r,2)"}) {
+    p.constraints.push_back(known.along_dir(phalanx));
+  }
+  return p;
+}
+
+TEST(HandStages, FingersAimedInTheWorldFollowThePalm) {
+  const skeleton::Model& m = stdlib_skeleton();
+  const KnownPosture known(m, random_posture(m, 5));
+  const solver::Problem p = flat_hand(known, true);
+  const auto staged = solver::stage_hands(m, p, whole(m, p));
+  ASSERT_TRUE(staged.has_value());
+  EXPECT_EQ(staged->arm.constraints, (std::vector<int>{0, 1, 2}));
+  for (int k : staged->arm.dofs) EXPECT_FALSE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+  ASSERT_EQ(staged->hands.size(), 1u);
+  EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{3, 4, 5, 6}));
+  ASSERT_FALSE(staged->hands[0].dofs.empty());
+  for (int k : staged->hands[0].dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+
+  const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
+  EXPECT_EQ(s.stats.subproblems, 2);  // the arm, then the right hand's fingers
+  for (const solver::ConstraintResult& c : s.constraints) EXPECT_TRUE(c.met) << c.label << " " << c.residual;
+  EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
+}
+
+TEST(HandStages, APalmOrientedByItsNormalAloneIsNotStaged) {
+  // The fingers' world directions then decide where the palm points: the
+  // group stays whole ([PLUIE]).
+  const skeleton::Model& m = stdlib_skeleton();
+  const KnownPosture known(m, random_posture(m, 5));
+  const solver::Problem p = flat_hand(known, false);
+  EXPECT_FALSE(solver::stage_hands(m, p, whole(m, p)).has_value());
+  const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
+  EXPECT_EQ(s.stats.subproblems, 1);
+  for (const solver::ConstraintResult& c : s.constraints) EXPECT_TRUE(c.met) << c.label << " " << c.residual;
+}
+
+TEST(HandStages, AFingertipPlacedOnTheBodyKeepsItsFingerWithTheArm) {
+  const skeleton::Model& m = stdlib_skeleton();
+  const KnownPosture known(m, random_posture(m, 5));
+  solver::Problem p = flat_hand(known, true);
+  p.constraints.push_back(known.place("I_TIP(r)"));  // 7: moves the index with the arm
+  const auto staged = solver::stage_hands(m, p, whole(m, p));
+  ASSERT_TRUE(staged.has_value());
+  EXPECT_EQ(staged->arm.constraints, (std::vector<int>{0, 1, 2, 3, 4, 7}));
+  ASSERT_EQ(staged->hands.size(), 1u);
+  EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{5, 6}));  // the middle finger's
+  for (int k : staged->hands[0].dofs) {
+    EXPECT_EQ(m.dofs[static_cast<std::size_t>(k)].name.rfind("middle", 0), 0u) << m.dofs[static_cast<std::size_t>(k)].name;
+  }
+}
+
+TEST(HandStages, AThumbPadOnTheIndexPadMovesTheHandOnly) {
+  // Both ends move rigidly with the palm, their common ancestor: the arm's
+  // DOFs cannot change their distance.
+  const skeleton::Model& m = stdlib_skeleton();
+  const solver::Constraint c =
+      solver::place(m, site_id(m, "T_PAD(r)"), solver::Target::site_of(m, site_id(m, "I_PAD(r)")), "pinch");
+  const std::vector<int> dofs = solver::constraint_dofs(m, c);
+  ASSERT_FALSE(dofs.empty());
+  for (int k : dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+  EXPECT_TRUE(std::any_of(dofs.begin(), dofs.end(), [&](int k) {
+    return m.dofs[static_cast<std::size_t>(k)].name.rfind("index", 0) == 0;
+  }));
+}
+
+}  // namespace
+}  // namespace zebc::testing
