@@ -43,9 +43,21 @@ std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<in
   return out;
 }
 
+std::vector<int> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs) {
+  std::vector<int> out;
+  for (int k : dofs) {
+    for (int d : model.distributions_of[static_cast<std::size_t>(k)]) out.push_back(d);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   Eigen::MatrixXd& j) {
-  for (const Distribution& d : model.distributions) {
+                                   Eigen::MatrixXd& j, const std::vector<int>* only) {
+  const std::size_t count = only ? only->size() : model.distributions.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const Distribution& d = model.distributions[only ? static_cast<std::size_t>((*only)[i]) : i];
     switch (d.kind) {
       case Distribution::Kind::ratio: {
         const int s = d.dofs[0].value, t = d.dofs[1].value;

@@ -20,8 +20,13 @@ namespace zebc::solver {
 std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<int>& movable);
 
 // Rewrites the columns of `jacobian` (rows x dof_count, any units) into the
-// total derivatives along the distributions, at `posture`.
+// total derivatives along the distributions, at `posture`: every
+// distribution, or only those listed (indices into model.distributions; the
+// others' columns are then left as they are).
 void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   Eigen::MatrixXd& jacobian);
+                                   Eigen::MatrixXd& jacobian, const std::vector<int>* only = nullptr);
+
+// The distributions that hold one of `dofs` (indices into model.distributions).
+std::vector<int> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs);
 
 }  // namespace zebc::solver

@@ -54,7 +54,7 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
   double score = 1;
   int row = 0;
   w.all_met = true;
-  if (with_jacobian) w.full_jacobian.setZero();
+  // Every constraint assigns its rows of w.full_jacobian whole: no zeroing.
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
     const Eigen::Vector3d t = c.target.evaluate(m, w.data);
@@ -115,7 +115,9 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
     row += rows_of(c.kind);
   }
   if (with_jacobian) {
-    if (!m.distributions.empty()) apply_distribution_chain_rule(m, q, w.full_jacobian);
+    // Only the distributions of the group's DOFs: the other columns are
+    // never read.
+    if (!g.distributions.empty()) apply_distribution_chain_rule(m, q, w.full_jacobian, &g.distributions);
     for (std::size_t k = 0; k < g.stepped.size(); ++k) {
       // Per degree in the model; per radian here, so the damping is unit-free.
       w.jacobian.col(static_cast<Eigen::Index>(k)) = w.full_jacobian.col(g.stepped[k]) * kDegPerRad;
@@ -165,20 +167,25 @@ bool cholesky_in_place(Eigen::MatrixXd& a) {
 // m x m product and factorisation were three quarters of the solving time.
 // Locking DOF k moves its share to the residual (J^T r -= (J^T J) e_k
 // move_k) and takes its row and column out of the system.
-Eigen::VectorXd dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anchor, double lambda,
-                         double continuity, const SolverParams& p) {
+// The step into w.dq.
+void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anchor, double lambda,
+              double continuity, const SolverParams& p) {
+  // Every matrix lives in the workspace, sized once per group: an
+  // iteration allocates nothing (the LDLT fallback aside).
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
   const Eigen::MatrixXd& j = w.jacobian;
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd& normal = w.normal;
+  normal.setZero();
   normal.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
-  normal = normal.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd jtj = normal;  // before locking: the locked moves' effect on the others
-  Eigen::VectorXd jtr = j.transpose() * w.residual;
-  Eigen::VectorXd locked_move = Eigen::VectorXd::Zero(n);
-  std::vector<char> locked(static_cast<std::size_t>(n), 0);
-  Eigen::VectorXd dq(n);
+  normal.triangularView<Eigen::StrictlyUpper>() = normal.transpose();
+  w.jtj = normal;  // before locking: the locked moves' effect on the others
+  w.jtr.noalias() = j.transpose() * w.residual;
+  w.locked_move.setZero();
+  std::fill(w.locked.begin(), w.locked.end(), 0);
+  Eigen::VectorXd& dq = w.dq;
+  Eigen::MatrixXd& a = w.factor;
   for (int pass = 0; pass < 4; ++pass) {
-    Eigen::MatrixXd a = normal;
+    a = normal;
     a.diagonal().array() += lambda * lambda;
     // Cholesky, unblocked (at 20-60 DOFs Eigen's blocked LLT and its LDLT
     // spent about ten times the n^3/6 multiply-adds); the damping makes the
@@ -190,46 +197,51 @@ Eigen::VectorXd dls_step(const Group& g, Workspace& w, const Posture& q, const P
       a.diagonal().array() += lambda * lambda;
       ldlt.emplace(a);
     }
-    auto solve = [&](Eigen::VectorXd b) -> Eigen::VectorXd {
-      if (ldlt) return ldlt->solve(b);
+    auto solve_in_place = [&](Eigen::VectorXd& b) {
+      if (ldlt) {
+        b = ldlt->solve(b);
+        return;
+      }
       a.triangularView<Eigen::Lower>().solveInPlace(b);
       a.triangularView<Eigen::Lower>().transpose().solveInPlace(b);
-      return b;
     };
-    dq = solve(jtr);
+    dq = w.jtr;
+    solve_in_place(dq);
     if (continuity > 0) {
       // Pull towards the anchor in the null space of the constraints:
       // z - J^T (J J^T + l^2 I)^-1 J z = z - (J^T J + l^2 I)^-1 J^T J z.
-      Eigen::VectorXd z(n);
+      Eigen::VectorXd& z = w.pull;
       for (Eigen::Index k = 0; k < n; ++k) {
         const int dof = g.stepped[static_cast<std::size_t>(k)];
-        z[k] = locked[static_cast<std::size_t>(k)] ? 0.0 : continuity * (anchor[dof] - q[dof]) * kRadPerDeg;
+        z[k] = w.locked[static_cast<std::size_t>(k)] ? 0.0 : continuity * (anchor[dof] - q[dof]) * kRadPerDeg;
       }
-      dq += z - solve(normal * z);
+      Eigen::VectorXd& nz = w.pull_image;
+      nz.noalias() = normal * z;
+      solve_in_place(nz);
+      dq += z - nz;
     }
     dq *= p.step;
     bool more = false;
     for (Eigen::Index k = 0; k < n; ++k) {
-      if (locked[static_cast<std::size_t>(k)]) continue;
+      if (w.locked[static_cast<std::size_t>(k)]) continue;
       const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
       const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
       const double target = q[dof.value] + dq[k] * kDegPerRad;
       if (target > b.max || target < b.min) {
-        locked[static_cast<std::size_t>(k)] = 1;
-        locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg;
-        jtr -= jtj.col(k) * locked_move[k];
+        w.locked[static_cast<std::size_t>(k)] = 1;
+        w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg;
+        w.jtr -= w.jtj.col(k) * w.locked_move[k];
         normal.row(k).setZero();
         normal.col(k).setZero();
-        jtr[k] = 0;
+        w.jtr[k] = 0;
         more = true;
       }
     }
     if (!more) break;
   }
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (locked[static_cast<std::size_t>(k)]) dq[k] = locked_move[k];
+    if (w.locked[static_cast<std::size_t>(k)]) dq[k] = w.locked_move[k];
   }
-  return dq;
 }
 
 // The Jacobian transpose step scaled by the error, with the length that
@@ -264,6 +276,7 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
   g.constraints = std::move(constraints);
   g.movable = std::move(movable);
   g.stepped = stepped_dofs(model, g.movable);
+  g.distributions = distributions_moving(model, g.movable);
   for (int k : g.movable) {
     const int bone = model.dofs[static_cast<std::size_t>(k)].bone.value;
     if (g.bones.empty() || g.bones.back() != bone) g.bones.push_back(bone);
@@ -280,7 +293,16 @@ Workspace::Workspace(const Group& g)
       point_jacobian(3, g.model->dof_count()),
       full_jacobian(g.rows, g.model->dof_count()),
       jacobian(g.rows, static_cast<Eigen::Index>(g.stepped.size())),
-      residual(g.rows) {}
+      residual(g.rows),
+      normal(static_cast<Eigen::Index>(g.stepped.size()), static_cast<Eigen::Index>(g.stepped.size())),
+      jtj(normal.rows(), normal.cols()),
+      factor(normal.rows(), normal.cols()),
+      jtr(normal.rows()),
+      dq(normal.rows()),
+      locked_move(normal.rows()),
+      pull(normal.rows()),
+      pull_image(normal.rows()),
+      locked(g.stepped.size(), 0) {}
 
 double ik_score(const Group& group, Workspace& w, const Posture& posture) {
   return assemble(group, w, posture, false);
@@ -338,9 +360,12 @@ bool Refinement::iterate() {
   const Group& g = g_;
   Workspace& w = w_;
   const SolverParams& p = p_;
-  const Eigen::VectorXd dq = p.method == Method::damped_least_squares
-                                 ? dls_step(g, w, q_, anchor_, lambda_, continuity_, p)
-                                 : jt_step(w, p);
+  if (p.method == Method::damped_least_squares) {
+    dls_step(g, w, q_, anchor_, lambda_, continuity_, p);
+  } else {
+    w.dq = jt_step(w, p);
+  }
+  const Eigen::VectorXd& dq = w.dq;
   Posture next = apply_step(g, q_, dq, p);
   // A trial is judged on its residual alone; its Jacobian is computed only
   // once it is kept, and a rejected trial restores q's residual (the

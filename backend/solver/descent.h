@@ -30,6 +30,7 @@ struct Group {
   std::vector<int> movable;  // drawn in exploration, sorted
   std::vector<int> stepped;  // moved by a descent step (movable minus dependent DOFs)
   std::vector<int> bones;    // bones owning a movable DOF (the posture distance)
+  std::vector<int> distributions;  // the model's distributions holding a movable DOF
   int rows = 0;              // residual rows
   const SolverParams* params = nullptr;  // the tolerances that make a constraint met
 };
@@ -47,6 +48,10 @@ struct Workspace {
   Eigen::MatrixXd jacobian;       // rows x stepped
   Eigen::VectorXd residual;
   Eigen::VectorXd saved_residual;  // the kept posture's, while a trial step is judged
+  // The damped least squares step's scratch (stepped x stepped, stepped).
+  Eigen::MatrixXd normal, jtj, factor;
+  Eigen::VectorXd jtr, dq, locked_move, pull, pull_image;
+  std::vector<char> locked;
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
   bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };
