@@ -27,9 +27,11 @@ double orient_slack(const SolverParams& p) {
 }
 
 // The Jacobian of a site, bone-vector or differentiable expression target
-// into w.point_jacobian; false for a fixed target or an expression without a
-// Jacobian (held fixed within an iteration).
-bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
+// into w.point_jacobian (an expression's: in the group's movable columns
+// only, the only ones assemble's callers read); false for a fixed target or
+// an expression without a Jacobian (held fixed within an iteration).
+bool target_jacobian(const Group& g, Workspace& w, const Target& t) {
+  const Model& m = *g.model;
   if (t.source == Target::Source::site) {
     kinematics::site_jacobian(m, w.data, t.site, w.point_jacobian);
     return true;
@@ -39,8 +41,7 @@ bool target_jacobian(const Model& m, Workspace& w, const Target& t) {
     return true;
   }
   if (t.source == Target::Source::expression && t.jacobian) {
-    w.point_jacobian.setZero();
-    t.jacobian(m, w.data, w.point_jacobian);
+    t.jacobian(m, w.data, g.movable, w.point_jacobian);
     return true;
   }
   return false;
@@ -69,7 +70,7 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
       if (with_jacobian) {
         kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
         w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
-        if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+        if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
         w.full_jacobian.middleRows<3>(row) *= weight;
       }
     } else {
@@ -91,7 +92,7 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
         w.residual.segment<3>(row) = scale * e;
         if (with_jacobian) {
           w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
-          if (target_jacobian(m, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
+          if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
           if (scale < 1) {
             auto rows = w.full_jacobian.middleRows<3>(row);
             if (scale <= 0 || len <= 0) {
@@ -108,7 +109,7 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
         w.residual[row] = -v.dot(dir);
         if (with_jacobian) {
           w.full_jacobian.row(row) = dir.transpose() * w.point_jacobian;
-          if (target_jacobian(m, w, c.target)) w.full_jacobian.row(row) += v.transpose() * w.point_jacobian;
+          if (target_jacobian(g, w, c.target)) w.full_jacobian.row(row) += v.transpose() * w.point_jacobian;
         }
       }
     }
@@ -175,9 +176,27 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
   const Eigen::MatrixXd& j = w.jacobian;
   Eigen::MatrixXd& normal = w.normal;
-  normal.setZero();
-  normal.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
-  normal.triangularView<Eigen::StrictlyUpper>() = normal.transpose();
+  // J^T J column pair by column pair, each dot product over the rows where
+  // both columns can be non-zero (a DOF moves only the constraints on its
+  // chain: a hand's rows do not read the other arm). At 20-50 columns
+  // Eigen's blocked rank update spent more on packing than on products.
+  const Eigen::Index rows = j.rows();
+  for (Eigen::Index a = 0; a < n; ++a) {
+    Eigen::Index first = 0, last = rows;
+    while (first < last && j(first, a) == 0) ++first;
+    while (last > first && j(last - 1, a) == 0) --last;
+    w.column_rows[static_cast<std::size_t>(a)] = {first, last};
+  }
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
+    for (Eigen::Index b = 0; b <= a; ++b) {
+      const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
+      const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
+      const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
+      normal(a, b) = v;
+      normal(b, a) = v;
+    }
+  }
   w.jtj = normal;  // before locking: the locked moves' effect on the others
   w.jtr.noalias() = j.transpose() * w.residual;
   w.locked_move.setZero();
@@ -290,7 +309,7 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
 Workspace::Workspace(const Group& g)
     : data(*g.model),
       targets(g.constraints.size()),
-      point_jacobian(3, g.model->dof_count()),
+      point_jacobian(Eigen::Matrix3Xd::Zero(3, g.model->dof_count())),
       full_jacobian(g.rows, g.model->dof_count()),
       jacobian(g.rows, static_cast<Eigen::Index>(g.stepped.size())),
       residual(g.rows),
@@ -302,7 +321,8 @@ Workspace::Workspace(const Group& g)
       locked_move(normal.rows()),
       pull(normal.rows()),
       pull_image(normal.rows()),
-      locked(g.stepped.size(), 0) {}
+      locked(g.stepped.size(), 0),
+      column_rows(g.stepped.size()) {}
 
 double ik_score(const Group& group, Workspace& w, const Posture& posture) {
   return assemble(group, w, posture, false);

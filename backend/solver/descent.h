@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +53,7 @@ struct Workspace {
   Eigen::MatrixXd normal, jtj, factor;
   Eigen::VectorXd jtr, dq, locked_move, pull, pull_image;
   std::vector<char> locked;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> column_rows;  // per Jacobian column: its non-zero rows' span
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
   bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };

@@ -154,17 +154,20 @@ class Evaluator {
   }
 
   // The value and its Jacobian (3 x dof_count, per degree) on the posture in
-  // `data`. Numbers do not depend on the posture (they are constants and
-  // DEPs), so only vectors carry a derivative. Runs at every descent
-  // iteration: the sub-expressions' Jacobians live in per-thread scratch
-  // matrices (two per depth), so that no call allocates once they are sized.
+  // `data`, exact in the columns `cols` (the solving group's DOFs; the others
+  // are left as they were: a group never reads them). Numbers do not depend
+  // on the posture (they are constants and DEPs), so only vectors carry a
+  // derivative. Runs at every descent iteration: the sub-expressions'
+  // Jacobians live in per-thread scratch matrices (two per depth), so that no
+  // call allocates once they are sized.
   Value eval_jacobian(const Model& model, const kinematics::Data& data, ir::ExprId id, Eigen::Matrix3Xd& jac,
-                      int depth = 0) const {
+                      const std::vector<int>& cols, int depth = 0) const {
     if (depth > kMaxDepth) throw std::runtime_error("expression nested too deep");
     const ir::Expr& e = sign_.expr(id);
+    if (jac.cols() != model.dof_count()) jac.setZero(3, model.dof_count());
     if (!varies(id)) {
       // Constants and DEPs: no derivative, nothing to build below.
-      jac.setZero(3, model.dof_count());
+      for (int k : cols) jac.col(k).setZero();
       return eval(model, data, id, depth);
     }
     Value v;
@@ -190,14 +193,14 @@ class Evaluator {
                                     eval(model, data, n.z, depth + 1).scalar);
           } else if constexpr (std::is_same_v<T, ir::Scaled>) {
             Eigen::Matrix3Xd& dj = scratch(depth, 0);
-            const Eigen::Vector3d dir = eval_jacobian(model, data, n.vector, dj, depth + 1).vec;
+            const Eigen::Vector3d dir = eval_jacobian(model, data, n.vector, dj, cols, depth + 1).vec;
             const double len = eval(model, data, n.length, depth + 1).scalar;
             const double norm = dir.norm();
             if (norm > 0) {
               const Eigen::Vector3d u = dir / norm;
               v.vec = u * len;
               const Eigen::Matrix3d project = (len / norm) * (Eigen::Matrix3d::Identity() - u * u.transpose());
-              jac.noalias() = project * dj;
+              for (int k : cols) jac.col(k).noalias() = project * dj.col(k);
             }
           } else if constexpr (std::is_same_v<T, ir::Arith>) {
             // The varying side's Jacobian is built in `jac` itself when the
@@ -206,53 +209,56 @@ class Evaluator {
             const bool both = n.op != ir::Op::Neg && varies(n.lhs) && varies(n.rhs);
             if (!both) {
               const bool left = n.op == ir::Op::Neg || varies(n.lhs);
-              const Value a = left ? eval_jacobian(model, data, n.lhs, jac, depth + 1) : eval(model, data, n.lhs, depth + 1);
+              const Value a =
+                  left ? eval_jacobian(model, data, n.lhs, jac, cols, depth + 1) : eval(model, data, n.lhs, depth + 1);
               const Value b = n.op == ir::Op::Neg ? Value{}
                               : left             ? eval(model, data, n.rhs, depth + 1)
-                                                 : eval_jacobian(model, data, n.rhs, jac, depth + 1);
+                                                 : eval_jacobian(model, data, n.rhs, jac, cols, depth + 1);
               switch (n.op) {
                 case ir::Op::Neg:
                   v = a;
                   v.scalar = -a.scalar;
                   v.vec = -a.vec;
-                  jac = -jac;
+                  for (int k : cols) jac.col(k) = -jac.col(k);
                   break;
                 case ir::Op::Add:
                   v.vec = a.vec + b.vec;
                   break;
                 case ir::Op::Sub:
                   v.vec = a.vec - b.vec;
-                  if (!left) jac = -jac;
+                  if (!left) {
+                    for (int k : cols) jac.col(k) = -jac.col(k);
+                  }
                   break;
                 case ir::Op::Mul:
                   // Numbers do not vary: the varying side is the vector.
                   v.vec = a.number ? Eigen::Vector3d(a.scalar * b.vec) : Eigen::Vector3d(a.vec * b.scalar);
-                  jac *= a.number ? a.scalar : b.scalar;
+                  for (int k : cols) jac.col(k) *= a.number ? a.scalar : b.scalar;
                   break;
               }
             } else {
               Eigen::Matrix3Xd& ja = scratch(depth, 0);
               Eigen::Matrix3Xd& jb = scratch(depth, 1);
-              const Value a = eval_jacobian(model, data, n.lhs, ja, depth + 1);
-              const Value b = eval_jacobian(model, data, n.rhs, jb, depth + 1);
+              const Value a = eval_jacobian(model, data, n.lhs, ja, cols, depth + 1);
+              const Value b = eval_jacobian(model, data, n.rhs, jb, cols, depth + 1);
               switch (n.op) {
                 case ir::Op::Add:
                   v.vec = a.vec + b.vec;
-                  jac = ja + jb;
+                  for (int k : cols) jac.col(k) = ja.col(k) + jb.col(k);
                   break;
                 case ir::Op::Sub:
                   v.vec = a.vec - b.vec;
-                  jac = ja - jb;
+                  for (int k : cols) jac.col(k) = ja.col(k) - jb.col(k);
                   break;
                 case ir::Op::Mul:
                   // Two varying operands are two vectors: not a valid product.
-                  jac.setZero(3, model.dof_count());
+                  for (int k : cols) jac.col(k).setZero();
                   break;
                 case ir::Op::Neg: break;
               }
             }
           } else if constexpr (std::is_same_v<T, ir::TargetOf>) {
-            v = eval_jacobian(model, data, sign_.constraint(n.constraint).target, jac, depth + 1);
+            v = eval_jacobian(model, data, sign_.constraint(n.constraint).target, jac, cols, depth + 1);
           }
         },
         e.node);
@@ -262,7 +268,7 @@ class Evaluator {
         const Eigen::Vector3d u = v.vec / norm;
         const Eigen::Matrix3d project = (Eigen::Matrix3d::Identity() - u * u.transpose()) / norm;
         // In place, column by column: each column only reads itself.
-        for (Eigen::Index k = 0; k < jac.cols(); ++k) jac.col(k) = project * jac.col(k).eval();
+        for (int k : cols) jac.col(k) = project * jac.col(k).eval();
         v.vec = u;
       }
     }
@@ -404,8 +410,9 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
       c.target = Target::expression(
           [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
           std::move(reads), rigid);
-      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, Eigen::Matrix3Xd& jacobian) {
-        evaluator->eval_jacobian(m, d, target, jacobian);
+      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, const std::vector<int>& cols,
+                                              Eigen::Matrix3Xd& jacobian) {
+        evaluator->eval_jacobian(m, d, target, jacobian, cols);
       };
     }
     out.problem.constraints.push_back(std::move(c));

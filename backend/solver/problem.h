@@ -43,8 +43,10 @@ struct Target {
   enum class Source : std::uint8_t { fixed, site, bone_vector, expression };
   using Live = std::function<Eigen::Vector3d(const Model&, const kinematics::Data&)>;
   // d(target)/d(posture) of an expression, 3 x dof_count, per degree (as
-  // kinematics::site_jacobian), into `out` (already sized).
-  using LiveJacobian = std::function<void(const Model&, const kinematics::Data&, Eigen::Matrix3Xd& out)>;
+  // kinematics::site_jacobian), into `out` (already sized): exact in the
+  // columns `cols` (the DOFs being solved), the others left unspecified.
+  using LiveJacobian = std::function<void(const Model&, const kinematics::Data&, const std::vector<int>& cols,
+                                          Eigen::Matrix3Xd& out)>;
   Source source = Source::fixed;
   Eigen::Vector3d value = Eigen::Vector3d::Zero();   // fixed
   skeleton::SiteId site;                             // site
