@@ -54,7 +54,15 @@ std::vector<int> distributions_moving(const skeleton::Model& model, const std::v
 }
 
 void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   Eigen::MatrixXd& j, const std::vector<int>* only) {
+                                   Eigen::MatrixXd& matrix, const std::vector<int>* only,
+                                   const std::vector<int>* column_of) {
+  // The columns by DOF.
+  struct Columns {
+    Eigen::MatrixXd& m;
+    const std::vector<int>* map;
+    auto col(int dof) { return m.col(map ? (*map)[static_cast<std::size_t>(dof)] : dof); }
+    Eigen::Index rows() const { return m.rows(); }
+  } j{matrix, column_of};
   const std::size_t count = only ? only->size() : model.distributions.size();
   for (std::size_t i = 0; i < count; ++i) {
     const Distribution& d = model.distributions[only ? static_cast<std::size_t>((*only)[i]) : i];

@@ -47,6 +47,85 @@ bool target_jacobian(const Group& g, Workspace& w, const Target& t) {
   return false;
 }
 
+// w.point_jacobian's columns of the group's movable DOFs, into w.compact
+// (the Jacobian is assembled over those columns only: a group moves 4 to 50
+// of the model's 75 DOFs).
+const Eigen::Matrix3Xd& compact(const Group& g, Workspace& w) {
+  for (std::size_t c = 0; c < g.movable.size(); ++c) {
+    w.compact.col(static_cast<Eigen::Index>(c)) = w.point_jacobian.col(g.movable[c]);
+  }
+  return w.compact;
+}
+
+// The scale of an OrientAlong's rows: a dead band of half the tolerance
+// (w.band), so that an orientation that close to its target no longer
+// pulls, and where a Place and an orientation cannot both be exact (a joint
+// on its limit) the orientation gives way first, within its tolerance, and
+// the Place is met. The rows are s e, s = max(0, |e| - slack) / |e|.
+double band_scale(const Group& g, const Workspace& w, double len) {
+  const double band = w.band ? orient_slack(*g.params) : 0.0;
+  return band <= 0 ? 1.0 : (len > band ? (len - band) / len : 0.0);
+}
+
+// The direction an orientation's target gives (zero for a zero target).
+Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& t) {
+  const double n = t.norm();
+  return n > 0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d::Zero();
+}
+
+// The reduced Jacobian at the posture in w.data, whose targets the last
+// residual pass left in w.targets (live targets are held there within an
+// iteration).
+void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
+  const Model& m = *g.model;
+  int row = 0;
+  // Every constraint assigns its rows of w.full_jacobian whole: no zeroing.
+  for (std::size_t i = 0; i < g.constraints.size(); ++i) {
+    const Constraint& c = *g.constraints[i];
+    if (c.kind == ConstraintKind::place) {
+      kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
+      w.full_jacobian.middleRows<3>(row) = compact(g, w);
+      if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= compact(g, w);
+      w.full_jacobian.middleRows<3>(row) *= g.params->place_weight;
+    } else {
+      const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
+      const Eigen::Vector3d dir = unit_or_zero(w.targets[i]);
+      kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, w.point_jacobian);
+      if (c.kind == ConstraintKind::orient_along) {
+        // The exact derivative of the banded rows (the radial part at full weight).
+        const Eigen::Vector3d e = dir - v;
+        const double len = e.norm();
+        const double scale = band_scale(g, w, len);
+        w.full_jacobian.middleRows<3>(row) = compact(g, w);
+        if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= compact(g, w);
+        if (scale < 1) {
+          auto rows = w.full_jacobian.middleRows<3>(row);
+          if (scale <= 0 || len <= 0) {
+            rows.setZero();
+          } else {
+            const Eigen::Vector3d u = e / len;
+            w.radial.noalias() = u.transpose() * rows;
+            rows *= scale;
+            rows += (1 - scale) * u * w.radial;
+          }
+        }
+      } else {
+        w.full_jacobian.row(row) = dir.transpose() * compact(g, w);
+        if (target_jacobian(g, w, c.target)) w.full_jacobian.row(row) += v.transpose() * compact(g, w);
+      }
+    }
+    row += rows_of(c.kind);
+  }
+  // Only the distributions of the group's DOFs: the other columns are
+  // never read.
+  if (!g.distributions.empty()) apply_distribution_chain_rule(m, q, w.full_jacobian, &g.distributions, &g.column_of);
+  for (std::size_t k = 0; k < g.stepped.size(); ++k) {
+    // Per degree in the model; per radian here, so the damping is unit-free.
+    w.jacobian.col(static_cast<Eigen::Index>(k)) =
+        w.full_jacobian.col(g.column_of[static_cast<std::size_t>(g.stepped[k])]) * kDegPerRad;
+  }
+}
+
 // FK (unless w.data already holds q's), targets, residual and (optionally)
 // the reduced Jacobian. Returns the IK score.
 double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobian, bool with_fk = true) {
@@ -55,7 +134,6 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
   double score = 1;
   int row = 0;
   w.all_met = true;
-  // Every constraint assigns its rows of w.full_jacobian whole: no zeroing.
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
     const Eigen::Vector3d t = c.target.evaluate(m, w.data);
@@ -65,65 +143,20 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
     w.all_met = w.all_met && within_tolerance(*g.params, c.kind,
                                               c.kind == ConstraintKind::place ? value.residual * m.unit_cm : value.residual);
     if (c.kind == ConstraintKind::place) {
-      const double weight = g.params->place_weight;
-      w.residual.segment<3>(row) = weight * (t - kinematics::site_position(m, w.data, c.subject.site));
-      if (with_jacobian) {
-        kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
-        w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
-        if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
-        w.full_jacobian.middleRows<3>(row) *= weight;
-      }
+      w.residual.segment<3>(row) = g.params->place_weight * (t - kinematics::site_position(m, w.data, c.subject.site));
     } else {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
-      const double n = t.norm();
-      const Eigen::Vector3d dir = n > 0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d::Zero();
-      if (with_jacobian) kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, w.point_jacobian);
+      const Eigen::Vector3d dir = unit_or_zero(t);
       if (c.kind == ConstraintKind::orient_along) {
-        // A dead band of half the tolerance: an orientation that close to
-        // its target no longer pulls, so where a Place and an orientation
-        // cannot both be exact (a joint on its limit) the orientation gives
-        // way first, within its tolerance, and the Place is met. The rows are
-        // s e, s = max(0, |e| - slack) / |e|, with their exact derivative
-        // (the radial part at full weight).
         const Eigen::Vector3d e = dir - v;
-        const double len = e.norm();
-        const double band = w.band ? orient_slack(*g.params) : 0.0;
-        const double scale = band <= 0 ? 1.0 : (len > band ? (len - band) / len : 0.0);
-        w.residual.segment<3>(row) = scale * e;
-        if (with_jacobian) {
-          w.full_jacobian.middleRows<3>(row) = w.point_jacobian;
-          if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= w.point_jacobian;
-          if (scale < 1) {
-            auto rows = w.full_jacobian.middleRows<3>(row);
-            if (scale <= 0 || len <= 0) {
-              rows.setZero();
-            } else {
-              const Eigen::Vector3d u = e / len;
-              const Eigen::RowVectorXd radial = u.transpose() * rows;
-              rows *= scale;
-              rows += (1 - scale) * u * radial;
-            }
-          }
-        }
+        w.residual.segment<3>(row) = band_scale(g, w, e.norm()) * e;
       } else {
         w.residual[row] = -v.dot(dir);
-        if (with_jacobian) {
-          w.full_jacobian.row(row) = dir.transpose() * w.point_jacobian;
-          if (target_jacobian(g, w, c.target)) w.full_jacobian.row(row) += v.transpose() * w.point_jacobian;
-        }
       }
     }
     row += rows_of(c.kind);
   }
-  if (with_jacobian) {
-    // Only the distributions of the group's DOFs: the other columns are
-    // never read.
-    if (!g.distributions.empty()) apply_distribution_chain_rule(m, q, w.full_jacobian, &g.distributions);
-    for (std::size_t k = 0; k < g.stepped.size(); ++k) {
-      // Per degree in the model; per radian here, so the damping is unit-free.
-      w.jacobian.col(static_cast<Eigen::Index>(k)) = w.full_jacobian.col(g.stepped[k]) * kDegPerRad;
-    }
-  }
+  if (with_jacobian) assemble_jacobian(g, w, q);
   return score;
 }
 
@@ -142,18 +175,22 @@ Posture apply_step(const Group& g, const Posture& q, const Eigen::VectorXd& dq, 
 
 // The lower Cholesky factor of a symmetric positive definite matrix, in
 // place (the strict upper triangle is left as it was); false if a pivot is
-// not positive.
+// not positive. Right-looking: each column, once final, updates the
+// columns after it by contiguous multiply-adds (at 10-50 DOFs, faster than
+// a matrix-vector product per column).
 bool cholesky_in_place(Eigen::MatrixXd& a) {
   const Eigen::Index n = a.rows();
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double d = a(j, j) - a.row(j).head(j).squaredNorm();
+    const double d = a(j, j);
     if (!(d > 0) || !std::isfinite(d)) return false;
     const double root = std::sqrt(d);
     a(j, j) = root;
     const Eigen::Index below = n - j - 1;
-    if (below > 0) {
-      a.col(j).tail(below).noalias() -= a.block(j + 1, 0, below, j) * a.row(j).head(j).transpose();
-      a.col(j).tail(below) /= root;
+    if (below <= 0) continue;
+    a.col(j).tail(below) /= root;
+    for (Eigen::Index k = j + 1; k < n; ++k) {
+      const double l = a(k, j);
+      if (l != 0) a.col(k).segment(k, n - k) -= l * a.col(j).segment(k, n - k);
     }
   }
   return true;
@@ -198,7 +235,10 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
     }
   }
   w.jtj = normal;  // before locking: the locked moves' effect on the others
-  w.jtr.noalias() = j.transpose() * w.residual;
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
+    w.jtr[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
+  }
   w.locked_move.setZero();
   std::fill(w.locked.begin(), w.locked.end(), 0);
   Eigen::VectorXd& dq = w.dq;
@@ -296,6 +336,8 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
   g.movable = std::move(movable);
   g.stepped = stepped_dofs(model, g.movable);
   g.distributions = distributions_moving(model, g.movable);
+  g.column_of.assign(static_cast<std::size_t>(model.dof_count()), -1);
+  for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[static_cast<std::size_t>(g.movable[c])] = static_cast<int>(c);
   for (int k : g.movable) {
     const int bone = model.dofs[static_cast<std::size_t>(k)].bone.value;
     if (g.bones.empty() || g.bones.back() != bone) g.bones.push_back(bone);
@@ -310,7 +352,9 @@ Workspace::Workspace(const Group& g)
     : data(*g.model),
       targets(g.constraints.size()),
       point_jacobian(Eigen::Matrix3Xd::Zero(3, g.model->dof_count())),
-      full_jacobian(g.rows, g.model->dof_count()),
+      compact(3, static_cast<Eigen::Index>(g.movable.size())),
+      full_jacobian(g.rows, static_cast<Eigen::Index>(g.movable.size())),
+      radial(static_cast<Eigen::Index>(g.movable.size())),
       jacobian(g.rows, static_cast<Eigen::Index>(g.stepped.size())),
       residual(g.rows),
       normal(static_cast<Eigen::Index>(g.stepped.size()), static_cast<Eigen::Index>(g.stepped.size())),
@@ -394,7 +438,7 @@ bool Refinement::iterate() {
   const double next_score = assemble(g, w, next, false);
   const double next_error = w.residual.squaredNorm();
   if (next_error < error_) {
-    assemble(g, w, next, true, false);
+    assemble_jacobian(g, w, next);
     if ((error_ - next_error) < 1e-3 * error_) {
       // Barely better: the pull fights convergence; without it, a stall.
       if (continuity_ > 0) {
@@ -424,7 +468,7 @@ bool Refinement::iterate() {
       const Trial before = save_trial(w);
       const double s2 = assemble(g, w, shorter, false);
       if (w.residual.squaredNorm() < error_) {
-        assemble(g, w, shorter, true, false);
+        assemble_jacobian(g, w, shorter);
         q_ = std::move(shorter);
         score_ = s2;
         error_ = w.residual.squaredNorm();

@@ -32,6 +32,7 @@ struct Group {
   std::vector<int> stepped;  // moved by a descent step (movable minus dependent DOFs)
   std::vector<int> bones;    // bones owning a movable DOF (the posture distance)
   std::vector<int> distributions;  // the model's distributions holding a movable DOF
+  std::vector<int> column_of;      // per model DOF: its column among `movable`, or -1
   int rows = 0;              // residual rows
   const SolverParams* params = nullptr;  // the tolerances that make a constraint met
 };
@@ -44,8 +45,10 @@ struct Workspace {
   explicit Workspace(const Group& group);
   kinematics::Data data;
   std::vector<Eigen::Vector3d> targets;
-  Eigen::Matrix3Xd point_jacobian;
-  Eigen::MatrixXd full_jacobian;  // rows x dof_count
+  Eigen::Matrix3Xd point_jacobian;  // 3 x dof_count
+  Eigen::Matrix3Xd compact;         // 3 x movable: point_jacobian's group columns
+  Eigen::MatrixXd full_jacobian;    // rows x movable
+  Eigen::RowVectorXd radial;        // scratch of the dead band's derivative
   Eigen::MatrixXd jacobian;       // rows x stepped
   Eigen::VectorXd residual;
   Eigen::VectorXd saved_residual;  // the kept posture's, while a trial step is judged
