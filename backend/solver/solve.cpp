@@ -126,6 +126,23 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   std::vector<std::unique_ptr<Workspace>> spaces;
   for (int w = 0; w < std::max(1, jobs); ++w) spaces.push_back(std::make_unique<Workspace>(g));
 
+  // 0. A group that the current posture already meets exactly, clear of
+  // the body, is left as it is (continuity: a handshape kept from the
+  // previous key posture does not move, nor does anything else that need
+  // not): nothing to explore or refine.
+  {
+    Workspace& space = *spaces.front();
+    const double start_score = ik_score(g, space, current);
+    if (start_score >= p.acceptance && collision_depth(model, collisions, space.data) <= 0) {
+      out.posture = current;
+      out.explored = 1;
+      out.from_exploration = true;
+      out.accepted = true;
+      out.ik_score = start_score;
+      return out;
+    }
+  }
+
   // 1. Exploration: candidate 0 is the current posture (continuity).
   const int count = p.exploration_count + 1;
   std::vector<Posture> candidates(static_cast<std::size_t>(count));
