@@ -120,16 +120,8 @@ std::optional<StagedGroup> stage_hands(const Model& model, const Problem& proble
   // normal given) the fingers themselves point the palm, and the group is
   // one. A target that reads the hand (DIR!palm with the given NRM!palm's
   // target substituted, [ARBRE]) follows the palm wherever the arm puts it.
-  for (std::size_t i = 0; i < n; ++i) {
-    if (hand[i] < 0) continue;
-    const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
-    if (fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
-          return hand_of[b.index()] == hand[i] || model.bone_block[b.index()] ==
-                 skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
-        })) {
-      continue;
-    }
-    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
+  auto palm_framed = [&](int hand_block) {
+    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand_block));
     std::vector<Eigen::Vector3d> palm_vectors;
     for (int ci : group.constraints) {
       const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
@@ -138,13 +130,22 @@ std::optional<StagedGroup> stage_hands(const Model& model, const Problem& proble
         palm_vectors.push_back(c.subject.local);
       }
     }
-    bool framed = false;
-    for (std::size_t a = 0; a < palm_vectors.size() && !framed; ++a) {
-      for (std::size_t b = a + 1; b < palm_vectors.size() && !framed; ++b) {
-        framed = palm_vectors[a].cross(palm_vectors[b]).norm() > 0.5;
+    for (std::size_t a = 0; a < palm_vectors.size(); ++a) {
+      for (std::size_t b = a + 1; b < palm_vectors.size(); ++b) {
+        if (palm_vectors[a].cross(palm_vectors[b]).norm() > 0.5) return true;
       }
     }
-    if (!framed) hand[i] = -1;
+    return false;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (hand[i] < 0) continue;
+    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
+    const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
+    const bool reads_hand =
+        fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
+          return hand_of[b.index()] == hand[i] || model.bone_block[b.index()] == palm_block;
+        });
+    if (!reads_hand && !palm_framed(hand[i])) hand[i] = -1;
   }
   // A finger constraint whose finger DOFs an arm constraint moves joins the
   // arm (its finger would otherwise be moved again after the arm's stage).

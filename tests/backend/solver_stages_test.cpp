@@ -57,6 +57,36 @@ TEST(HandStages, FingersAimedInTheWorldFollowThePalm) {
   EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
 }
 
+TEST(HandStages, StagesThatDoNotMeetTheGroupFallBackToTheWholeGroup) {
+  // The index straight back along the palm's direction: past its range
+  // once the arm's stage has set the palm, so the stages leave it unmet and
+  // the whole group is solved again from the start, the better of the two
+  // kept.
+  const skeleton::Model& m = stdlib_skeleton();
+  const KnownPosture known(m, random_posture(m, 5));
+  solver::Problem p = flat_hand(known, true);
+  p.constraints.resize(3);  // the palm placed and oriented
+  const skeleton::BoneVectorRef palm = bone_vector_ref(m, "palm(r)");
+  const skeleton::BoneVectorRef index = bone_vector_ref(m, "index(r,1)");
+  p.constraints.push_back(solver::orient_along(
+      solver::Subject::direction(index), solver::Target::fixed(-kinematics::bone_direction(known.data, palm)),
+      "index backwards"));
+  ASSERT_TRUE(solver::stage_hands(m, p, whole(m, p)).has_value());
+  const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_EQ(s.stats.subproblems, 2);  // the stages; the whole-group retry is not a sub-problem
+  // The retry is the solve without stages (the same group, seed and start),
+  // and here it scores at least as high as the stages: its posture is the
+  // result, after the stages' exploration.
+  solver::SolverParams unsplit;
+  unsplit.split_subproblems = false;
+  const solver::Solution whole_solve = solver::solve(m, p, unsplit);
+  EXPECT_EQ(s.posture, whole_solve.posture);
+  EXPECT_EQ(s.ik_score, whole_solve.ik_score);
+  EXPECT_GT(s.stats.explored, whole_solve.stats.explored);
+  EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
+}
+
 TEST(HandStages, APalmOrientedByItsNormalAloneIsNotStaged) {
   // The fingers' world directions then decide where the palm points: the
   // group stays whole ([PLUIE]).
