@@ -1,6 +1,7 @@
 // The mutable workspace of one solving thread (architecture.md, "Data"): the
 // posture and the frames forward kinematics caches from it. Built once from a
-// model and reused: no algorithm allocates on it after construction.
+// model and reused: no algorithm allocates on it after construction, but for
+// the first forward_kinematics, which sizes `computed`.
 #pragma once
 
 #include <vector>
