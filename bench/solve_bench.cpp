@@ -3,9 +3,10 @@
 // one's solution (as solve_module does), with the fitted comfort, one thread;
 // each key posture timed `--repeat` times (seeds 1..R), its time the median
 // of those. Prints a table per example and the median and p95 over all key
-// postures; `--json` prints the same as JSON.
+// postures; `--json` prints the same as JSON, with each key posture's time.
 //
-//   build/bench/solve_bench [--repeat R] [--json]
+//   build/bench/solve_bench [--repeat R] [--json] [--example NAME]...
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -20,12 +21,14 @@ using compile::quantile;
 int main(int argc, char** argv) {
   int repeat = 5;
   bool json = false;
+  std::vector<std::string> only;  // --example NAME (repeatable): those examples only, e.g. under callgrind
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--json") json = true;
+    else if (a == "--example" && i + 1 < argc) only.push_back(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: solve_bench [--repeat R] [--json]\n");
+      std::fprintf(stderr, "usage: solve_bench [--repeat R] [--json] [--example NAME]...\n");
       return 2;
     }
   }
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
   std::vector<double> all_ms;
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& name : bench::all_examples()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
     const bench::LoweredFile f = bench::lower_example(name);
     if (f.errors || !f.module) {
       std::fprintf(stderr, "solve_bench: %s does not lower cleanly\n", name.c_str());
@@ -70,7 +74,8 @@ int main(int argc, char** argv) {
     rows.push_back({{"example", name},
                     {"key_postures", file_ms.size()},
                     {"median_ms", quantile(file_ms, 0.5)},
-                    {"max_ms", quantile(file_ms, 1.0)}});
+                    {"max_ms", quantile(file_ms, 1.0)},
+                    {"key_posture_ms", file_ms}});
   }
   rows.push_back({{"example", "overall"},
                   {"key_postures", all_ms.size()},

@@ -28,10 +28,13 @@ struct Data {
   Eigen::Matrix3Xd dof_axis;
 
   // The posture the frames above were computed for (empty until the first
-  // forward_kinematics), and per bone whether the last call recomputed it:
-  // what the incremental forward_kinematics compares against.
+  // forward_kinematics), per bone whether the last call changed its frame
+  // (recomputed it, or left it stale), and whether its frame is stale (left
+  // out by a call restricted to some bones): what the incremental
+  // forward_kinematics compares against.
   Posture computed;
   std::vector<char> recomputed;
+  std::vector<char> stale;
 };
 
 }  // namespace zebc::kinematics

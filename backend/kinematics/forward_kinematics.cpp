@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -58,29 +59,46 @@ void forward_kinematics(const Model& model, Data& data) {
   for (int i = 0; i < n; ++i) bone_frame(model, data, static_cast<std::size_t>(i));
   data.computed = data.posture;
   std::fill(data.recomputed.begin(), data.recomputed.end(), 1);
+  std::fill(data.stale.begin(), data.stale.end(), 0);
 }
 
 void forward_kinematics(const Model& model, Data& data, const Posture& posture) {
-  if (posture.size() != model.dof_count() || data.joint_position.size() != static_cast<std::size_t>(model.bone_count())) {
+  static const std::vector<char> all;
+  forward_kinematics(model, data, posture, all);
+}
+
+void forward_kinematics(const Model& model, Data& data, const Posture& posture, const std::vector<char>& bones) {
+  if (posture.size() != model.dof_count() || data.joint_position.size() != static_cast<std::size_t>(model.bone_count()) ||
+      (!bones.empty() && bones.size() != static_cast<std::size_t>(model.bone_count()))) {
     throw std::invalid_argument("forward_kinematics: the posture or the data was not made for this model");
   }
   data.posture = posture;
   if (data.computed.size() != posture.size()) {
-    forward_kinematics(model, data);
+    forward_kinematics(model, data);  // the first call: every bone
     return;
   }
-  // Bones come parents first: a bone is recomputed when one of its DOFs
-  // changed or its parent was.
+  // Bones come parents first: a bone changes when one of its DOFs changed,
+  // its parent changed, or it was stale.
   const int n = model.bone_count();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < n; ++i) {
     const auto b = static_cast<std::size_t>(i);
     const int parent = model.bone_parent[b];
-    bool changed = parent >= 0 && data.recomputed[static_cast<std::size_t>(parent)];
+    bool changed = data.stale[b] || (parent >= 0 && data.recomputed[static_cast<std::size_t>(parent)]);
     for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b] && !changed; ++k) {
       changed = !(posture[k] == data.computed[k]);
     }
     data.recomputed[b] = changed ? 1 : 0;
-    if (changed) bone_frame(model, data, b);
+    if (!changed) continue;
+    if (bones.empty() || bones[b]) {
+      bone_frame(model, data, b);
+      data.stale[b] = 0;
+    } else if (!data.stale[b]) {
+      data.stale[b] = 1;
+      data.joint_rotation[b].coeffs().setConstant(kNaN);
+      data.joint_position[b].setConstant(kNaN);
+      for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b]; ++k) data.dof_axis.col(k).setConstant(kNaN);
+    }
   }
   data.computed = posture;
 }

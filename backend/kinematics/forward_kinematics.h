@@ -4,6 +4,8 @@
 // solver, so they allocate nothing.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -29,6 +31,14 @@ void forward_kinematics(const Model& model, Data& data);
 // solver's candidates move one group's DOFs: a hand's fingers are 4 bones
 // of 70.)
 void forward_kinematics(const Model& model, Data& data, const Posture& posture);
+// Same, computing only the bones with `bones[b] != 0` (a set closed under
+// parents: a bone's ancestors are in it): the frames a solver group reads.
+// A bone left out that should have changed is marked stale (recomputed by
+// the next call that asks for it) and its frame is poisoned with NaN, so
+// that reading it cannot pass unnoticed. An empty `bones` means all.
+// (An arm stage's candidates move the arm: its hands' 30 finger bones
+// follow, and no constraint of the stage reads them.)
+void forward_kinematics(const Model& model, Data& data, const Posture& posture, const std::vector<char>& bones);
 
 // These read the frames of the last forward_kinematics call.
 Eigen::Vector3d joint_position(const Data& data, BoneId bone);

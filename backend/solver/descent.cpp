@@ -130,7 +130,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
 // the reduced Jacobian. Returns the IK score.
 double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobian, bool with_fk = true) {
   const Model& m = *g.model;
-  if (with_fk) kinematics::forward_kinematics(m, w.data, q);
+  if (with_fk) kinematics::forward_kinematics(m, w.data, q, w.fk_bones);
   double score = 1;
   int row = 0;
   w.all_met = true;
@@ -367,6 +367,19 @@ Workspace::Workspace(const Group& g)
       pull_image(normal.rows()),
       locked(g.stepped.size(), 0),
       column_rows(g.stepped.size()) {}
+
+void add_bone_chain(const Model& model, skeleton::BoneId bone, std::vector<char>& bones) {
+  // A marked bone's ancestors are marked already: every mark comes from here.
+  for (int k = bone.valid() ? bone.value : -1; k >= 0 && !bones[static_cast<std::size_t>(k)];
+       k = model.bone_parent[static_cast<std::size_t>(k)]) {
+    bones[static_cast<std::size_t>(k)] = 1;
+  }
+}
+
+void add_bones_read(const Model& model, const Constraint& c, std::vector<char>& bones) {
+  add_bone_chain(model, c.subject.bone, bones);
+  for (skeleton::BoneId b : c.target.reads) add_bone_chain(model, b, bones);
+}
 
 double ik_score(const Group& group, Workspace& w, const Posture& posture) {
   return assemble(group, w, posture, false);

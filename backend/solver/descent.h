@@ -57,9 +57,19 @@ struct Workspace {
   Eigen::VectorXd jtr, dq, locked_move, pull, pull_image;
   std::vector<char> locked;
   std::vector<std::pair<Eigen::Index, Eigen::Index>> column_rows;  // per Jacobian column: its non-zero rows' span
+  // The bones forward kinematics computes (forward_kinematics' `bones`):
+  // the group's reads (bones_read); empty, every bone.
+  std::vector<char> fk_bones;
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
   bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };
+
+// Adds to `bones` (sized bone_count) every bone that `c` reads (its subject's
+// and its target's), with their ancestors: what forward kinematics must
+// compute for the constraint to be evaluated and differentiated.
+void add_bones_read(const Model& model, const Constraint& c, std::vector<char>& bones);
+// Adds `bone` and its ancestors.
+void add_bone_chain(const Model& model, skeleton::BoneId bone, std::vector<char>& bones);
 
 // Forward kinematics of `posture` and the IK score (product of the scores);
 // sets w.all_met.

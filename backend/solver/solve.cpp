@@ -43,6 +43,21 @@ double collision_depth(const Model& model, const Collisions* c, const kinematics
   return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
 }
 
+// The bones a group's workspaces must compute: what its constraints read,
+// and with collisions the capsules' bones and what the contacts read
+// (penetration evaluates every Place of the problem).
+std::vector<char> bones_read(const Model& model, const Group& g, const Collisions* collisions) {
+  std::vector<char> bones(static_cast<std::size_t>(model.bone_count()), 0);
+  for (const Constraint* c : g.constraints) add_bones_read(model, *c, bones);
+  if (collisions) {
+    for (const Capsule& capsule : collisions->capsules->capsules) add_bone_chain(model, capsule.bone, bones);
+    for (const Constraint* c : collisions->constraints) {
+      if (c->kind == ConstraintKind::place) add_bones_read(model, *c, bones);
+    }
+  }
+  return bones;
+}
+
 struct GroupOutcome {
   Posture posture;
   int explored = 0, refined = 0, iterations = 0;
@@ -123,8 +138,16 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
                          const Collisions* collisions, int batches = kRefineBatches) {
   GroupOutcome out;
   const int jobs = p.jobs;
+  // Forward kinematics over the bones the group reads only (an arm's
+  // candidates leave its fingers alone); the same frames bit for bit.
+  const std::vector<char> fk_bones = bones_read(model, g, collisions);
+  auto workspace = [&] {
+    auto w = std::make_unique<Workspace>(g);
+    w->fk_bones = fk_bones;
+    return w;
+  };
   std::vector<std::unique_ptr<Workspace>> spaces;
-  for (int w = 0; w < std::max(1, jobs); ++w) spaces.push_back(std::make_unique<Workspace>(g));
+  for (int w = 0; w < std::max(1, jobs); ++w) spaces.push_back(workspace());
 
   // 0. A group that the current posture already meets exactly, clear of
   // the body, is left as it is (continuity: a handshape kept from the
@@ -189,7 +212,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
     const int begin = m;
     m = std::min(available, m + p.refine_count);
     auto launch = [&](int j) {
-      own.push_back(std::make_unique<Workspace>(g));
+      own.push_back(workspace());
       runs.push_back(std::make_unique<Refinement>(
           g, *own.back(), candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p));
     };

@@ -1,6 +1,9 @@
 // The incremental forward kinematics (forward_kinematics.h): reusing one
 // Data over postures that change a few DOFs at a time gives, bit for bit,
-// the frames of a full pass on a fresh Data.
+// the frames of a full pass on a fresh Data; restricted to some bones, those
+// bones' frames bit for bit, the others poisoned until asked for.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "solver_fixture.h"
@@ -51,6 +54,62 @@ TEST(IncrementalKinematics, AFullPassResetsWhatTheNextCallComparesAgainst) {
   kinematics::forward_kinematics(m, data, next);
   kinematics::Data fresh(m);
   kinematics::forward_kinematics(m, fresh, next);
+  expect_same_frames(m, data, fresh);
+}
+
+// The bones from the right wrist up, and their ancestors: an arm stage's.
+std::vector<char> right_arm_up_to_the_wrist(const skeleton::Model& m) {
+  std::vector<char> bones(static_cast<std::size_t>(m.bone_count()), 0);
+  const auto wrist = skeleton::find_bone(m, "wrist_r");
+  EXPECT_TRUE(wrist.has_value());
+  for (int b = wrist ? wrist->value : -1; b >= 0; b = m.bone_parent[static_cast<std::size_t>(b)]) {
+    bones[static_cast<std::size_t>(b)] = 1;
+  }
+  return bones;
+}
+
+TEST(IncrementalKinematics, RestrictedToSomeBonesComputesThoseBitForBitAndPoisonsTheRest) {
+  const skeleton::Model& m = stdlib_skeleton();
+  const std::vector<char> arm = right_arm_up_to_the_wrist(m);
+  kinematics::Data reused(m);
+  kinematics::forward_kinematics(m, reused, random_posture(m, 5));
+  for (int step = 0; step < 20; ++step) {
+    const skeleton::Posture q = random_posture(m, static_cast<std::uint64_t>(10 + step));
+    // Every other call asks for every bone: the stale ones come back.
+    const bool all = step % 2 == 1;
+    kinematics::forward_kinematics(m, reused, q, all ? std::vector<char>{} : arm);
+    kinematics::Data fresh(m);
+    kinematics::forward_kinematics(m, fresh, q);
+    SCOPED_TRACE(step);
+    int poisoned = 0;
+    for (int i = 0; i < m.bone_count(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (all || arm[k]) {
+        EXPECT_EQ(reused.joint_position[k], fresh.joint_position[k]) << m.bone_name[k];
+        EXPECT_EQ(reused.joint_rotation[k].coeffs(), fresh.joint_rotation[k].coeffs()) << m.bone_name[k];
+      } else {
+        // A random posture moves every bone: none is left valid.
+        EXPECT_TRUE(std::isnan(reused.joint_position[k].x())) << m.bone_name[k];
+        EXPECT_TRUE(std::isnan(reused.joint_rotation[k].w())) << m.bone_name[k];
+        ++poisoned;
+      }
+    }
+    if (!all) EXPECT_GT(poisoned, 30);  // both hands' fingers at least
+    if (HasFailure()) return;
+  }
+}
+
+TEST(IncrementalKinematics, AStaleBoneIsRecomputedWhenAskedForEvenIfItsDofsDidNotChange) {
+  // The same posture twice: the fingers, left stale by the first
+  // (restricted) call, must come back right in the second.
+  const skeleton::Model& m = stdlib_skeleton();
+  kinematics::Data data(m);
+  kinematics::forward_kinematics(m, data, random_posture(m, 6));
+  skeleton::Posture q = random_posture(m, 7);
+  kinematics::forward_kinematics(m, data, q, right_arm_up_to_the_wrist(m));
+  kinematics::forward_kinematics(m, data, q);
+  kinematics::Data fresh(m);
+  kinematics::forward_kinematics(m, fresh, q);
   expect_same_frames(m, data, fresh);
 }
 
