@@ -206,17 +206,23 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
   for (const Capsule& c : set.capsules) w.push_back(world(data, c));
 
   // The contacts asked for: every Place whose target lies on the body lets
-  // the parts around its site touch the parts around its target.
+  // the parts around its site touch the parts around its target. Found
+  // only once two parts overlap (most postures touch nothing).
   std::vector<std::pair<std::uint64_t, std::uint64_t>> contacts;
-  for (const Constraint* c : constraints) {
-    if (c->kind != ConstraintKind::place) continue;
-    const Vector3d target = c->target.evaluate(model, data);
-    const std::uint64_t at_target = parts_near(set, w, target);
-    if (!at_target) continue;
-    const Vector3d site = kinematics::site_position(model, data, c->subject.site);
-    contacts.emplace_back(parts_near(set, w, site), at_target);
-  }
+  bool contacts_found = false;
+  const auto find_contacts = [&] {
+    contacts_found = true;
+    for (const Constraint* c : constraints) {
+      if (c->kind != ConstraintKind::place) continue;
+      const Vector3d target = c->target.evaluate(model, data);
+      const std::uint64_t at_target = parts_near(set, w, target);
+      if (!at_target) continue;
+      const Vector3d site = kinematics::site_position(model, data, c->subject.site);
+      contacts.emplace_back(parts_near(set, w, site), at_target);
+    }
+  };
   const auto exempt = [&](int a, int b) {
+    if (!contacts_found) find_contacts();
     const std::uint64_t ba = std::uint64_t{1} << a, bb = std::uint64_t{1} << b;
     for (const auto& [site, target] : contacts) {
       if (((site & ba) && (target & bb)) || ((site & bb) && (target & ba))) return true;

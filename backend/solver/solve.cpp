@@ -197,7 +197,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
   auto settled = [&](const Refinement& r) {
     if (!r.finished() || !r.result().accepted) return false;
     if (!collisions) return true;
-    kinematics::forward_kinematics(model, round_data, r.result().posture);
+    kinematics::forward_kinematics(model, round_data, r.result().posture, fk_bones);
     return collision_depth(model, collisions, round_data) <= 0;
   };
   int first_accepted = std::numeric_limits<int>::max();
@@ -278,7 +278,7 @@ GroupOutcome solve_group(const Model& model, const Group& g, const Posture& curr
     out.iterations += r.iterations;
     double depth = 0;
     if (collisions) {
-      kinematics::forward_kinematics(model, selection_data, r.posture);
+      kinematics::forward_kinematics(model, selection_data, r.posture, fk_bones);
       depth = collision_depth(model, collisions, selection_data);
     }
     double key = 0, tie = 0;
@@ -431,7 +431,7 @@ Solution solve(const Model& model, const Problem& problem, const SolverParams& p
     kinematics::Data judge(model);
     auto depth_of = [&](const GroupOutcome& outcome, const Group& group) {
       if (!can_collide(group)) return 0.0;
-      kinematics::forward_kinematics(model, judge, outcome.posture);
+      kinematics::forward_kinematics(model, judge, outcome.posture, bones_read(model, group, &collisions));
       return collision_depth(model, &collisions, judge);
     };
     auto count = [&](const GroupOutcome& outcome) {
