@@ -55,14 +55,22 @@ double point_segment_distance(const Vector3d& p, const Vector3d& a, const Vector
   return (a + t * d - p).norm();
 }
 
+// A capsule's segment in the world, and the sphere around the segment
+// (centre, half length): two capsules whose spheres are apart cannot
+// overlap, and most pairs are (segment_distance is then not needed).
 struct WorldCapsule {
   Vector3d a, b;
+  Vector3d centre;
+  double half = 0;
 };
 
 WorldCapsule world(const kinematics::Data& data, const Capsule& c) {
   const Eigen::Quaterniond& q = data.joint_rotation[c.bone.index()];
   const Vector3d& j = data.joint_position[c.bone.index()];
-  return {j + q * c.a, j + q * c.b};
+  WorldCapsule w{j + q * c.a, j + q * c.b, Vector3d::Zero(), 0};
+  w.centre = 0.5 * (w.a + w.b);
+  w.half = 0.5 * (w.b - w.a).norm();
+  return w;
 }
 
 // The parts whose surface lies within kContactTolerance of `p` (outside or
@@ -237,8 +245,13 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
       if (set.capsules[i].part != pa) continue;
       for (std::size_t j = 0; j < set.capsules.size(); ++j) {
         if (set.capsules[j].part != pb) continue;
-        const double d = set.capsules[i].radius + set.capsules[j].radius - soft -
-                         segment_distance(w[i].a, w[i].b, w[j].a, w[j].b);
+        const double reach = set.capsules[i].radius + set.capsules[j].radius - soft;
+        // The segments are at least |centres| - both half lengths apart:
+        // beyond `reach` (with a margin over rounding) the overlap is not
+        // positive, and only a positive one counts.
+        const double apart = reach + w[i].half + w[j].half + 1e-9;
+        if (apart <= 0 || (w[i].centre - w[j].centre).squaredNorm() > apart * apart) continue;
+        const double d = reach - segment_distance(w[i].a, w[i].b, w[j].a, w[j].b);
         depth = std::max(depth, d);
       }
     }

@@ -87,10 +87,23 @@ class Evaluator {
       reads(ir::ExprId{static_cast<std::uint32_t>(i)}, read);
       varies_[i] = read.empty() ? 0 : 1;
     }
+    constant_.assign(sign_.exprs.size(), Value{});
+    known_.assign(sign_.exprs.size(), 0);
+  }
+
+  // The constants under `id` (numbers, fixed vectors, DEPs and what is
+  // built from them only) evaluated once: the descent asks for them at
+  // every iteration, and they read nothing of the posture. Called on the
+  // live targets, before any thread evaluates them; a constant past the
+  // nesting limit is left to fail where it is evaluated.
+  void fold_constants(const Model& model, ir::ExprId id) {
+    const kinematics::Data unused(model);
+    fold_constants(model, unused, id, 0);
   }
 
   Value eval(const Model& model, const kinematics::Data& data, ir::ExprId id, int depth = 0) const {
     if (depth > 64) throw std::runtime_error("expression nested too deep");
+    if (id.index < known_.size() && known_[id.index]) return constant_[id.index];
     const ir::Expr& e = sign_.expr(id);
     return std::visit(
         [&](const auto& n) -> Value {
@@ -333,8 +346,23 @@ class Evaluator {
 
   bool varies(ir::ExprId id) const { return varies_[id.index] != 0; }
 
+  void fold_constants(const Model& model, const kinematics::Data& unused, ir::ExprId id, int depth) {
+    if (!id.valid() || depth > kMaxDepth || known_[id.index]) return;
+    if (!varies_[id.index]) {
+      try {
+        constant_[id.index] = eval(model, unused, id, depth);
+        known_[id.index] = 1;
+      } catch (const std::runtime_error&) {
+      }
+      return;
+    }
+    for_children(id, [&](ir::ExprId c) { fold_constants(model, unused, c, depth + 1); });
+  }
+
   const ir::Sign& sign_;
   std::vector<char> varies_;  // whether each expression reads the posture (bind_bones)
+  std::vector<Value> constant_;  // the value of each constant expression...
+  std::vector<char> known_;      // ...when computed once (bind_bones)
   std::vector<std::optional<skeleton::SiteId>> sites_;
   std::vector<std::optional<skeleton::BoneVectorRef>> vectors_;
   std::vector<skeleton::BoneId> model_site_bone_;
@@ -396,6 +424,7 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
       c.target = bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
     } else {
       const ir::ExprId target = ic.target;
+      evaluator->fold_constants(model, target);
       // A covariant expression is rigid in the lowest common ancestor of
       // the bones it reads (a finger's target built from its palm, a thumb
       // pad placed from the index pad and the palm): the solver can then
