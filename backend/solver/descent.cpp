@@ -78,6 +78,7 @@ Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& t) {
 // iteration).
 void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
   const Model& m = *g.model;
+  w.normal_kept = false;
   int row = 0;
   // Every constraint assigns its rows of w.full_jacobian whole: no zeroing.
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
@@ -131,6 +132,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
 double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobian, bool with_fk = true) {
   const Model& m = *g.model;
   if (with_fk) kinematics::forward_kinematics(m, w.data, q, w.fk_bones);
+  w.normal_kept = false;  // a new residual (and maybe Jacobian)
   double score = 1;
   int row = 0;
   w.all_met = true;
@@ -217,28 +219,35 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
   // both columns can be non-zero (a DOF moves only the constraints on its
   // chain: a hand's rows do not read the other arm). At 20-50 columns
   // Eigen's blocked rank update spent more on packing than on products.
-  const Eigen::Index rows = j.rows();
-  for (Eigen::Index a = 0; a < n; ++a) {
-    Eigen::Index first = 0, last = rows;
-    while (first < last && j(first, a) == 0) ++first;
-    while (last > first && j(last - 1, a) == 0) --last;
-    w.column_rows[static_cast<std::size_t>(a)] = {first, last};
-  }
-  for (Eigen::Index a = 0; a < n; ++a) {
-    const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
-    for (Eigen::Index b = 0; b <= a; ++b) {
-      const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
-      const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
-      const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
-      normal(a, b) = v;
-      normal(b, a) = v;
+  // J^T J and J^T r depend on the Jacobian and the residual only: after a
+  // rejected trial (same posture, harder damping) they are those of the
+  // last call, kept in w.jtj and w.jtr_kept.
+  if (!w.normal_kept) {
+    const Eigen::Index rows = j.rows();
+    for (Eigen::Index a = 0; a < n; ++a) {
+      Eigen::Index first = 0, last = rows;
+      while (first < last && j(first, a) == 0) ++first;
+      while (last > first && j(last - 1, a) == 0) --last;
+      w.column_rows[static_cast<std::size_t>(a)] = {first, last};
     }
+    for (Eigen::Index a = 0; a < n; ++a) {
+      const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
+      for (Eigen::Index b = 0; b <= a; ++b) {
+        const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
+        const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
+        const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
+        w.jtj(a, b) = v;
+        w.jtj(b, a) = v;
+      }
+    }
+    for (Eigen::Index a = 0; a < n; ++a) {
+      const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
+      w.jtr_kept[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
+    }
+    w.normal_kept = true;
   }
-  w.jtj = normal;  // before locking: the locked moves' effect on the others
-  for (Eigen::Index a = 0; a < n; ++a) {
-    const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
-    w.jtr[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
-  }
+  normal = w.jtj;  // w.jtj stays as before locking: the locked moves' effect on the others
+  w.jtr = w.jtr_kept;
   w.locked_move.setZero();
   std::fill(w.locked.begin(), w.locked.end(), 0);
   Eigen::VectorXd& dq = w.dq;
@@ -316,14 +325,16 @@ Eigen::VectorXd jt_step(const Workspace& w, const SolverParams& p) {
 // whether every constraint was met); the Jacobian is left as it was.
 struct Trial {
   bool all_met = false;
+  bool normal_kept = false;
 };
 Trial save_trial(Workspace& w) {
   w.saved_residual = w.residual;
-  return Trial{w.all_met};
+  return Trial{w.all_met, w.normal_kept};
 }
 void restore_trial(Workspace& w, const Trial& t) {
   w.residual.swap(w.saved_residual);
   w.all_met = t.all_met;
+  w.normal_kept = t.normal_kept;  // the same Jacobian and residual again
 }
 }  // namespace
 
@@ -365,6 +376,7 @@ Workspace::Workspace(const Group& g)
       locked_move(normal.rows()),
       pull(normal.rows()),
       pull_image(normal.rows()),
+      jtr_kept(normal.rows()),
       locked(g.stepped.size(), 0),
       column_rows(g.stepped.size()) {}
 

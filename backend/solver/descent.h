@@ -55,6 +55,10 @@ struct Workspace {
   // The damped least squares step's scratch (stepped x stepped, stepped).
   Eigen::MatrixXd normal, jtj, factor;
   Eigen::VectorXd jtr, dq, locked_move, pull, pull_image;
+  // J^T J (jtj) and J^T r of the current Jacobian and residual, while
+  // normal_kept: a rejected trial's next step reuses them.
+  Eigen::VectorXd jtr_kept;
+  bool normal_kept = false;
   std::vector<char> locked;
   std::vector<std::pair<Eigen::Index, Eigen::Index>> column_rows;  // per Jacobian column: its non-zero rows' span
   // The bones forward kinematics computes (forward_kinematics' `bones`):
