@@ -47,4 +47,25 @@ void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skelet
   });
 }
 
+void site_jacobian(const skeleton::Model& model, const Data& data, skeleton::SiteId site,
+                   const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian) {
+  const skeleton::BoneId bone = model.site(site).bone;
+  const Eigen::Vector3d p = site_position(model, data, site);
+  jacobian.setZero();
+  for_each_moving_dof(model, bone, [&](int k, std::size_t joint) {
+    const int c = column_of[static_cast<std::size_t>(k)];
+    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k).cross(p - data.joint_position[joint]);
+  });
+}
+
+void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
+                          const Eigen::Vector3d& local, const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian) {
+  const Eigen::Vector3d v = bone_vector(data, bone, local);
+  jacobian.setZero();
+  for_each_moving_dof(model, bone, [&](int k, std::size_t) {
+    const int c = column_of[static_cast<std::size_t>(k)];
+    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k).cross(v);
+  });
+}
+
 }  // namespace zebc::kinematics

@@ -4,6 +4,8 @@
 // is resized to 3 x dof_count if needed (no allocation when it already is).
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "backend/kinematics/data.h"
@@ -23,5 +25,14 @@ void site_jacobian(const skeleton::Model& model, const Data& data, skeleton::Sit
 // fixed in the bone (DIR is local x, NRM local y).
 void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
                           const Eigen::Vector3d& local, Eigen::Matrix3Xd& jacobian);
+
+// The same two Jacobians in some columns only: column c of `jacobian`
+// (3 x columns, already sized) is DOF k's for column_of[k] == c, the DOFs
+// with column_of[k] < 0 are left out. The same values, bit for bit, as the
+// full Jacobians' columns (a solver group reads 4 to 50 of the 75 DOFs).
+void site_jacobian(const skeleton::Model& model, const Data& data, skeleton::SiteId site,
+                   const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian);
+void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
+                          const Eigen::Vector3d& local, const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian);
 
 }  // namespace zebc::kinematics

@@ -27,34 +27,27 @@ double orient_slack(const SolverParams& p) {
 }
 
 // The Jacobian of a site, bone-vector or differentiable expression target
-// into w.point_jacobian (an expression's: in the group's movable columns
-// only, the only ones assemble's callers read); false for a fixed target or
-// an expression without a Jacobian (held fixed within an iteration).
-bool target_jacobian(const Group& g, Workspace& w, const Target& t) {
+// in the group's movable columns (w.compact); null for a fixed target or an
+// expression without a Jacobian (held fixed within an iteration).
+const Eigen::Matrix3Xd* target_jacobian(const Group& g, Workspace& w, const Target& t) {
   const Model& m = *g.model;
   if (t.source == Target::Source::site) {
-    kinematics::site_jacobian(m, w.data, t.site, w.point_jacobian);
-    return true;
+    kinematics::site_jacobian(m, w.data, t.site, g.column_of, w.compact);
+    return &w.compact;
   }
   if (t.source == Target::Source::bone_vector) {
-    kinematics::bone_vector_jacobian(m, w.data, t.bone, t.local, w.point_jacobian);
-    return true;
+    kinematics::bone_vector_jacobian(m, w.data, t.bone, t.local, g.column_of, w.compact);
+    return &w.compact;
   }
   if (t.source == Target::Source::expression && t.jacobian) {
+    // An expression's, over the model's columns (exact in the movable ones).
     t.jacobian(m, w.data, g.movable, w.point_jacobian);
-    return true;
+    for (std::size_t c = 0; c < g.movable.size(); ++c) {
+      w.compact.col(static_cast<Eigen::Index>(c)) = w.point_jacobian.col(g.movable[c]);
+    }
+    return &w.compact;
   }
-  return false;
-}
-
-// w.point_jacobian's columns of the group's movable DOFs, into w.compact
-// (the Jacobian is assembled over those columns only: a group moves 4 to 50
-// of the model's 75 DOFs).
-const Eigen::Matrix3Xd& compact(const Group& g, Workspace& w) {
-  for (std::size_t c = 0; c < g.movable.size(); ++c) {
-    w.compact.col(static_cast<Eigen::Index>(c)) = w.point_jacobian.col(g.movable[c]);
-  }
-  return w.compact;
+  return nullptr;
 }
 
 // The scale of an OrientAlong's rows: a dead band of half the tolerance
@@ -84,21 +77,21 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
     if (c.kind == ConstraintKind::place) {
-      kinematics::site_jacobian(m, w.data, c.subject.site, w.point_jacobian);
-      w.full_jacobian.middleRows<3>(row) = compact(g, w);
-      if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= compact(g, w);
+      kinematics::site_jacobian(m, w.data, c.subject.site, g.column_of, w.compact);
+      w.full_jacobian.middleRows<3>(row) = w.compact;
+      if (const Eigen::Matrix3Xd* t = target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= *t;
       w.full_jacobian.middleRows<3>(row) *= g.params->place_weight;
     } else {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
       const Eigen::Vector3d dir = unit_or_zero(w.targets[i]);
-      kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, w.point_jacobian);
+      kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, g.column_of, w.compact);
       if (c.kind == ConstraintKind::orient_along) {
         // The exact derivative of the banded rows (the radial part at full weight).
         const Eigen::Vector3d e = dir - v;
         const double len = e.norm();
         const double scale = band_scale(g, w, len);
-        w.full_jacobian.middleRows<3>(row) = compact(g, w);
-        if (target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= compact(g, w);
+        w.full_jacobian.middleRows<3>(row) = w.compact;
+        if (const Eigen::Matrix3Xd* t = target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= *t;
         if (scale < 1) {
           auto rows = w.full_jacobian.middleRows<3>(row);
           if (scale <= 0 || len <= 0) {
@@ -111,8 +104,8 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
           }
         }
       } else {
-        w.full_jacobian.row(row) = dir.transpose() * compact(g, w);
-        if (target_jacobian(g, w, c.target)) w.full_jacobian.row(row) += v.transpose() * compact(g, w);
+        w.full_jacobian.row(row) = dir.transpose() * w.compact;
+        if (const Eigen::Matrix3Xd* t = target_jacobian(g, w, c.target)) w.full_jacobian.row(row) += v.transpose() * *t;
       }
     }
     row += rows_of(c.kind);

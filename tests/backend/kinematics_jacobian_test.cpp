@@ -2,6 +2,7 @@
 // every site, and the DIR/NRM vectors of every bone (relative error < 1e-6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -87,6 +88,41 @@ TEST(KinematicsJacobian, ADofOutsideTheChainHasAZeroColumn) {
   EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "elbow_r.flexion").value).isZero());
   EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "index_1_l.flexion").value).isZero());
   EXPECT_FALSE(j.col(zebc::testing::dof_id(m, "elbow_l.flexion").value).isZero());
+}
+
+TEST(KinematicsJacobian, SomeColumnsOnlyAreTheFullJacobiansColumnsBitForBit) {
+  // Every third DOF, in a shuffled column order: each column must be its
+  // DOF's column of the full Jacobian, whether that DOF moves the point or not.
+  const auto& m = stdlib_skeleton();
+  std::mt19937 rng(7);
+  std::vector<int> dofs;
+  for (int k = 0; k < m.dof_count(); k += 3) dofs.push_back(k);
+  std::shuffle(dofs.begin(), dofs.end(), rng);
+  std::vector<int> column_of(static_cast<std::size_t>(m.dof_count()), -1);
+  for (std::size_t c = 0; c < dofs.size(); ++c) column_of[static_cast<std::size_t>(dofs[c])] = static_cast<int>(c);
+  Data data(m);
+  forward_kinematics(m, data, random_posture(m, rng));
+  Matrix3Xd full, some(3, static_cast<Eigen::Index>(dofs.size()));
+  const auto expect_columns = [&](const char* what) {
+    for (std::size_t c = 0; c < dofs.size(); ++c) {
+      EXPECT_EQ(some.col(static_cast<Eigen::Index>(c)), full.col(dofs[c])) << what << " DOF " << dofs[c];
+    }
+  };
+  for (int s = 0; s < m.site_count(); ++s) {
+    const zebc::skeleton::SiteId site(s);
+    zebc::kinematics::site_jacobian(m, data, site, full);
+    some.setConstant(7.0);  // no stale column may survive
+    zebc::kinematics::site_jacobian(m, data, site, column_of, some);
+    expect_columns("site");
+  }
+  for (int b = 0; b < m.bone_count(); ++b) {
+    const zebc::skeleton::BoneId bone(b);
+    const Eigen::Vector3d local = Eigen::Vector3d(0.3, 1, -0.2).normalized();
+    zebc::kinematics::bone_vector_jacobian(m, data, bone, local, full);
+    some.setConstant(7.0);
+    zebc::kinematics::bone_vector_jacobian(m, data, bone, local, column_of, some);
+    expect_columns("bone vector");
+  }
 }
 
 }  // namespace
