@@ -94,7 +94,9 @@ TEST(IncrementalKinematics, RestrictedToSomeBonesComputesThoseBitForBitAndPoison
         ++poisoned;
       }
     }
-    if (!all) EXPECT_GT(poisoned, 30);  // both hands' fingers at least
+    if (!all) {
+      EXPECT_GT(poisoned, 30);  // both hands' fingers at least
+    }
     if (HasFailure()) return;
   }
 }
