@@ -1,11 +1,12 @@
 // solve_bench: time per key posture at default parameters (issue 6, bench/).
 // Every key posture of every examples/*.zbd, each solved from the previous
-// one's solution (as solve_module does), with the fitted comfort, one thread;
+// one's solution (as solve_module does), with the fitted comfort, one thread
+// (or --jobs N: zebc compile's default is one per core);
 // each key posture timed `--repeat` times (seeds 1..R), its time the median
 // of those. Prints a table per example and the median and p95 over all key
 // postures; `--json` prints the same as JSON, with each key posture's time.
 //
-//   build/bench/solve_bench [--repeat R] [--json] [--example NAME]...
+//   build/bench/solve_bench [--repeat R] [--jobs N] [--json] [--example NAME]...
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,13 +23,15 @@ int main(int argc, char** argv) {
   int repeat = 5;
   bool json = false;
   std::vector<std::string> only;  // --example NAME (repeatable): those examples only, e.g. under callgrind
+  int jobs = 1;                   // --jobs N: the solver's threads (zebc's default: the number of cores)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--json") json = true;
     else if (a == "--example" && i + 1 < argc) only.push_back(argv[++i]);
+    else if (a == "--jobs" && i + 1 < argc) jobs = std::max(1, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: solve_bench [--repeat R] [--json] [--example NAME]...\n");
+      std::fprintf(stderr, "usage: solve_bench [--repeat R] [--jobs N] [--json] [--example NAME]...\n");
       return 2;
     }
   }
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
         for (int r = 1; r <= repeat; ++r) {
           solver::SolverParams p;
           p.seed = static_cast<std::uint64_t>(r);
+          p.jobs = jobs;
           const auto t0 = std::chrono::steady_clock::now();
           const solver::Solution s = solver::solve(model, problem, p, comfort);
           const auto t1 = std::chrono::steady_clock::now();
@@ -86,7 +90,7 @@ int main(int argc, char** argv) {
     std::printf("%s\n", rows.dump(2).c_str());
     return 0;
   }
-  std::printf("time per key posture, default parameters, 1 thread, median of %d seeds each\n", repeat);
+  std::printf("time per key posture, default parameters, %d thread(s), median of %d seeds each\n", jobs, repeat);
   std::printf("%-12s %5s %10s %10s\n", "example", "kp", "median ms", "max ms");
   for (const auto& r : rows) {
     std::printf("%-12s %5zu %10.3f %10.3f\n", r["example"].get<std::string>().c_str(),
