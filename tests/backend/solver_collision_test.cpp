@@ -3,8 +3,11 @@
 // and the solver's penalty (a solution avoids a collision when it can).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "backend/compile/solve_module.h"
 #include "backend/solver/collision.h"
@@ -121,6 +124,52 @@ TEST(Collision, ForearmsThroughEachOtherAreDetected) {
   const solver::Penetration pen = solver::penetration(set, m, p.data, {});
   EXPECT_TRUE(has_pair(set, pen, "forearm(l)", "forearm(r)") || has_pair(set, pen, "hand(l)", "forearm(r)") ||
               has_pair(set, pen, "forearm(l)", "hand(r)"));
+}
+
+TEST(Collision, EveryPairsDepthIsTheDeepestOverlapOfItsCapsules) {
+  // penetration() skips the capsule pairs whose bounding spheres are apart;
+  // over random postures (many of them overlapping) every checked pair's
+  // depth must still be the deepest positive overlap of its capsules,
+  // computed here directly from segment_distance.
+  const skeleton::Model& m = stdlib_skeleton();
+  const solver::CapsuleSet set = solver::capsules_from_model(m);
+  const double soft = solver::kSoftTissueCm / m.unit_cm;
+  int overlapping = 0;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
+    Posed p(m, random_posture(m, seed));
+    const solver::Penetration pen = solver::penetration(set, m, p.data, {});
+    std::vector<solver::PartPenetration> expected;
+    double total = 0;
+    for (const auto& [pa, pb] : set.checked) {
+      double depth = 0;
+      for (const solver::Capsule& ci : set.capsules) {
+        if (ci.part != pa) continue;
+        for (const solver::Capsule& cj : set.capsules) {
+          if (cj.part != pb) continue;
+          const auto world = [&](const solver::Capsule& c, const Vector3d& v) {
+            return Vector3d(p.data.joint_position[c.bone.index()] + p.data.joint_rotation[c.bone.index()] * v);
+          };
+          const double d = ci.radius + cj.radius - soft -
+                           solver::segment_distance(world(ci, ci.a), world(ci, ci.b), world(cj, cj.a), world(cj, cj.b));
+          depth = std::max(depth, d);
+        }
+      }
+      if (depth > 0) {
+        expected.push_back({pa, pb, depth});
+        total += depth;
+      }
+    }
+    SCOPED_TRACE(seed);
+    ASSERT_EQ(pen.pairs.size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ(pen.pairs[k].a, expected[k].a);
+      EXPECT_EQ(pen.pairs[k].b, expected[k].b);
+      EXPECT_EQ(pen.pairs[k].depth, expected[k].depth);
+    }
+    EXPECT_EQ(pen.total, total);
+    if (!expected.empty()) ++overlapping;
+  }
+  EXPECT_GT(overlapping, 30);  // the random postures do collide
 }
 
 // Both palms placed on the other side, in front of the belly at one height:
