@@ -147,6 +147,7 @@ class Writer {
             {"hold_references", p.hold_references},
             {"natural", p.natural},
             {"natural_iterations", p.natural_iterations},
+            {"straighten_steps", p.straighten_steps},
             {"seed", p.seed}};
   }
 

@@ -19,6 +19,7 @@ std::optional<std::string> validate(const SolverParams& p) {
   if (p.refine_round < 1) return bad("refine_round", "must be >= 1");
   if (p.refine_grace < 0) return bad("refine_grace", "must be >= 0");
   if (p.natural_iterations < 0) return bad("natural_iterations", "must be >= 0");
+  if (p.straighten_steps < 0 || p.straighten_steps > 20) return bad("straighten_steps", "must be in 0..20");
   if (!(p.step > 0) || !std::isfinite(p.step)) return bad("step", "must be > 0");
   if (!(p.max_step_deg > 0) || !std::isfinite(p.max_step_deg)) return bad("max_step_deg", "must be > 0");
   if (!(p.damping >= 0) || !std::isfinite(p.damping)) return bad("damping", "must be >= 0");

@@ -91,6 +91,10 @@ struct SolverParams {
   // the null space of the constraints.
   bool natural = true;
   int natural_iterations = 40;
+  // With `natural`, a trunk that the arms alone could not spare is
+  // straightened back towards upright by up to this many halvings of its
+  // bend while the arms still meet the constraints (0: kept as bent).
+  int straighten_steps = 3;
   std::uint64_t seed = 1;
   int jobs = 1;  // threads; results are identical for any value
   // Penalise candidates whose arms pass through the body or each other

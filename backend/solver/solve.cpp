@@ -84,6 +84,11 @@ class ProblemSolve {
                                  std::uint64_t seed, const SolverParams& gp);
   GroupOutcome trunk_free(const Group& g, const std::optional<Upright>& held, std::uint64_t seed,
                           const SolverParams& gp);
+  std::optional<Group> arms_group(const ConstraintGroup& cg, const std::vector<const Constraint*>& members,
+                                  const SolverParams& gp) const;
+  Posture bent_by(const Posture& arms, const Posture& bend, double fraction) const;
+  GroupOutcome straighten(const Group& arms, GroupOutcome bent, double depth, std::uint64_t seed,
+                          const SolverParams& gp);
   void solve_staged(const ConstraintGroup& cg, const StagedGroup& staged, std::uint64_t seed);
 
   const Model& m_;
@@ -165,23 +170,38 @@ void ProblemSolve::count(const GroupOutcome& o) {
 std::optional<ProblemSolve::Upright> ProblemSolve::upright(const ConstraintGroup& cg,
                                                            const std::vector<const Constraint*>& members,
                                                            std::uint64_t seed, const SolverParams& gp) {
+  const std::optional<Group> g = arms_group(cg, members, gp);
+  if (!g) return std::nullopt;
+  Upright u;
+  // One batch: a group the arms alone do not settle among the M best is
+  // left to the trunk-free solve.
+  u.outcome = group(*g, bent_by(current_, current_, 0.0), seed, gp, 1);
+  u.depth = depth_of(u.outcome, *g);
+  return u;
+}
+
+// The group's arms alone, the trunk held (stiff neck and head); nothing
+// when the group moves no trunk DOF, or only the trunk, or without the
+// upright attempt.
+std::optional<Group> ProblemSolve::arms_group(const ConstraintGroup& cg, const std::vector<const Constraint*>& members,
+                                              const SolverParams& gp) const {
   std::vector<int> arms;
   for (int k : cg.dofs) {
     if (!trunk_[static_cast<std::size_t>(k)]) arms.push_back(k);
   }
   if (!p_.upright_first || arms.size() == cg.dofs.size() || arms.empty()) return std::nullopt;
-  const Group g = stiffened(make_group(m_, members, std::move(arms), gp));
-  Posture straight = current_;
+  return stiffened(make_group(m_, members, std::move(arms), gp));
+}
+
+// `arms` with its trunk DOFs at `fraction` of the way from rest to
+// `bend`'s (0: the trunk upright, 1: as `bend`), the dependencies applied.
+Posture ProblemSolve::bent_by(const Posture& arms, const Posture& bend, double fraction) const {
+  Posture q = arms;
   for (int k = 0; k < m_.dof_count(); ++k) {
-    if (trunk_[static_cast<std::size_t>(k)]) straight[k] = rest_[k];
+    if (trunk_[static_cast<std::size_t>(k)]) q[k] = rest_[k] + fraction * (bend[k] - rest_[k]);
   }
-  dependencies::apply_all_dependencies(m_, straight);
-  Upright u;
-  // One batch: a group the arms alone do not settle among the M best is
-  // left to the trunk-free solve.
-  u.outcome = group(g, straight, seed, gp, 1);
-  u.depth = depth_of(u.outcome, g);
-  return u;
+  dependencies::apply_all_dependencies(m_, q);
+  return q;
 }
 
 // The trunk free, least effort first: the descent from the upright
@@ -203,6 +223,40 @@ GroupOutcome ProblemSolve::trunk_free(const Group& g, const std::optional<Uprigh
   return group(g, held ? held->outcome.posture : current_, seed, gp);
 }
 
+// The least angle of the trunk (least effort): a trunk-free posture that
+// bends the trunk is straightened back towards upright while the arms alone
+// still meet the group from there, clear of the body as far as it was. The
+// fractions of its bend are tried by bisection (SolverParams::straighten_steps
+// halvings after upright itself: the bend kept is within 1/2^steps of the
+// least that holds on that line), each an arms-only descent from the arms of the
+// best posture found so far; the least bend that holds is kept. Measured
+// (docs/solver.md, "Least effort"): the bent trunks are seldom straightened
+// much, the arms being at their stops where the trunk takes over.
+GroupOutcome ProblemSolve::straighten(const Group& arms, GroupOutcome bent, double depth, std::uint64_t seed,
+                                      const SolverParams& gp) {
+  SolverParams one = gp;
+  one.exploration_count = 0;
+  one.refine_count = 1;
+  const Posture bend = bent.posture;
+  // As met as the bent posture: straightening must not spend the
+  // tolerances (an orientation 5 degrees off to spare the trunk).
+  const double floor = std::min(bent.ik_score, gp.acceptance);
+  double lo = 0.0, hi = 1.0, fraction = 0.0;
+  for (int step = 0; step <= p_.straighten_steps; ++step) {
+    GroupOutcome o = group(arms, bent_by(bent.posture, bend, fraction), seed, one, 1);
+    const bool holds = o.accepted && o.ik_score >= floor && depth_of(o, arms) <= std::max(depth, 0.0);
+    if (holds) {
+      hi = fraction;
+      bent = std::move(o);
+      if (hi == 0.0) break;
+    } else {
+      lo = fraction;
+    }
+    fraction = 0.5 * (lo + hi);
+  }
+  return bent;
+}
+
 // Solves one group from current_ and moves current_ to its posture. The
 // trunk-free posture replaces the upright one when it is accepted and the
 // upright one is not, when both are and it goes through the body less, or
@@ -222,6 +276,10 @@ GroupOutcome ProblemSolve::solve_one(const ConstraintGroup& cg, std::uint64_t se
                         (freed.accepted && held->outcome.accepted && depth_of(freed, g) < held->depth) ||
                         (!freed.accepted && !held->outcome.accepted && freed.ik_score > held->outcome.ik_score);
     if (better) {
+      if (held && p_.natural && p_.straighten_steps > 0 && freed.accepted) {
+        const double depth = depth_of(freed, g);
+        freed = straighten(*arms_group(cg, members, gp), std::move(freed), depth, seed, gp);
+      }
       o = std::move(freed);
       if (held) trunk_needs_.push_back(worst_unmet(m_, problem_, members, held->outcome.posture, p_));
     }

@@ -65,6 +65,10 @@ TEST(SolverParams, ValidationNamesTheField) {
   p = {};
   p.jobs = 0;
   EXPECT_NE(solver::validate(p)->find("jobs"), std::string::npos);
+  p = {};
+  p.straighten_steps = -1;
+  EXPECT_NE(solver::validate(p)->find("straighten_steps"), std::string::npos);
+  p.jobs = 0;
   EXPECT_THROW(solver::solve(kdl_arm(), solver::Problem{}, p), std::invalid_argument);
   EXPECT_EQ(solver::parse_method("jt"), solver::Method::jacobian_transpose);
   EXPECT_EQ(solver::parse_selection("weighted"), solver::Selection::weighted);

@@ -110,3 +110,54 @@ TEST(EvalRealism, BadInputIsReported) {
 }
 
 }  // namespace
+
+namespace {
+
+// The trunk's bend (the sum of its nine angles, the rates' definition) and
+// whether every constraint is met, per key posture of `zebc compile --format
+// json` on FILE with the extra solver options.
+struct KeyPostureTrunk {
+  double trunk_deg = 0;
+  bool every_constraint_met = true;
+};
+
+std::vector<KeyPostureTrunk> compiled_trunks(const std::string& file, const std::vector<std::string>& options) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  std::vector<std::string> args = {"compile", "--stdlib", "stdlib", "--format", "json", file};
+  args.insert(args.end(), options.begin(), options.end());
+  const auto r = run_zebc(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::vector<KeyPostureTrunk> out;
+  const json compiled = json::parse(r.out);
+  for (const json& sign : compiled["signs"]) {
+    for (const json& kp : sign["key_postures"]) {
+      KeyPostureTrunk t;
+      for (const auto& [name, value] : kp["dofs"].items()) {
+        const std::string bone = name.substr(0, name.find('.'));
+        if (bone == "belly" || bone == "waist" || bone == "thorax") t.trunk_deg += std::abs(value.get<double>());
+      }
+      for (const json& c : kp["constraints"]) t.every_constraint_met = t.every_constraint_met && c["met"].get<bool>();
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// [TOI], the index pointing forward from just in front of the chest: the
+// arms alone miss it, the trunk-free solve bends the trunk, and the
+// straightening (--straighten-steps, on by default) takes part of that bend
+// back with every constraint still met; 0 steps keeps the bend as solved.
+TEST(EvalRealism, ABentTrunkIsStraightenedWithTheConstraintsStillMet) {
+  const auto bent = compiled_trunks("examples/lexicon/toi.zbd", {"--straighten-steps", "0"});
+  const auto least = compiled_trunks("examples/lexicon/toi.zbd", {});
+  ASSERT_EQ(bent.size(), least.size());
+  ASSERT_FALSE(bent.empty());
+  EXPECT_GT(bent[0].trunk_deg, 10.0);
+  EXPECT_LT(least[0].trunk_deg, bent[0].trunk_deg - 5.0);
+  for (std::size_t k = 0; k < least.size(); ++k) {
+    EXPECT_TRUE(least[k].every_constraint_met) << "key posture " << k;
+    EXPECT_LE(least[k].trunk_deg, bent[k].trunk_deg + 1e-9) << "key posture " << k;
+  }
+}

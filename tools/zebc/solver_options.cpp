@@ -56,6 +56,8 @@ void add_solver_options(ArgParser& p, SolverArgs& a) {
   p.flag("--no-natural", &a.no_natural, "keep the selected posture as refined, without the walk down the effort");
   p.option("--natural-iterations", &a.natural_iterations, "K",
            "steps of the walk down the effort once the constraints are met (default 40)");
+  p.option("--straighten-steps", &a.straighten_steps, "K",
+           "halvings of a bent trunk tried back towards upright, the arms still meeting the constraints (default 3; 0: none)");
 }
 
 std::optional<solver::SolverParams> solver_params(const std::string& command, const SolverArgs& a) {
@@ -85,6 +87,7 @@ std::optional<solver::SolverParams> solver_params(const std::string& command, co
   real(a.continuity, p.continuity, "--continuity");
   integer(a.jobs, p.jobs, "--jobs");
   integer(a.natural_iterations, p.natural_iterations, "--natural-iterations");
+  integer(a.straighten_steps, p.straighten_steps, "--straighten-steps");
   p.upright_first = !a.free_trunk;
   p.hold_references = !a.move_references;
   p.natural = !a.no_natural;

@@ -15,7 +15,7 @@ namespace zebc::driver {
 
 struct SolverArgs {
   std::string exploration, min_distance, refine, iterations, refine_round, refine_grace, step, acceptance;
-  std::string method, selection, w_comfort, w_ik, continuity, seed, jobs, natural_iterations;
+  std::string method, selection, w_comfort, w_ik, continuity, seed, jobs, natural_iterations, straighten_steps;
   bool no_comfort = false;  // neutral comfort instead of stdlib/comfort.json
   bool free_trunk = false;  // no upright attempt first
   bool move_references = false;  // a part only read by a target may move to meet it
@@ -25,7 +25,7 @@ struct SolverArgs {
 // Declares --explore, --min-distance, --refine, --iterations, --refine-round, --refine-grace, --step,
 // --acceptance, --method, --selection, --w-comfort, --w-ik, --continuity,
 // --seed, --jobs (-j), --no-comfort, --free-trunk, --move-references,
-// --no-natural and --natural-iterations.
+// --no-natural, --natural-iterations and --straighten-steps.
 void add_solver_options(ArgParser& parser, SolverArgs& args);
 
 // The parameters (defaults where an option is absent), or nullopt after
