@@ -144,6 +144,7 @@ class Writer {
             {"stop_at_first_accepted", p.stop_at_first_accepted},
             {"split_subproblems", p.split_subproblems},
             {"upright_first", p.upright_first},
+            {"hold_trunk", p.hold_trunk},
             {"hold_references", p.hold_references},
             {"natural", p.natural},
             {"natural_iterations", p.natural_iterations},

@@ -18,6 +18,7 @@ std::optional<std::string> validate(const SolverParams& p) {
   if (p.max_iterations < 0) return bad("max_iterations", "must be >= 0");
   if (p.refine_round < 1) return bad("refine_round", "must be >= 1");
   if (p.refine_grace < 0) return bad("refine_grace", "must be >= 0");
+  if (p.hold_trunk && !p.upright_first) return bad("hold_trunk", "needs upright_first (the trunk cannot be both held and free)");
   if (p.natural_iterations < 0) return bad("natural_iterations", "must be >= 0");
   if (p.straighten_steps < 0 || p.straighten_steps > 20) return bad("straighten_steps", "must be in 0..20");
   if (!(p.step > 0) || !std::isfinite(p.step)) return bad("step", "must be > 0");

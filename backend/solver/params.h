@@ -82,6 +82,9 @@ struct SolverParams {
   // Solve each group with the trunk held upright (at rest) first, and free
   // the trunk only when that is not accepted clear of the body.
   bool upright_first = true;
+  // The trunk held at rest throughout (a diagnostic: what the arms alone
+  // reach): the upright attempt with every refinement batch, never freed.
+  bool hold_trunk = false;
   // References are held: a body part that a target only reads (a site or
   // vector of a part with no constraint of its own in the key posture:
   // `@CHIN`, `@SH(w) - @SH(s)`) is not moved to help meet it.

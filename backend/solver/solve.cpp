@@ -18,6 +18,13 @@ namespace {
 // in the descent, their Jacobian columns scaled by kAxialStiffness, so a
 // move of theirs costs about 11 times an arm's of the same angle.
 constexpr double kAxialStiffness = 0.3;
+// Least effort: an upright attempt that its first batch does not settle is
+// searched again wider before the trunk is freed, kWideExploration times
+// the explored postures and kWideRefine times the refined candidates over
+// every batch, from its own random stream (kWideStream).
+constexpr int kWideExploration = 4;
+constexpr int kWideRefine = 2;
+constexpr std::uint64_t kWideStream = 0x57494445;
 
 // The DOFs of the bones of a block and of its sub-blocks: `trunk`, what the
 // upright attempt holds still (SolverParams::upright_first); `spine`, the
@@ -84,6 +91,7 @@ class ProblemSolve {
                                  std::uint64_t seed, const SolverParams& gp);
   GroupOutcome trunk_free(const Group& g, const std::optional<Upright>& held, std::uint64_t seed,
                           const SolverParams& gp);
+  void widen(const Group& g, const Posture& straight, std::uint64_t seed, const SolverParams& gp, Upright& u);
   std::optional<Group> arms_group(const ConstraintGroup& cg, const std::vector<const Constraint*>& members,
                                   const SolverParams& gp) const;
   Posture bent_by(const Posture& arms, const Posture& bend, double fraction) const;
@@ -172,12 +180,35 @@ std::optional<ProblemSolve::Upright> ProblemSolve::upright(const ConstraintGroup
                                                            std::uint64_t seed, const SolverParams& gp) {
   const std::optional<Group> g = arms_group(cg, members, gp);
   if (!g) return std::nullopt;
+  const Posture straight = bent_by(current_, current_, 0.0);
   Upright u;
-  // One batch: a group the arms alone do not settle among the M best is
-  // left to the trunk-free solve.
-  u.outcome = group(*g, bent_by(current_, current_, 0.0), seed, gp, 1);
+  // One batch first: most groups the arms settle are settled among the M
+  // best (all batches when the trunk is held).
+  u.outcome = group(*g, straight, seed, gp, p_.hold_trunk ? kRefineBatches : 1);
   u.depth = depth_of(u.outcome, *g);
+  if (p_.natural && !(u.outcome.accepted && u.depth <= 0)) widen(*g, straight, seed, gp, u);
   return u;
+}
+
+// The upright attempt searched wider (kWideExploration, kWideRefine); its
+// outcome replaces the first one's when it is accepted and the first is
+// not, when both are and it goes through the body less, or when neither is
+// and it scores higher. Measured (docs/solver.md, "Least effort"): trunk
+// over 10 degrees 32 % -> 28 % of key postures; the solve time's median
+// unchanged, its 95th percentile about doubled.
+void ProblemSolve::widen(const Group& g, const Posture& straight, std::uint64_t seed, const SolverParams& gp,
+                         Upright& u) {
+  SolverParams wide = gp;
+  wide.exploration_count = gp.exploration_count * kWideExploration;
+  wide.refine_count = gp.refine_count * kWideRefine;
+  GroupOutcome again = group(g, straight, derive_seed(seed, kWideStream), wide, kRefineBatches);
+  const double depth = depth_of(again, g);
+  const bool better = (again.accepted && !u.outcome.accepted) || (again.accepted && depth < u.depth) ||
+                      (!again.accepted && !u.outcome.accepted && again.ik_score > u.outcome.ik_score);
+  if (better) {
+    u.outcome = std::move(again);
+    u.depth = depth;
+  }
 }
 
 // The group's arms alone, the trunk held (stiff neck and head); nothing
@@ -270,7 +301,7 @@ GroupOutcome ProblemSolve::solve_one(const ConstraintGroup& cg, std::uint64_t se
   ++stats_.subproblems;
   const std::optional<Upright> held = upright(cg, members, seed, gp);
   GroupOutcome o = held ? held->outcome : GroupOutcome{};
-  if (!held || !(held->outcome.accepted && held->depth <= 0)) {
+  if (!held || !((held->outcome.accepted && held->depth <= 0) || p_.hold_trunk)) {
     GroupOutcome freed = trunk_free(g, held, seed, gp);
     const bool better = !held || (freed.accepted && !held->outcome.accepted) ||
                         (freed.accepted && held->outcome.accepted && depth_of(freed, g) < held->depth) ||

@@ -161,3 +161,32 @@ TEST(EvalRealism, ABentTrunkIsStraightenedWithTheConstraintsStillMet) {
     EXPECT_LE(least[k].trunk_deg, bent[k].trunk_deg + 1e-9) << "key posture " << k;
   }
 }
+
+// [OISEAU]: the arms alone reach every key posture, but not among the
+// first batch's candidates; the wider upright search finds them before the
+// trunk is freed (it bent 100 degrees at seed 1 without it).
+TEST(EvalRealism, OiseauIsSignedUprightAtEverySeed) {
+  for (const char* seed : {"1", "2", "3"}) {
+    const auto kps = compiled_trunks("examples/lexicon/oiseau.zbd", {"--seed", seed});
+    ASSERT_FALSE(kps.empty());
+    for (std::size_t k = 0; k < kps.size(); ++k) {
+      EXPECT_EQ(kps[k].trunk_deg, 0.0) << "seed " << seed << ", key posture " << k;
+      EXPECT_TRUE(kps[k].every_constraint_met) << "seed " << seed << ", key posture " << k;
+    }
+  }
+}
+
+// --hold-trunk: what the arms alone reach. [TOI]'s first key posture is
+// then not met (the index cannot point forward from so near the chest with
+// the trunk upright), and the trunk is exactly at rest in every key posture.
+TEST(EvalRealism, HoldTrunkKeepsTheTrunkAtRestAndSaysWhatTheArmsMiss) {
+  const auto kps = compiled_trunks("examples/lexicon/toi.zbd", {"--hold-trunk"});
+  ASSERT_EQ(kps.size(), 2u);
+  for (const auto& kp : kps) EXPECT_EQ(kp.trunk_deg, 0.0);
+  EXPECT_FALSE(kps[0].every_constraint_met);
+  fs::current_path(ZEBC_SOURCE_DIR);
+  const auto both = run_zebc({"compile", "--stdlib", "stdlib", "--hold-trunk", "--free-trunk", "examples/lexicon/toi.zbd"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--free-trunk and --hold-trunk contradict each other"), std::string::npos) << both.err;
+  EXPECT_TRUE(both.out.empty());
+}

@@ -51,6 +51,7 @@ void add_solver_options(ArgParser& p, SolverArgs& a) {
   p.alias("-j", "--jobs");
   p.flag("--no-comfort", &a.no_comfort, "select with a neutral comfort instead of stdlib/comfort.json");
   p.flag("--free-trunk", &a.free_trunk, "move the trunk from the start, without the upright attempt first");
+  p.flag("--hold-trunk", &a.hold_trunk, "keep the trunk at rest throughout: what the arms alone reach (a diagnostic)");
   p.flag("--move-references", &a.move_references,
          "let a body part that a target only reads (e.g. @CHIN, @SH(w)) move to meet the constraint");
   p.flag("--no-natural", &a.no_natural, "keep the selected posture as refined, without the walk down the effort");
@@ -89,6 +90,11 @@ std::optional<solver::SolverParams> solver_params(const std::string& command, co
   integer(a.natural_iterations, p.natural_iterations, "--natural-iterations");
   integer(a.straighten_steps, p.straighten_steps, "--straighten-steps");
   p.upright_first = !a.free_trunk;
+  p.hold_trunk = a.hold_trunk;
+  if (a.free_trunk && a.hold_trunk) {
+    std::cerr << fmt::format("zebc {}: error: --free-trunk and --hold-trunk contradict each other: choose one\n", command);
+    ok = false;
+  }
   p.hold_references = !a.move_references;
   p.natural = !a.no_natural;
   if (!a.seed.empty() && !parse_number(a.seed, p.seed)) bad("--seed", a.seed, "a non-negative integer");

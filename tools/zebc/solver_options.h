@@ -18,6 +18,7 @@ struct SolverArgs {
   std::string method, selection, w_comfort, w_ik, continuity, seed, jobs, natural_iterations, straighten_steps;
   bool no_comfort = false;  // neutral comfort instead of stdlib/comfort.json
   bool free_trunk = false;  // no upright attempt first
+  bool hold_trunk = false;  // the trunk at rest throughout (what the arms alone reach)
   bool move_references = false;  // a part only read by a target may move to meet it
   bool no_natural = false;       // no walk down the effort once accepted
 };
