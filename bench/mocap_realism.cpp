@@ -11,6 +11,7 @@
 //   build/bench/mocap_realism [--data DIR] [--stride K] [--jobs N] [--subjects 1,2] [--config NAME]...
 //                             [--json] [--csv FILE]
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -293,11 +294,29 @@ void print_table(const Run& run, const Options& o, const std::vector<Configurati
 }
 
 // One row per configuration, frame and compared arm: for analysis beyond the summary.
+// The person's hand, as a swivel model would read it: the wrist joint from
+// the gleno-humeral one (cm) and the palm's normal and direction, mirrored
+// for the left arm so that +X points away from the body on either side.
+std::array<double, 9> person_hand(const Run& run, const realism::MocapFrame& f, int side, kinematics::Data& d) {
+  const char* s = side == 0 ? "l" : "r";
+  kinematics::forward_kinematics(run.model, d, run.takes.takes[f.take].postures[f.posture]);
+  const Eigen::Vector3d reach = (kinematics::joint_position(d, *skeleton::find_bone(run.model, fmt::format("wrist_{}", s))) -
+                                 kinematics::joint_position(d, *skeleton::find_bone(run.model, fmt::format("shoulder_{}", s)))) *
+                                run.model.unit_cm;
+  const auto palm = *skeleton::find_bone_vector(run.model, fmt::format("palm({})", s));
+  const Eigen::Vector3d n = kinematics::bone_normal(d, palm), dir = kinematics::bone_direction(d, palm);
+  const double out = side == 0 ? 1.0 : -1.0;  // +X is the signer's left: outward for the left arm
+  return {out * reach.x(), reach.y(), reach.z(), out * n.x(), n.y(), n.z(), out * dir.x(), dir.y(), dir.z()};
+}
+
 bool write_csv(const Run& run, const std::vector<ConfigurationRun>& runs, const fs::path& path) {
   std::FILE* out = std::fopen(path.string().c_str(), "w");
   if (!out) return false;
   std::fprintf(out, "config,take,frame,subject,side,all_met,elbow_cm,person_swivel_deg,solved_swivel_deg,"
-                    "swivel_error_deg,trunk_deg,person_tilt_deg,solved_tilt_deg,solve_ms\n");
+                    "swivel_error_deg,trunk_deg,person_tilt_deg,solved_tilt_deg,solve_ms,"
+                    "reach_out_cm,reach_up_cm,reach_fwd_cm,palm_normal_out,palm_normal_up,palm_normal_fwd,"
+                    "palm_dir_out,palm_dir_up,palm_dir_fwd\n");
+  kinematics::Data d(run.model);
   for (const ConfigurationRun& r : runs)
     for (std::size_t i = 0; i < r.results.size(); ++i) {
       const realism::MocapFrame& f = run.selected.frames[i];
@@ -306,11 +325,14 @@ bool write_csv(const Run& run, const std::vector<ConfigurationRun>& runs, const 
       for (int side = 0; side < 2; ++side) {
         const auto& a = x.comparison.arms[side];
         if (!a) continue;
-        std::fprintf(out, "%s,%s,%zu,%d,%s,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", r.config->name.c_str(),
+        const std::array<double, 9> h = person_hand(run, f, side, d);
+        std::fprintf(out, "%s,%s,%zu,%d,%s,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", r.config->name.c_str(),
                      t.file.c_str(), t.first_frame + f.posture + 1, f.subject, side == 0 ? "left" : "right",
                      x.all_met ? 1 : 0, a->elbow_cm, a->person_swivel_deg, a->solved_swivel_deg, a->swivel_error_deg,
                      x.comparison.trunk_deg, x.comparison.person_trunk_tilt_deg, x.comparison.solved_trunk_tilt_deg,
                      x.ms);
+        for (double v : h) std::fprintf(out, ",%.4f", v);
+        std::fprintf(out, "\n");
       }
     }
   return std::fclose(out) == 0;
