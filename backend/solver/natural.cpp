@@ -88,11 +88,17 @@ Eigen::VectorXd effort_gradient(const Group& g, const EffortContext& c, const Po
   return grad;
 }
 
-// The step at w's posture q (its Jacobian and residual assembled): the
-// correction (J^T J + m I)^-1 J^T r plus, with a task t, t projected into the
-// null space, t - (J^T J + m I)^-1 J^T J t. A DOF on a bound that the step
-// would push past it is taken out (its column and task zeroed) and the step
-// solved again: clamped afterwards, it would spoil the correction.
+// The step at w's posture q (its Jacobian and residual assembled): with a
+// task t, t projected into the null space, t - (J^T J + m I)^-1 J^T J t;
+// without one, the correction (J^T J + m I)^-1 J^T r back onto the
+// constraints. The two are not summed: a posture met within the tolerances
+// has a residual whose full correction moves it further than the task's
+// step and raised the effort, so that half the walks kept no step
+// (measured on examples and lexicon: 348 of 681; 266 with the task alone,
+// the corrections then run only when a trial leaves the tolerances). A DOF
+// on a bound that the step would push past it is taken out (its column and
+// task zeroed) and the step solved again: clamped afterwards, it would
+// spoil the step.
 Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture& q, const Eigen::VectorXd* task) {
   Eigen::MatrixXd j = w.jacobian;
   Eigen::VectorXd t = task ? *task : Eigen::VectorXd::Zero(j.cols());
@@ -101,7 +107,7 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
     Eigen::MatrixXd normal = j.transpose() * j;
     normal.diagonal().array() += kDamping;
     const Eigen::LLT<Eigen::MatrixXd> llt(normal);
-    step = llt.solve(j.transpose() * w.residual) + t - llt.solve(j.transpose() * (j * t));
+    step = task ? Eigen::VectorXd(t - llt.solve(j.transpose() * (j * t))) : Eigen::VectorXd(llt.solve(j.transpose() * w.residual));
     bool locked = false;
     for (Eigen::Index k = 0; k < step.size(); ++k) {
       const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
@@ -118,6 +124,9 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
   }
   return step;
 }
+
+struct Judged;
+void tighten(const Group& g, Workspace& w, const EffortContext& c, Posture& q, Judged& now);
 
 struct Judged {
   double effort = 0, score = 0, depth = 0;
@@ -136,6 +145,21 @@ Judged judge(const Group& g, Workspace& w, const EffortContext& c, const Posture
   j.effort = effort(g, c, q);
   return j;
 }
+// A posture met only by the tolerances (its IK score under the group's
+// acceptance) is first brought nearer its targets by the corrections alone,
+// each kept while it raises the score without unmeeting anything or going
+// deeper into the body: the walk's floor is then as high as the start
+// allows (its task-only steps do not raise the score themselves).
+void tighten(const Group& g, Workspace& w, const EffortContext& c, Posture& q, Judged& now) {
+  for (int r = 0; r < kProjections && now.met && now.score < g.params->acceptance; ++r) {
+    Posture next = apply_step(g, q, manifold_step(g, w, q, nullptr), *g.params);
+    const Judged trial = judge(g, w, c, next, true);
+    if (!(trial.met && trial.score > now.score && trial.depth <= now.depth + 1e-12)) break;
+    q = std::move(next);
+    now = trial;
+  }
+  now = judge(g, w, c, q, true);  // the workspace back at q
+}
 }  // namespace
 
 double effort(const Group& g, const EffortContext& c, const Posture& q) {
@@ -147,6 +171,7 @@ Settled settle(const Group& g, Workspace& w, Posture q, const EffortContext& c, 
   w.band = false;
   Judged now = judge(g, w, c, q, true);
   out.effort_before = now.effort;
+  tighten(g, w, c, q, now);
   const double floor = std::min(now.score, g.params->acceptance);
   double length = kFirstStepDeg;
   for (int it = 0; it < iterations && length >= kSmallestStepDeg && !g.stepped.empty() && now.met; ++it) {
