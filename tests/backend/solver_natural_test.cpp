@@ -147,5 +147,40 @@ TEST(SolverNatural, SettlingKeepsTheConstraintsMetAndLowersTheEffort) {
   EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
 }
 
+// A posture met only by the tolerances (its IK score under the group's
+// acceptance) is brought nearer its targets before the walk (here of no
+// step, so that only the tightening moves it): the walk's own steps stay in
+// the null space and would keep it near that score.
+TEST(SolverNatural, APostureMetOnlyByTheTolerancesIsTightenedFirst) {
+  const skeleton::Model& m = stdlib_skeleton();
+  const solver::Problem p = palm_down_in_front(m);
+  solver::SolverParams params;
+  params.natural = false;
+  const solver::Solution raw = solver::solve(m, p, params);
+  ASSERT_TRUE(raw.accepted);
+  solver::SolverParams strict = params;
+  strict.acceptance = 0.9999999;
+  std::vector<const solver::Constraint*> members;
+  for (const solver::Constraint& c : p.constraints) members.push_back(&c);
+  const solver::Group g = solver::make_group(m, members, solver::movable_dofs(m, p), strict);
+  solver::Workspace w(g);
+  const double before = solver::ik_score(g, w, raw.posture);
+  ASSERT_TRUE(w.all_met);
+  ASSERT_LT(before, strict.acceptance);
+  const std::vector<char> axial(static_cast<std::size_t>(m.dof_count()), 0);
+  const skeleton::Posture rest = skeleton::rest_posture(m);
+  const solver::Comfort neutral = solver::neutral_comfort;
+  solver::EffortContext c;
+  c.axial = &axial;
+  c.rest = &rest;
+  c.start = &rest;
+  c.comfort = &neutral;
+  const solver::Settled s = solver::settle(g, w, raw.posture, c, 0);
+  const double after = solver::ik_score(g, w, s.posture);
+  EXPECT_GT(after, before);
+  EXPECT_TRUE(w.all_met);
+  EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
+}
+
 }  // namespace
 }  // namespace zebc::testing
