@@ -293,7 +293,6 @@ void print_table(const Run& run, const Options& o, const std::vector<Configurati
   }
 }
 
-// One row per configuration, frame and compared arm: for analysis beyond the summary.
 // The person's hand, as a swivel model would read it: the wrist joint from
 // the gleno-humeral one (cm) and the palm's normal and direction, mirrored
 // for the left arm so that +X points away from the body on either side.
@@ -309,6 +308,8 @@ std::array<double, 9> person_hand(const Run& run, const realism::MocapFrame& f, 
   return {out * reach.x(), reach.y(), reach.z(), out * n.x(), n.y(), n.z(), out * dir.x(), dir.y(), dir.z()};
 }
 
+// One row per configuration, frame and compared arm: for analysis beyond the
+// summary (tools/realism/swivel_predictability.py reads the hand columns).
 bool write_csv(const Run& run, const std::vector<ConfigurationRun>& runs, const fs::path& path) {
   std::FILE* out = std::fopen(path.string().c_str(), "w");
   if (!out) return false;

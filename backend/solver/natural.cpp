@@ -125,9 +125,6 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
   return step;
 }
 
-struct Judged;
-void tighten(const Group& g, Workspace& w, const EffortContext& c, Posture& q, Judged& now);
-
 struct Judged {
   double effort = 0, score = 0, depth = 0;
   bool met = false;  // every constraint within its tolerance, or the IK score at the group's acceptance
@@ -145,6 +142,7 @@ Judged judge(const Group& g, Workspace& w, const EffortContext& c, const Posture
   j.effort = effort(g, c, q);
   return j;
 }
+
 // A posture met only by the tolerances (its IK score under the group's
 // acceptance) is first brought nearer its targets by the corrections alone,
 // each kept while it raises the score without unmeeting anything or going

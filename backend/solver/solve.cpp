@@ -194,7 +194,7 @@ std::optional<ProblemSolve::Upright> ProblemSolve::upright(const ConstraintGroup
 // outcome replaces the first one's when it is accepted and the first is
 // not, when both are and it goes through the body less, or when neither is
 // and it scores higher. Measured (docs/solver.md, "Least effort"): trunk
-// over 10 degrees 32 % -> 28 % of key postures; the solve time's median
+// over 10 degrees 32 % -> 29 % of key postures; the solve time's median
 // unchanged, its 95th percentile about doubled.
 void ProblemSolve::widen(const Group& g, const Posture& straight, std::uint64_t seed, const SolverParams& gp,
                          Upright& u) {

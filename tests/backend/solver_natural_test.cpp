@@ -119,32 +119,47 @@ solver::Problem palm_down_in_front(const skeleton::Model& m) {
   return p;
 }
 
-TEST(SolverNatural, SettlingKeepsTheConstraintsMetAndLowersTheEffort) {
+// palm_down_in_front solved without the natural phase, the group of its
+// two constraints (with `params`), and a neutral effort context around rest.
+struct SettleCase {
   const skeleton::Model& m = stdlib_skeleton();
   const solver::Problem p = palm_down_in_front(m);
-  solver::SolverParams params;
-  params.natural = false;
-  const solver::Solution raw = solver::solve(m, p, params);
-  ASSERT_TRUE(raw.accepted);
+  solver::Solution raw;
   std::vector<const solver::Constraint*> members;
-  for (const solver::Constraint& c : p.constraints) members.push_back(&c);
-  const solver::Group g = solver::make_group(m, members, solver::movable_dofs(m, p), params);
-  solver::Workspace w(g);
-  const std::vector<char> axial(static_cast<std::size_t>(m.dof_count()), 0);
+  const std::vector<char> axial = std::vector<char>(static_cast<std::size_t>(m.dof_count()), 0);
   const skeleton::Posture rest = skeleton::rest_posture(m);
   const solver::Comfort neutral = solver::neutral_comfort;
-  solver::EffortContext c;
-  c.axial = &axial;
-  c.rest = &rest;
-  c.start = &rest;
-  c.comfort = &neutral;
-  const solver::Settled s = solver::settle(g, w, raw.posture, c, 40);
+  solver::EffortContext context;
+
+  SettleCase() {
+    solver::SolverParams params;
+    params.natural = false;
+    raw = solver::solve(m, p, params);
+    for (const solver::Constraint& c : p.constraints) members.push_back(&c);
+    context.axial = &axial;
+    context.rest = &rest;
+    context.start = &rest;
+    context.comfort = &neutral;
+  }
+  // The group points at `params`, which must outlive it.
+  solver::Group group(const solver::SolverParams& params) const {
+    return solver::make_group(m, members, solver::movable_dofs(m, p), params);
+  }
+};
+
+TEST(SolverNatural, SettlingKeepsTheConstraintsMetAndLowersTheEffort) {
+  const SettleCase k;
+  ASSERT_TRUE(k.raw.accepted);
+  const solver::SolverParams params;  // the group keeps a pointer to it
+  const solver::Group g = k.group(params);
+  solver::Workspace w(g);
+  const solver::Settled s = solver::settle(g, w, k.raw.posture, k.context, 40);
   EXPECT_GT(s.iterations, 0);
   EXPECT_LT(s.effort_after, s.effort_before);
-  EXPECT_DOUBLE_EQ(s.effort_after, solver::effort(g, c, s.posture));
+  EXPECT_DOUBLE_EQ(s.effort_after, solver::effort(g, k.context, s.posture));
   solver::ik_score(g, w, s.posture);
   EXPECT_TRUE(w.all_met);
-  EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
+  EXPECT_TRUE(dependencies::within_ranges(k.m, s.posture));
 }
 
 // A posture met only by the tolerances (its IK score under the group's
@@ -152,34 +167,20 @@ TEST(SolverNatural, SettlingKeepsTheConstraintsMetAndLowersTheEffort) {
 // step, so that only the tightening moves it): the walk's own steps stay in
 // the null space and would keep it near that score.
 TEST(SolverNatural, APostureMetOnlyByTheTolerancesIsTightenedFirst) {
-  const skeleton::Model& m = stdlib_skeleton();
-  const solver::Problem p = palm_down_in_front(m);
-  solver::SolverParams params;
-  params.natural = false;
-  const solver::Solution raw = solver::solve(m, p, params);
-  ASSERT_TRUE(raw.accepted);
-  solver::SolverParams strict = params;
+  const SettleCase k;
+  ASSERT_TRUE(k.raw.accepted);
+  solver::SolverParams strict;
   strict.acceptance = 0.9999999;
-  std::vector<const solver::Constraint*> members;
-  for (const solver::Constraint& c : p.constraints) members.push_back(&c);
-  const solver::Group g = solver::make_group(m, members, solver::movable_dofs(m, p), strict);
+  const solver::Group g = k.group(strict);
   solver::Workspace w(g);
-  const double before = solver::ik_score(g, w, raw.posture);
+  const double before = solver::ik_score(g, w, k.raw.posture);
   ASSERT_TRUE(w.all_met);
   ASSERT_LT(before, strict.acceptance);
-  const std::vector<char> axial(static_cast<std::size_t>(m.dof_count()), 0);
-  const skeleton::Posture rest = skeleton::rest_posture(m);
-  const solver::Comfort neutral = solver::neutral_comfort;
-  solver::EffortContext c;
-  c.axial = &axial;
-  c.rest = &rest;
-  c.start = &rest;
-  c.comfort = &neutral;
-  const solver::Settled s = solver::settle(g, w, raw.posture, c, 0);
+  const solver::Settled s = solver::settle(g, w, k.raw.posture, k.context, 0);
   const double after = solver::ik_score(g, w, s.posture);
   EXPECT_GT(after, before);
   EXPECT_TRUE(w.all_met);
-  EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
+  EXPECT_TRUE(dependencies::within_ranges(k.m, s.posture));
 }
 
 }  // namespace

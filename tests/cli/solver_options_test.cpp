@@ -40,6 +40,10 @@ TEST(SolverOptions, BadValuesAreUsageErrorsThatNameTheOption) {
       {{"--selection", "weighted", "--w-comfort", "0", "--w-ik", "0"}, "w_comfort + w_ik must be > 0"},
       {{"--fps", "0"}, "invalid --fps `0`: expected a number > 0"},
       {{"--time-unit", "-0.04"}, "invalid --time-unit `-0.04`"},
+      {{"--straighten-steps", "-1"}, "straighten_steps must be in 0..20"},
+      {{"--straighten-steps", "21"}, "straighten_steps must be in 0..20"},
+      {{"--straighten-steps", "two"}, "invalid --straighten-steps `two`: expected an integer"},
+      {{"--hold-trunk", "--free-trunk"}, "--free-trunk and --hold-trunk contradict each other"},
   };
   const std::string out = (fs::path(::testing::TempDir()) / "zebc_solver_options_test.json").string();
   fs::remove(out);
@@ -72,6 +76,10 @@ TEST(SolverOptions, GoodValuesAreTaken) {
   EXPECT_NE(tuned.out.find("\"refine_round\": 3"), std::string::npos);
   EXPECT_NE(tuned.out.find("\"refine_grace\": 0"), std::string::npos);
   EXPECT_NE(tuned.out.find("\"upright_first\": false"), std::string::npos);
+  auto held = run_zebc({"compile", "--stdlib", "stdlib", "examples/moi.zbd", "--hold-trunk", "--straighten-steps", "5"});
+  EXPECT_EQ(held.exit_code, 0) << held.err;
+  EXPECT_NE(held.out.find("\"hold_trunk\": true"), std::string::npos);
+  EXPECT_NE(held.out.find("\"straighten_steps\": 5"), std::string::npos);
 }
 
 }  // namespace
