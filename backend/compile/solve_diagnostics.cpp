@@ -25,11 +25,11 @@ constexpr std::size_t kWorstListed = 3;
 // diagnostic, so a thumb stretched towards a far target does not bury the
 // warnings under one note per phalanx.
 constexpr std::size_t kHeldJointsReported = 3;
-// Body collisions deeper than this are reported (cm, beyond the soft
-// tissue's give the solver already allows, solver/collision.h): the capsules
-// are a crude skin, so a shallower overlap is within their own error, and the
-// solver's penalty leaves a millimetre or so where arms are brought to touch.
-constexpr double kReportedCollisionCm = 1.0;
+// Body collisions deeper than the capsules' own error are reported
+// (solver::kCapsuleErrorCm, beyond the soft tissue's give): a shallower
+// overlap is within the crude skin's error, and the solver's penalty leaves a
+// millimetre or so where arms are brought to touch.
+constexpr double kReportedCollisionCm = solver::kCapsuleErrorCm;
 
 bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::place; }
 

@@ -62,6 +62,12 @@ inline constexpr double kContactTolerance = 0.3;
 // resting on the other arm presses a few millimetres into it).
 inline constexpr double kSoftTissueCm = 0.5;
 
+// The capsules' own error (cm, beyond kSoftTissueCm, summed over the part
+// pairs): an overlap this shallow says nothing the crude skin can vouch for.
+// It is not reported as a collision (Z0606), and it does not make the trunk
+// bend: a posture of the arms alone that goes no deeper is clear of the body.
+inline constexpr double kCapsuleErrorCm = 1.0;
+
 struct PartPenetration {
   int a = 0, b = 0;    // part indices
   double depth = 0;    // thesis units: the deepest overlap of their capsules, less kSoftTissueCm

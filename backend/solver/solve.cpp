@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -25,6 +26,10 @@ constexpr double kAxialStiffness = 0.3;
 constexpr int kWideExploration = 4;
 constexpr int kWideRefine = 2;
 constexpr std::uint64_t kWideStream = 0x57494445;
+// Least effort: before the trunk is freed to its whole range, it is let
+// out by these half-widths about rest (degrees, per trunk DOF), widening;
+// the first box in which the arms settle the group gives the least angle.
+constexpr double kTrunkBoxesDeg[] = {1.0, 3.0, 8.0};
 
 // The DOFs of the bones of a block and of its sub-blocks: `trunk`, what the
 // upright attempt holds still (SolverParams::upright_first); `spine`, the
@@ -78,6 +83,8 @@ class ProblemSolve {
   Group stiffened(Group g) const;
   bool can_collide(const Group& g) const;
   double depth_of(const GroupOutcome& o, const Group& g) const;
+  // Clear of the body within the capsules' own error (kCapsuleErrorCm).
+  bool clear(double depth) const { return depth <= kCapsuleErrorCm / m_.unit_cm; }
   GroupOutcome group(const Group& g, const Posture& from, std::uint64_t seed, const SolverParams& gp,
                      int batches = kRefineBatches);
   void count(const GroupOutcome& o);
@@ -91,6 +98,9 @@ class ProblemSolve {
                                  std::uint64_t seed, const SolverParams& gp);
   GroupOutcome trunk_free(const Group& g, const std::optional<Upright>& held, std::uint64_t seed,
                           const SolverParams& gp);
+  GroupOutcome least_trunk(const Group& whole, const std::vector<const Constraint*>& members, const Upright& held,
+                           std::uint64_t seed, const SolverParams& gp, bool& settled);
+  Model trunk_boxed(double half_deg) const;
   void widen(const Group& g, const Posture& straight, std::uint64_t seed, const SolverParams& gp, Upright& u);
   std::optional<Group> arms_group(const ConstraintGroup& cg, const std::vector<const Constraint*>& members,
                                   const SolverParams& gp) const;
@@ -112,6 +122,7 @@ class ProblemSolve {
   std::vector<char> moves_;
   SolveStatistics stats_;
   std::vector<TrunkNeed> trunk_needs_;
+  std::vector<std::unique_ptr<Model>> boxes_;  // trunk_boxed, per kTrunkBoxesDeg, made when first needed
 };
 
 // Each group's share of the acceptance threshold, so that the product of
@@ -158,7 +169,7 @@ double ProblemSolve::depth_of(const GroupOutcome& o, const Group& g) const {
 
 GroupOutcome ProblemSolve::group(const Group& g, const Posture& from, std::uint64_t seed, const SolverParams& gp,
                                  int batches) {
-  const GroupContext c{m_, g, gp, hook_, can_collide(g) ? &collisions_ : nullptr, natural()};
+  const GroupContext c{*g.model, g, gp, hook_, can_collide(g) ? &collisions_ : nullptr, natural()};
   GroupOutcome o = solve_group(c, from, start_, seed, batches);
   count(o);
   return o;
@@ -186,7 +197,7 @@ std::optional<ProblemSolve::Upright> ProblemSolve::upright(const ConstraintGroup
   // best (all batches when the trunk is held).
   u.outcome = group(*g, straight, seed, gp, p_.hold_trunk ? kRefineBatches : 1);
   u.depth = depth_of(u.outcome, *g);
-  if (p_.natural && !(u.outcome.accepted && u.depth <= 0)) widen(*g, straight, seed, gp, u);
+  if (p_.natural && !(u.outcome.accepted && clear(u.depth))) widen(*g, straight, seed, gp, u);
   return u;
 }
 
@@ -249,9 +260,42 @@ GroupOutcome ProblemSolve::trunk_free(const Group& g, const std::optional<Uprigh
     // Settled: accepted and clear of the body (kept when the upright
     // attempt went through it, the descent from there often goes through
     // it too: measured, 30 lexicon collisions instead of 42).
-    if (nearest.accepted && depth_of(nearest, g) <= 0) return nearest;
+    if (nearest.accepted && clear(depth_of(nearest, g))) return nearest;
   }
   return group(g, held ? held->outcome.posture : current_, seed, gp);
+}
+
+// The model with each trunk DOF's range narrowed to rest +- half_deg.
+Model ProblemSolve::trunk_boxed(double half_deg) const {
+  Model boxed = m_;
+  for (int k = 0; k < boxed.dof_count(); ++k) {
+    if (!trunk_[static_cast<std::size_t>(k)]) continue;
+    skeleton::Dof& d = boxed.dofs[static_cast<std::size_t>(k)];
+    d.min_deg = std::max(d.min_deg, rest_[k] - half_deg);
+    d.max_deg = std::min(d.max_deg, rest_[k] + half_deg);
+  }
+  return boxed;
+}
+
+// The trunk let out by the least box of kTrunkBoxesDeg in which the group
+// is settled (its IK score at the acceptance, clear of the body), from the
+// upright attempt's best posture; `settled` false (and the last box's
+// outcome) when none is. A box's posture met only within the tolerances
+// does not settle it: the trunk's whole range may meet the group exactly
+// (measured: the tolerances spent against the box's edge, trunk over 10
+// degrees 23 -> 22 % of key postures, but key postures with an IK score
+// >= 0.99 in `zebc eval` 88 -> 79 %).
+GroupOutcome ProblemSolve::least_trunk(const Group& whole, const std::vector<const Constraint*>& members,
+                                       const Upright& held, std::uint64_t seed, const SolverParams& gp, bool& settled) {
+  GroupOutcome o;
+  settled = false;
+  for (std::size_t b = 0; b < std::size(kTrunkBoxesDeg) && !settled; ++b) {
+    if (boxes_.size() <= b) boxes_.push_back(std::make_unique<Model>(trunk_boxed(kTrunkBoxesDeg[b])));
+    const Group g = stiffened(make_group(*boxes_[b], members, whole.movable, gp));
+    o = group(g, held.outcome.posture, seed, gp, 1);
+    settled = o.ik_score >= gp.acceptance && clear(depth_of(o, g));
+  }
+  return o;
 }
 
 // The least angle of the trunk (least effort): a trunk-free posture that
@@ -301,8 +345,11 @@ GroupOutcome ProblemSolve::solve_one(const ConstraintGroup& cg, std::uint64_t se
   ++stats_.subproblems;
   const std::optional<Upright> held = upright(cg, members, seed, gp);
   GroupOutcome o = held ? held->outcome : GroupOutcome{};
-  if (!held || !((held->outcome.accepted && held->depth <= 0) || p_.hold_trunk)) {
-    GroupOutcome freed = trunk_free(g, held, seed, gp);
+  if (!held || !((held->outcome.accepted && clear(held->depth)) || p_.hold_trunk)) {
+    bool boxed = false;
+    GroupOutcome freed;
+    if (held && p_.natural) freed = least_trunk(g, members, *held, seed, gp, boxed);
+    if (!boxed) freed = trunk_free(g, held, seed, gp);
     const bool better = !held || (freed.accepted && !held->outcome.accepted) ||
                         (freed.accepted && held->outcome.accepted && depth_of(freed, g) < held->depth) ||
                         (!freed.accepted && !held->outcome.accepted && freed.ik_score > held->outcome.ik_score);

@@ -38,7 +38,10 @@ struct RestPose : ::testing::Test {
   const double thorax_y = 15.5 + 2.04 + 2.04;
   const double c10 = std::cos(10 * std::numbers::pi / 180), s10 = std::sin(10 * std::numbers::pi / 180);
   const Vector3d shoulder_l{0.3 + 2.24 * c10, thorax_y + 1.5, 0.35 - 2.24 * s10};
-  const Vector3d wrist_l = shoulder_l - Vector3d(0, 5.0 + 3.5, 0);
+  // The arm's segments: upper arm 4.64, forearm 3.64 units (docs/skeleton.md,
+  // section 5: Winter's fractions of the height, not the thesis' 5.0 and 3.5).
+  const double upper_arm = 4.64, forearm = 3.64;
+  const Vector3d wrist_l = shoulder_l - Vector3d(0, upper_arm + forearm, 0);
   // The left hand: fingers down (-Y), thumb side forward (+Z), palm towards -X.
   Vector3d fingertip(double metacarpal, double radial, double phalanges) {
     return wrist_l + Vector3d(0, -std::sqrt(metacarpal * metacarpal - radial * radial) - phalanges, radial);
@@ -56,7 +59,7 @@ TEST_F(RestPose, SpineAndHead) {
 TEST_F(RestPose, ShouldersElbowsWrists) {
   EXPECT_LT((joint("shoulder_l") - shoulder_l).norm(), kTol);
   EXPECT_LT((joint("shoulder_r") - mirror(shoulder_l)).norm(), kTol);
-  EXPECT_LT((joint("elbow_l") - (shoulder_l - Vector3d(0, 5, 0))).norm(), kTol);
+  EXPECT_LT((joint("elbow_l") - (shoulder_l - Vector3d(0, upper_arm, 0))).norm(), kTol);
   EXPECT_LT((joint("wrist_l") - wrist_l).norm(), kTol);
   EXPECT_LT((joint("wrist_r") - mirror(wrist_l)).norm(), kTol);
 }
@@ -81,7 +84,7 @@ TEST_F(RestPose, ThumbTip) {
   const Vector3d thumb = (down + 0.3 * palmar + 0.55 * radial).normalized();
   const Vector3d tip = scaphoid + 0.10 * axis + (0.20 + 0.63 + 0.45 + 0.40) * thumb;
   // The MCP joint lies 1.18 units from the wrist, as the anthropometric
-  // table's thumb metacarpal (0.336 x the forearm's 3.5) says.
+  // table's thumb metacarpal (0.336 x the thesis' forearm of 3.5) says.
   EXPECT_NEAR((joint("thumb_2_l") - wrist_l).norm(), 1.18, 0.02);
   EXPECT_LT((site("T_TIP(l)") - tip).norm(), kTol);
   EXPECT_LT((site("T_TIP(r)") - mirror(tip)).norm(), kTol);

@@ -54,5 +54,22 @@ TEST(SolverUpright, TheTrunkBendsWhenTheArmAloneCannotReach) {
   EXPECT_TRUE(dependencies::within_ranges(m, s.posture));
 }
 
+// 10 units (70 cm) in front of the shoulder: just past what the arm alone
+// reaches (9.5 is reached upright). The trunk leans by the least angle: no
+// trunk angle over 1 degree (the first of kTrunkBoxesDeg), met exactly.
+TEST(SolverUpright, JustOutOfTheArmsReachTheTrunkLeansByTheLeastBox) {
+  const skeleton::Model& m = stdlib_skeleton();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    solver::SolverParams params;
+    params.seed = seed;
+    const solver::Solution s = solver::solve(m, palm_in_front(m, 10.0), params);
+    EXPECT_TRUE(s.accepted) << "seed " << seed;
+    EXPECT_GE(s.ik_score, params.acceptance) << "seed " << seed;
+    EXPECT_GT(largest_trunk_angle(m, s.posture), 0.0) << "seed " << seed;
+    EXPECT_LE(largest_trunk_angle(m, s.posture), 1.0 + 1e-9) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace zebc::testing
+

@@ -118,6 +118,7 @@ namespace {
 // json` on FILE with the extra solver options.
 struct KeyPostureTrunk {
   double trunk_deg = 0;
+  double widest_trunk_dof_deg = 0;  // the largest of the nine angles
   bool every_constraint_met = true;
 };
 
@@ -134,7 +135,9 @@ std::vector<KeyPostureTrunk> compiled_trunks(const std::string& file, const std:
       KeyPostureTrunk t;
       for (const auto& [name, value] : kp["dofs"].items()) {
         const std::string bone = name.substr(0, name.find('.'));
-        if (bone == "belly" || bone == "waist" || bone == "thorax") t.trunk_deg += std::abs(value.get<double>());
+        if (bone != "belly" && bone != "waist" && bone != "thorax") continue;
+        t.trunk_deg += std::abs(value.get<double>());
+        t.widest_trunk_dof_deg = std::max(t.widest_trunk_dof_deg, std::abs(value.get<double>()));
       }
       for (const json& c : kp["constraints"]) t.every_constraint_met = t.every_constraint_met && c["met"].get<bool>();
       out.push_back(t);
@@ -145,13 +148,13 @@ std::vector<KeyPostureTrunk> compiled_trunks(const std::string& file, const std:
 
 }  // namespace
 
-// [TOI], the index pointing forward from just in front of the chest: the
-// arms alone miss it, the trunk-free solve bends the trunk, and the
+// [CHAT], the whiskers pulled from the cheeks: the arms alone miss the
+// first key posture, the trunk-free solve bends the trunk, and the
 // straightening (--straighten-steps, on by default) takes part of that bend
 // back with every constraint still met; 0 steps keeps the bend as solved.
 TEST(EvalRealism, ABentTrunkIsStraightenedWithTheConstraintsStillMet) {
-  const auto bent = compiled_trunks("examples/lexicon/toi.zbd", {"--straighten-steps", "0"});
-  const auto least = compiled_trunks("examples/lexicon/toi.zbd", {});
+  const auto bent = compiled_trunks("examples/lexicon/chat.zbd", {"--straighten-steps", "0"});
+  const auto least = compiled_trunks("examples/lexicon/chat.zbd", {});
   ASSERT_EQ(bent.size(), least.size());
   ASSERT_FALSE(bent.empty());
   EXPECT_GT(bent[0].trunk_deg, 10.0);
@@ -162,12 +165,13 @@ TEST(EvalRealism, ABentTrunkIsStraightenedWithTheConstraintsStillMet) {
   }
 }
 
-// [OISEAU]: the arms alone reach every key posture, but not among the
-// first batch's candidates; the wider upright search finds them before the
-// trunk is freed (it bent 100 degrees at seed 1 without it).
-TEST(EvalRealism, OiseauIsSignedUprightAtEverySeed) {
+// [BEBE], the arms cradling a baby across the body: the arms alone meet
+// every key posture with the forearms against the body within the
+// capsules' own error (solver::kCapsuleErrorCm), which is no reason to bend
+// the trunk (it bent 14-46 degrees to go no deeper than that).
+TEST(EvalRealism, AnOverlapWithinTheCapsulesErrorLeavesTheTrunkUpright) {
   for (const char* seed : {"1", "2", "3"}) {
-    const auto kps = compiled_trunks("examples/lexicon/oiseau.zbd", {"--seed", seed});
+    const auto kps = compiled_trunks("examples/lexicon/bebe.zbd", {"--seed", seed});
     ASSERT_FALSE(kps.empty());
     for (std::size_t k = 0; k < kps.size(); ++k) {
       EXPECT_EQ(kps[k].trunk_deg, 0.0) << "seed " << seed << ", key posture " << k;
@@ -176,17 +180,33 @@ TEST(EvalRealism, OiseauIsSignedUprightAtEverySeed) {
   }
 }
 
-// --hold-trunk: what the arms alone reach. [TOI]'s first key posture is
-// then not met (the index cannot point forward from so near the chest with
-// the trunk upright), and the trunk is exactly at rest in every key posture.
+// --hold-trunk: what the arms alone reach. [TELEPHONE]'s first key posture
+// (the palm facing across the shoulders, the fingers forward, in front of
+// the chest) is then not met, and the trunk is exactly at rest in every key
+// posture.
 TEST(EvalRealism, HoldTrunkKeepsTheTrunkAtRestAndSaysWhatTheArmsMiss) {
-  const auto kps = compiled_trunks("examples/lexicon/toi.zbd", {"--hold-trunk"});
+  const auto kps = compiled_trunks("examples/lexicon/telephone.zbd", {"--hold-trunk"});
   ASSERT_EQ(kps.size(), 2u);
   for (const auto& kp : kps) EXPECT_EQ(kp.trunk_deg, 0.0);
   EXPECT_FALSE(kps[0].every_constraint_met);
   fs::current_path(ZEBC_SOURCE_DIR);
-  const auto both = run_zebc({"compile", "--stdlib", "stdlib", "--hold-trunk", "--free-trunk", "examples/lexicon/toi.zbd"});
+  const auto both =
+      run_zebc({"compile", "--stdlib", "stdlib", "--hold-trunk", "--free-trunk", "examples/lexicon/telephone.zbd"});
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("--free-trunk and --hold-trunk contradict each other"), std::string::npos) << both.err;
   EXPECT_TRUE(both.out.empty());
+}
+
+// [FEU], the flames in front of the chest (seed 1): the arms alone miss
+// the first key posture by going into the body past the capsules' error;
+// the trunk is let out by the least box about rest in which the arms settle
+// it (kTrunkBoxesDeg in backend/solver/solve.cpp: 1 degree per trunk angle
+// first), where the stiff descent with the trunk's whole range bent it
+// 14 degrees in all.
+TEST(EvalRealism, TheTrunkIsLetOutByTheLeastBoxThatMeetsTheKeyPosture) {
+  const auto kps = compiled_trunks("examples/lexicon/feu.zbd", {"--seed", "1"});
+  ASSERT_EQ(kps.size(), 4u);
+  EXPECT_TRUE(kps[0].every_constraint_met);
+  EXPECT_GT(kps[0].trunk_deg, 0.0);
+  EXPECT_LE(kps[0].widest_trunk_dof_deg, 1.0 + 1e-9);
 }

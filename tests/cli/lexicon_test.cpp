@@ -125,21 +125,22 @@ TEST(Lexicon, EveryFileCompiles) {
 
 // Signs that the default solver settings (seed 1) solve with every
 // constraint met, key posture by key posture: a regression guard. Today that
-// is the whole lexicon but [TELEPHONE] (examples/lexicon/README.md,
-// "Solving"): since references are held, its first key posture's palm (facing
-// across the shoulders, fingers forward, in front of the chest) misses its
-// place by 0.08 cm against the 0.05 cm tolerance.
+// is the whole lexicon but [RENCONTRER] (examples/lexicon/README.md,
+// "Solving"): its second key posture, the two indexes side by side pointing
+// straight up with the palms facing each other in front of the chest, was
+// met only by a trunk bent 145 degrees before the arm took people's
+// proportions, and is not met since.
 TEST(Lexicon, FullySolvedSignsStaySolved) {
   fs::current_path(ZEBC_SOURCE_DIR);
   // The 71 signs met in full at seed 1 when this list was last measured
-  // (2026-12-18; examples/lexicon/README.md, "Solving").
+  // (2026-12-18, session 8; examples/lexicon/README.md, "Solving").
   const char* const kSolved[] = {
       "acheter", "aider", "aimer", "aller", "annee", "apprendre", "argent", "arreter", "au_revoir", "aujourdhui",
       "bebe", "bien", "boire", "bonjour", "cafe", "chaise", "chat", "comprendre", "content", "demain", "donner",
       "dormir", "ecrire", "enfant", "famille", "fatigue", "femme", "fenetre", "feu", "fini", "fleur", "grand", "heure",
       "hier", "homme", "il", "lait", "lire", "lune", "lunettes", "manger", "matin", "medecin", "non", "nous", "nuit",
       "oiseau", "ordinateur", "oui", "pain", "payer", "penser", "petit", "pleurer", "poisson", "porte", "prendre",
-      "question", "regarder", "rencontrer", "savoir", "signer", "soir", "soleil", "sourd", "toi",
+      "question", "regarder", "savoir", "signer", "soir", "soleil", "sourd", "telephone", "toi",
       "travail", "triste", "velo", "venir", "voir"};
   for (const char* sign : kSolved) {
     SCOPED_TRACE(sign);

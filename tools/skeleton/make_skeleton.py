@@ -35,6 +35,14 @@ D = math.radians
 ROOT_HEIGHT = 15.5          # [choice] pelvis joint 108.5 cm above the floor
 # Torso and head sites below are written for a pelvis at 14.5 and shifted by W().
 def W(x, y, z): return (x, y + ROOT_HEIGHT - 14.5, z)
+# [choice] The arm's segments from the anthropometric fractions of the body
+# height (Drillis and Contini 1966, as tabulated by Winter, "Biomechanics and
+# Motor Control of Human Movement": upper arm 0.186 H, forearm 0.146 H) at
+# this signer's crown height (174.6 cm), not the thesis' 5.0 and 3.5 units:
+# its long upper arm put targets near the chest out of reach of a low elbow
+# (docs/skeleton.md, section 5).
+UPPER_ARM = 4.64            # 32.5 cm, shoulder joint to elbow joint
+FOREARM = 3.64              # 25.5 cm, elbow joint to wrist joint
 SPINE = [("belly", 2.040), ("waist", 2.040), ("thorax", 1.740), ("neck", 1.740), ("head", 1.900)]
 # (name, metacarpal wrist-to-knuckle, proximal, intermediate, distal, knuckle radial offset, radius)
 FINGERS = [("index", 1.390, 0.570, 0.297, 0.294, 0.6, 0.115),
@@ -129,17 +137,17 @@ def build_left_side():
               dof("elevation", "y", 1, -10, 40, "positive raises the shoulder")],
              connections=["shoulder_" + s], side=s, summary="clavicle (sterno-clavicular joint)")
     sh = add(joint_pos["clavicle_" + s], mul(2.24, clav_x))
-    terminal("shoulder_" + s, "shoulder_complex_" + s, 3, "clavicle_" + s, sh, DOWN, (-1, 0, 0), 5.0,
+    terminal("shoulder_" + s, "shoulder_complex_" + s, 3, "clavicle_" + s, sh, DOWN, (-1, 0, 0), UPPER_ARM,
              [dof("antepulsion", "z", 1, -60, 180, "positive raises the arm forward"),
               dof("elevation", "y", 1, -20, 180, "positive raises the arm sideways (abduction)"),
               dof("rotation", "x", -1, -90, 90, "axial rotation; positive is external rotation")],
              side=s, summary="gleno-humeral joint, upper arm")
-    terminal("elbow_" + s, "arm_" + s, 2, "shoulder_" + s, add(sh, (0, -5.0, 0)), DOWN, (-1, 0, 0), 3.5,
+    terminal("elbow_" + s, "arm_" + s, 2, "shoulder_" + s, add(sh, (0, -UPPER_ARM, 0)), DOWN, (-1, 0, 0), FOREARM,
              [dof("flexion", "z", 1, -6, 160, "positive brings the wrist towards the shoulder"),
               dof("pronosupination", "x", -1, -90, 90,
                   "forearm twist from palm-to-thigh; positive is supination (palm forward)")],
              conscious=True, side=s, summary="elbow, forearm")
-    wr = add(joint_pos["elbow_" + s], (0, -3.5, 0))
+    wr = add(joint_pos["elbow_" + s], (0, -FOREARM, 0))
     group("hand_" + s, "skeleton", 1, entry="wrist_" + s, side=s, summary="hand")
     # Hand basis on the left: X_h towards the fingers, P palmar normal, R radial (thumb side).
     Xh, P, R = DOWN, (-1, 0, 0), (0, 0, 1)
@@ -290,15 +298,15 @@ add_site("EAR", "ear", sided=sym("head", W(1.05, 22.95, -0.1)))
 # Arm (local offsets: clavicle x lateral, y forward, z down; upper arm and forearm x down,
 # y forward, z medial on the left).
 add_site("SH", "shoulder (top)", sided=lambda s: ("clavicle_l", local("clavicle_l", 2.34, 0, -0.55)))
-add_site("ARM", "upper arm, outer face", sided=lambda s: ("shoulder_l", local("shoulder_l", 2.5, 0, -0.55)))
+add_site("ARM", "upper arm, outer face", sided=lambda s: ("shoulder_l", local("shoulder_l", UPPER_ARM / 2, 0, -0.55)))
 add_site("ARMsh", "upper arm near the shoulder", sided=lambda s: ("shoulder_l", local("shoulder_l", 0.6, 0, -0.6)))
 add_site("EL", "elbow (point, behind)", sided=lambda s: ("elbow_l", local("elbow_l", 0, -0.4, 0)))
 add_site("ELi", "elbow, inner (crease)", sided=lambda s: ("elbow_l", local("elbow_l", 0, 0.35, 0)))
-add_site("F_ARM", "forearm, back", sided=lambda s: ("elbow_l", local("elbow_l", 1.75, 0, -0.3)))
-add_site("F_ARMi", "forearm, inner (palmar side)", sided=lambda s: ("elbow_l", local("elbow_l", 1.75, 0, 0.3)))
-add_site("WR", "wrist (little-finger edge)", sided=lambda s: ("elbow_l", local("elbow_l", 3.5, -0.3, 0)))
-add_site("WRi", "wrist, inner (palmar side)", sided=lambda s: ("elbow_l", local("elbow_l", 3.5, 0, 0.22)))
-add_site("WRt", "wrist, top (back of the wrist)", sided=lambda s: ("elbow_l", local("elbow_l", 3.5, 0, -0.22)))
+add_site("F_ARM", "forearm, back", sided=lambda s: ("elbow_l", local("elbow_l", FOREARM / 2, 0, -0.3)))
+add_site("F_ARMi", "forearm, inner (palmar side)", sided=lambda s: ("elbow_l", local("elbow_l", FOREARM / 2, 0, 0.3)))
+add_site("WR", "wrist (little-finger edge)", sided=lambda s: ("elbow_l", local("elbow_l", FOREARM, -0.3, 0)))
+add_site("WRi", "wrist, inner (palmar side)", sided=lambda s: ("elbow_l", local("elbow_l", FOREARM, 0, 0.22)))
+add_site("WRt", "wrist, top (back of the wrist)", sided=lambda s: ("elbow_l", local("elbow_l", FOREARM, 0, -0.22)))
 # Hand (palm bone local: x towards the knuckles, y palmar, z towards the little finger on the left).
 add_site("PA", "palm centre", sided=lambda s: ("wrist_l", local("wrist_l", 0.75, 0.2, 0)))
 add_site("H_BACK", "back of the hand", sided=lambda s: ("wrist_l", local("wrist_l", 0.75, -0.2, 0)))
@@ -391,7 +399,7 @@ doc = {
     "name": "lsf-signer-thesis",
     "summary": "The thesis' virtual signer: functional blocks, DOFs, joint dependencies, the "
                "opposable thumb and the Zebedee body sites (docs/skeleton.md)",
-    "unit": {"name": "thesis unit (the forearm is 3.5)", "centimetres": 7.0},
+    "unit": {"name": "thesis unit (the thesis' forearm is 3.5)", "centimetres": 7.0},
     "conventions": {
         "world": "+Y up, +Z forward, +X the signer's left; rest pose: standing, arms hanging, "
                  "palms facing the thighs, fingers down, thumbs forward",
