@@ -210,3 +210,20 @@ TEST(EvalRealism, TheTrunkIsLetOutByTheLeastBoxThatMeetsTheKeyPosture) {
   EXPECT_GT(kps[0].trunk_deg, 0.0);
   EXPECT_LE(kps[0].widest_trunk_dof_deg, 1.0 + 1e-9);
 }
+
+// Two flat hands, palms down, fingers forward, side by side 7, 14 and 28 cm
+// in front of the abdomen (tests/eval/palms_down_forward.zbd): met by the
+// arms alone at every seed, the trunk exactly upright (the issue measured
+// them met only with the trunk leaning 25 degrees, and not at all near the
+// body).
+TEST(EvalRealism, PalmsDownFingersForwardAreMetUprightAtEverySeed) {
+  for (const char* reach : {"1", "2", "4"}) {
+    for (const char* seed : {"1", "2", "3"}) {
+      const auto kps = compiled_trunks("tests/eval/palms_down_forward.zbd",
+                                       {"--seed", seed, "--dep", std::string("reach=") + reach});
+      ASSERT_EQ(kps.size(), 1u);
+      EXPECT_TRUE(kps[0].every_constraint_met) << "reach " << reach << ", seed " << seed;
+      EXPECT_EQ(kps[0].trunk_deg, 0.0) << "reach " << reach << ", seed " << seed;
+    }
+  }
+}
