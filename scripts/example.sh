@@ -4,7 +4,8 @@
 # lowered to the typed IR (out/immeuble.ir.json), with its syntax tree
 # (out/immeuble.ast.json), then solved and written as the JSON postures
 # (out/immeuble.json, docs/output.md), the animation (out/immeuble.bvh,
-# docs/animation.md) and the SVG contact sheet (out/immeuble.svg).
+# docs/animation.md), the SVG contact sheet (out/immeuble.svg) and the glTF
+# signer (out/immeuble.gltf).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" "$root/build"

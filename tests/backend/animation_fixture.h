@@ -26,40 +26,46 @@ struct AnimatedSign {
   animation::Animation animation;
 };
 
-inline std::vector<std::filesystem::path> example_files() {
+// The .zbd files directly in `folder` (relative to the source tree), sorted.
+inline std::vector<std::filesystem::path> sign_files(const std::string& folder) {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(ZEBC_SOURCE_DIR) + "/examples")) {
+  for (const auto& e : std::filesystem::directory_iterator(std::string(ZEBC_SOURCE_DIR) + "/" + folder)) {
     if (e.path().extension() == ".zbd") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   return files;
 }
 
-inline const std::vector<AnimatedSign>& animated_examples() {
-  static const std::vector<AnimatedSign> all = [] {
-    const skeleton::Model& model = stdlib_skeleton();
-    std::vector<AnimatedSign> out;
-    for (const auto& path : example_files()) {
-      SourceManager sources;
-      diag::DiagnosticEngine diags(sources);
-      sema::LowerOptions options;
-      options.stdlib_dir = std::string(ZEBC_SOURCE_DIR) + "/stdlib";
-      auto module = sema::lower_file(path.string(), options, sources, diags);
-      if (!module) throw std::runtime_error("cannot load " + path.string());
-      ir::run_passes(*module);
-      if (module->signs.empty()) throw std::runtime_error("no sign in " + path.string());
-      const compile::SolvedModule solved = compile::solve_module(model, *module, solver::SolverParams{});
-      for (const compile::SolvedSign& s : solved.signs) {
-        AnimatedSign a;
-        a.file = path.stem().string();
-        a.sign = module->signs[s.sign];
-        a.solved = s;
-        a.animation = animation::animate(model, a.sign, a.solved);
-        out.push_back(std::move(a));
-      }
+inline std::vector<std::filesystem::path> example_files() { return sign_files("examples"); }
+
+// Every sign of those files lowered, solved and animated.
+inline std::vector<AnimatedSign> animate_files(const std::vector<std::filesystem::path>& files) {
+  const skeleton::Model& model = stdlib_skeleton();
+  std::vector<AnimatedSign> out;
+  for (const auto& path : files) {
+    SourceManager sources;
+    diag::DiagnosticEngine diags(sources);
+    sema::LowerOptions options;
+    options.stdlib_dir = std::string(ZEBC_SOURCE_DIR) + "/stdlib";
+    auto module = sema::lower_file(path.string(), options, sources, diags);
+    if (!module) throw std::runtime_error("cannot load " + path.string());
+    ir::run_passes(*module);
+    if (module->signs.empty()) throw std::runtime_error("no sign in " + path.string());
+    const compile::SolvedModule solved = compile::solve_module(model, *module, solver::SolverParams{});
+    for (const compile::SolvedSign& s : solved.signs) {
+      AnimatedSign a;
+      a.file = path.stem().string();
+      a.sign = module->signs[s.sign];
+      a.solved = s;
+      a.animation = animation::animate(model, a.sign, a.solved);
+      out.push_back(std::move(a));
     }
-    return out;
-  }();
+  }
+  return out;
+}
+
+inline const std::vector<AnimatedSign>& animated_examples() {
+  static const std::vector<AnimatedSign> all = animate_files(example_files());
   return all;
 }
 

@@ -1,12 +1,8 @@
 // A real BVH client: three.js' BVHLoader, run by Node (tests/js), loads every
 // example's BVH and its joint world positions, through its own skeleton and
 // AnimationMixer, match our forward kinematics within 1e-4 thesis units at
-// several frames. The client is installed in the build tree
-// (ZEBC_JS_WORK_DIR) with `npm ci` from tests/js/package-lock.json the first
-// time. Without Node or npm this test fails: it is part of CI.
-#include <sys/wait.h>
-
-#include <cstdlib>
+// several frames. The client is installed by js_client.h; without Node or
+// npm this test fails: it is part of CI.
 #include <filesystem>
 #include <fstream>
 
@@ -14,61 +10,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../support/process.h"
 #include "animation_fixture.h"
 #include "backend/animation/bvh_export.h"
 #include "backend/kinematics/forward_kinematics.h"
+#include "js_client.h"
 
 namespace zebc::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Runs a shell command; its exit code (-1 if it did not exit).
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-bool copy_if_changed(const fs::path& from, const fs::path& to) {
-  if (fs::exists(to) && read_file(from) == read_file(to)) return false;
-  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
-  return true;
-}
-
-// The client's folder in the build tree, with three installed; "" and a
-// test failure when it cannot be set up.
-fs::path install_client() {
-  if (run("node --version >/dev/null 2>&1") != 0) {
-    ADD_FAILURE() << "Node.js is not installed (`node` not found): the three.js BVH client test needs it "
-                     "(Debian: apt-get install nodejs npm; scripts/install-deps.sh does it)";
-    return {};
-  }
-  if (run("npm --version >/dev/null 2>&1") != 0) {
-    ADD_FAILURE() << "npm is not installed: the three.js BVH client test needs it (Debian: apt-get install npm)";
-    return {};
-  }
-  const fs::path source = fs::path(ZEBC_SOURCE_DIR) / "tests" / "js";
-  const fs::path work = ZEBC_JS_WORK_DIR;
-  fs::create_directories(work);
-  copy_if_changed(source / "bvh_positions.mjs", work / "bvh_positions.mjs");
-  const bool manifest_changed = copy_if_changed(source / "package.json", work / "package.json") |
-                                copy_if_changed(source / "package-lock.json", work / "package-lock.json");
-  if (manifest_changed) fs::remove_all(work / "node_modules");
-  if (!fs::exists(work / "node_modules" / "three" / "package.json")) {
-    const std::string log = (work / "npm-ci.log").string();
-    const int code = run(fmt::format("cd {} && timeout 600 npm ci --no-audit --no-fund >{} 2>&1", shell_quote(work.string()),
-                                     shell_quote(log)));
-    if (code != 0) {
-      ADD_FAILURE() << "npm ci failed in " << work << " (exit " << code << "):\n" << read_file(log);
-      return {};
-    }
-  }
-  return work;
-}
-
 TEST(BvhThreeJs, BvhLoaderSeesOurJointsOnEveryExample) {
-  const fs::path work = install_client();
+  const fs::path work = install_js_clients();
   if (work.empty()) return;
   const skeleton::Model& model = stdlib_skeleton();
   const fs::path bvh_dir = work / "bvh";
@@ -83,7 +36,7 @@ TEST(BvhThreeJs, BvhLoaderSeesOurJointsOnEveryExample) {
   std::string frame_list;
   for (std::size_t f : frames) frame_list += (frame_list.empty() ? "" : ",") + std::to_string(f);
   const std::string out = (work / "positions.json").string(), err = (work / "positions.err").string();
-  const int code = run(fmt::format("cd {} && node bvh_positions.mjs --frames {}{} >{} 2>{}", shell_quote(work.string()),
+  const int code = run_shell(fmt::format("cd {} && node bvh_positions.mjs --frames {}{} >{} 2>{}", shell_quote(work.string()),
                                    frame_list, files, shell_quote(out), shell_quote(err)));
   ASSERT_EQ(code, 0) << read_file(err);
   const nlohmann::json report = nlohmann::json::parse(read_file(out));

@@ -86,6 +86,8 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
     ASSERT_TRUE(fs::is_regular_file(prefix + ".svg")) << f;
     ASSERT_TRUE(fs::is_regular_file(prefix + ".bvh")) << f;
     EXPECT_EQ(read_file(prefix + ".bvh").rfind("HIERARCHY\nROOT ", 0), 0u) << f;
+    ASSERT_TRUE(fs::is_regular_file(prefix + ".gltf")) << f;
+    EXPECT_EQ(json::parse(read_file(prefix + ".gltf"))["asset"]["version"], "2.0") << f;
     const std::string document = read_file(prefix + ".json");
     auto [status, messages] = validate_json(kSchema, document);
     EXPECT_EQ(status, 0) << f << "\n" << messages;
@@ -98,7 +100,7 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
       EXPECT_NE(svg.find(">[" + s["name"].get<std::string>() + "]</text>"), std::string::npos) << f << s["name"];
   }
   // Nothing else was left in the folder (no temporary file).
-  EXPECT_EQ(out.entries(), 3 * files.size());
+  EXPECT_EQ(out.entries(), 4 * files.size());
 }
 
 TEST(ZebcCompile, TheSchemaRejectsAMalformedOutput) {
@@ -190,6 +192,8 @@ TEST(ZebcCompile, OutputsAreTheSameBytesForAnyNumberOfJobs) {
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_file(out / "one.json"), read_file(out / "two.json"));
   EXPECT_EQ(read_file(out / "one.svg"), read_file(out / "two.svg"));
+  EXPECT_EQ(read_file(out / "one.bvh"), read_file(out / "two.bvh"));
+  EXPECT_EQ(read_file(out / "one.gltf"), read_file(out / "two.gltf"));
   // And stdout gets the same document as the file.
   auto stdout_run = run_zebc({"compile", "examples/immeuble.zbd", "--jobs", "2"}, 300);
   EXPECT_EQ(stdout_run.out, read_file(out / "one.json"));
@@ -241,7 +245,9 @@ TEST(ZebcCompile, InputErrorsWriteNoOutputAtAll) {
 
 TEST(ZebcCompile, UsageErrors) {
   fs::current_path(ZEBC_SOURCE_DIR);
-  EXPECT_EQ(run_zebc({"compile", "examples/immeuble.zbd", "--format", "png"}).exit_code, 2);
+  auto png = run_zebc({"compile", "examples/immeuble.zbd", "--format", "png"});
+  EXPECT_EQ(png.exit_code, 2);
+  EXPECT_NE(png.err.find("unknown --format `png` (expected json, svg, bvh, gltf, glb or all)"), std::string::npos) << png.err;
   auto all = run_zebc({"compile", "examples/immeuble.zbd", "--format", "all"});
   EXPECT_EQ(all.exit_code, 2);
   EXPECT_NE(all.err.find("-o"), std::string::npos);
@@ -283,3 +289,84 @@ TEST(ZebcCompile, UnmetConstraintsAreRedWithTheirScore) {
   EXPECT_NE(r.out.find("unmet: "), std::string::npos);
   EXPECT_NE(r.out.find("fill=\"#d62728\">T_TIP(r) 0."), std::string::npos) << r.out.substr(0, 4000);
 }
+
+namespace {
+
+std::uint32_t u32_at(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes.at(at + static_cast<std::size_t>(k)));
+  return v;
+}
+
+std::string base64_decoded(const std::string& text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    bits = (bits << 6) | static_cast<std::uint32_t>(alphabet.find(c));
+    if ((count += 6) >= 8) out.push_back(static_cast<char>((bits >> (count -= 8)) & 0xff));
+  }
+  return out;
+}
+
+}  // namespace
+
+// The .glb is the .gltf's document in GLB's container: the header's magic,
+// version and length, a JSON chunk holding the same document but for the
+// buffer's URI, and a BIN chunk holding the bytes the .gltf embeds.
+TEST(ZebcCompile, GlbIsTheGltfInItsBinaryContainer) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  TempDir out;
+  for (const char* format : {"gltf", "glb"}) {
+    auto r = run_zebc({"compile", "examples/immeuble.zbd", "--format", format, "-o", out / (std::string("x.") + format)}, 300);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const json gltf = json::parse(read_file(out / "x.gltf"));
+  const std::string glb = read_file(out / "x.glb");
+  ASSERT_GE(glb.size(), 28u);
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  EXPECT_EQ(u32_at(glb, 4), 2u);
+  EXPECT_EQ(u32_at(glb, 8), glb.size());
+  const std::uint32_t json_length = u32_at(glb, 12);
+  EXPECT_EQ(glb.substr(16, 4), "JSON");
+  EXPECT_EQ(json_length % 4, 0u);
+  json inner = json::parse(glb.substr(20, json_length));
+  const std::size_t bin = 20 + json_length;
+  EXPECT_EQ(glb.substr(bin + 4, 4), std::string("BIN\0", 4));
+  const std::string bytes = glb.substr(bin + 8, u32_at(glb, bin));
+  EXPECT_EQ(bin + 8 + bytes.size(), glb.size());
+  const std::string uri = gltf["buffers"][0]["uri"].get<std::string>();
+  const std::string prefix = "data:application/octet-stream;base64,";
+  ASSERT_EQ(uri.rfind(prefix, 0), 0u);
+  EXPECT_EQ(base64_decoded(uri.substr(prefix.size())), bytes);
+  json outer = gltf;
+  outer["buffers"][0].erase("uri");
+  EXPECT_EQ(inner, outer);
+  EXPECT_EQ(gltf["skins"][0]["joints"].size(), gltf["nodes"].size() - 1);  // every node but the body's
+  ASSERT_EQ(gltf["animations"].size(), 1u);
+  EXPECT_EQ(gltf["animations"][0]["name"], "immeuble");
+  EXPECT_EQ(gltf["animations"][0]["extras"]["key_postures"].size(), 2u);
+}
+
+// A file of several signs (which BVH refuses): one glTF animation per sign,
+// each named like its sign, over the same skeleton.
+TEST(ZebcCompile, EverySignOfAFileIsAnAnimationOfTheGltf) {
+  fs::current_path(ZEBC_SOURCE_DIR);
+  TempDir out;
+  std::ofstream(out / "two.zbd") << "SEQUENCE \"un\"\n  KEY_POSTURE(0) {\n    HERE:\n      Place @PA(s) at @ST + <FWD | 3>\n  }\n"
+                                    "End \"un\"\n\nSEQUENCE \"deux\"\n  KEY_POSTURE(0) {\n    HERE:\n      Place @PA(s) at @ST + <FWD | 4>\n"
+                                    "  }\n  TRANSITION(5) { Accel 0 }\n  KEY_POSTURE(0) {\n    HERE:\n      Place @PA(s) at @ST + <FWD | 3>\n  }\n"
+                                    "End \"deux\"\n";
+  auto r = run_zebc({"compile", "--stdlib", "stdlib", out / "two.zbd", "--format", "gltf", "-o", out / "two.gltf"}, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json gltf = json::parse(read_file(out / "two.gltf"));
+  ASSERT_EQ(gltf["animations"].size(), 2u);
+  EXPECT_EQ(gltf["animations"][0]["name"], "un");
+  EXPECT_EQ(gltf["animations"][1]["name"], "deux");
+  EXPECT_EQ(gltf["animations"][1]["extras"]["key_postures"].size(), 2u);
+  auto bvh = run_zebc({"compile", "--stdlib", "stdlib", out / "two.zbd", "--format", "bvh", "-o", out / "two.bvh"}, 300);
+  EXPECT_EQ(bvh.exit_code, 2);
+}
+

@@ -1,9 +1,9 @@
-// `zebc compile FILE [-o OUT] [--format json|svg|bvh|all] [--time-unit S]
+// `zebc compile FILE [-o OUT] [--format json|svg|bvh|gltf|glb|all] [--time-unit S]
 // [solver options] [--dep NAME=EXPR]... [--deps FILE.json] [--left-handed]
 // [--stdlib DIR]`: lowers FILE, runs the IR passes, solves every key posture
 // of every sign (backend/compile/solve_module.h) and writes the outputs
-// (backend/emit/): the JSON document (docs/output.md) and the SVG contact
-// sheets. Without -o the one format asked for goes to stdout; with -o the
+// (backend/emit/, backend/animation/): the JSON document (docs/output.md),
+// the SVG contact sheets, the BVH and glTF animations. Without -o the one format asked for goes to stdout; with -o the
 // files are written all or nothing (tools/zebc/compile_outputs.h), and a
 // summary of the scores goes to stdout. Nothing is written when the input
 // has errors; the solver's findings do not stop the outputs (exit code 1 if
@@ -24,6 +24,7 @@
 
 #include "backend/animation/animation.h"
 #include "backend/animation/bvh_export.h"
+#include "backend/animation/gltf_export.h"
 #include "backend/compile/comfort_hook.h"
 #include "backend/compile/solve_diagnostics.h"
 #include "backend/compile/solve_module.h"
@@ -52,6 +53,28 @@ std::string file_bytes(const std::filesystem::path& p) {
 }
 
 // Per key posture, its IK score, comfort and constraints met (stdout, with -o).
+// The glTF's signs: each one's animation and key postures (in seconds).
+std::vector<animation::GltfSign> gltf_signs(const ir::Module& module, const compile::SolvedModule& solved,
+                                            const std::vector<animation::Animation>& animations, double seconds_per_unit) {
+  std::vector<animation::GltfSign> out;
+  for (std::size_t k = 0; k < solved.signs.size() && k < animations.size(); ++k) {
+    const ir::Sign& sign = module.signs[solved.signs[k].sign];
+    animation::GltfSign g{sign.name, &animations[k], {}};
+    for (const emit::KeyPostureTime& t : emit::key_posture_times(sign))
+      g.key_postures.push_back({t.start * seconds_per_unit, t.duration * seconds_per_unit});
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+bool needs_animation(const OutputPlan& plan) {
+  for (const OutputPlan::Item& item : plan.items) {
+    if (item.format == OutputFormat::bvh || item.format == OutputFormat::gltf || item.format == OutputFormat::glb)
+      return true;
+  }
+  return false;
+}
+
 void print_summary(const ir::Module& module, const compile::SolvedModule& solved, const SourceManager& sources) {
   for (const compile::SolvedSign& s : solved.signs) {
     std::cout << fmt::format("{}\n", module.signs[s.sign].name);
@@ -81,12 +104,12 @@ int run_compile(std::span<const std::string> args) {
   bool frames = false;
   std::string output, format = "json";
   ArgParser ap("compile",
-               "compile FILE [-o OUT] [--format json|svg|bvh|all] [solver options] [--dep NAME=EXPR]... [--stdlib DIR]");
+               "compile FILE [-o OUT] [--format json|svg|bvh|gltf|glb|all] [solver options] [--dep NAME=EXPR]... [--stdlib DIR]");
   ap.positionals(&files, "FILE", 1, "the Zebedee file (.zbd) whose signs to compile");
   ap.option("--output", &output, "OUT",
-            "the output file (stdout without it); with --format all a path prefix: OUT.json, OUT.svg");
+            "the output file (stdout without it); with --format all a path prefix: OUT.json, OUT.svg, OUT.bvh, OUT.gltf");
   ap.alias("-o", "--output");
-  ap.option("--format", &format, "FORMAT", "json (default), svg, bvh or all");
+  ap.option("--format", &format, "FORMAT", "json (default), svg, bvh, gltf, glb or all");
   ap.flag("--frames", &frames, "also write the animation's frames in the JSON output");
   add_animation_options(ap, animation_args);
   add_solver_options(ap, solver_args);
@@ -153,11 +176,9 @@ int run_compile(std::span<const std::string> args) {
   // since they show the best posture found, and the exit code says 1.
   const int exit_code = diags.has_errors() ? kExitInputErrors : kExitOk;
 
-  // The animation, when an output needs it: BVH always, JSON with --frames.
-  bool wants_bvh = false;
-  for (const OutputPlan::Item& item : plan->items) wants_bvh |= item.format == OutputFormat::bvh;
+  // The animation, when an output needs it: BVH and glTF always, JSON with --frames.
   std::vector<animation::Animation> animations;
-  if (wants_bvh || frames) {
+  if (needs_animation(*plan) || frames) {
     for (const compile::SolvedSign& s : solved.signs)
       animations.push_back(animation::animate(*models.skeleton, module->signs[s.sign], s, *animation_opts));
   }
@@ -193,6 +214,12 @@ int run_compile(std::span<const std::string> args) {
       case OutputFormat::json: bytes = emit::output_json_text(compilation, diags.diagnostics(), json_options); break;
       case OutputFormat::svg: bytes = emit::contact_sheet_svg(compilation, svg_options); break;
       case OutputFormat::bvh: bytes = animation::write_bvh(*models.skeleton, animations.front()); break;
+      case OutputFormat::gltf:
+        bytes = animation::write_gltf(*models.skeleton, gltf_signs(*module, solved, animations, seconds_per_unit));
+        break;
+      case OutputFormat::glb:
+        bytes = animation::write_glb(*models.skeleton, gltf_signs(*module, solved, animations, seconds_per_unit));
+        break;
     }
     outputs.push_back({item.path, std::move(bytes)});
   }

@@ -15,8 +15,12 @@ std::optional<OutputPlan> usage(const std::string& message) {
   return std::nullopt;
 }
 
-// The formats `all` writes: every format zebc can write today.
-constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::bvh, OutputFormat::svg};
+// The formats `all` writes: every format zebc can write but .glb, the
+// .gltf's binary twin.
+constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::bvh, OutputFormat::svg, OutputFormat::gltf};
+constexpr OutputFormat kEvery[] = {OutputFormat::json, OutputFormat::svg, OutputFormat::bvh, OutputFormat::gltf,
+                                   OutputFormat::glb};
+constexpr const char* kNames[] = {"json", "svg", "bvh", "gltf", "glb"};
 
 }  // namespace
 
@@ -25,6 +29,8 @@ const char* format_extension(OutputFormat f) {
     case OutputFormat::json: return ".json";
     case OutputFormat::svg: return ".svg";
     case OutputFormat::bvh: return ".bvh";
+    case OutputFormat::gltf: return ".gltf";
+    case OutputFormat::glb: return ".glb";
   }
   return "";
 }
@@ -39,22 +45,18 @@ std::optional<OutputPlan> plan_outputs(const std::string& format, const std::str
   if (format == "all") {
     if (output.empty()) return usage("--format all writes several files: give -o OUT (a path prefix)");
     std::string prefix = output;
-    for (OutputFormat f : {OutputFormat::json, OutputFormat::svg, OutputFormat::bvh})
+    for (OutputFormat f : kEvery)
       if (ends_with(prefix, format_extension(f))) prefix.resize(prefix.size() - std::string(format_extension(f)).size());
     if (prefix.empty() || prefix.back() == '/') return usage("`" + output + "` leaves no file name once its extension is dropped");
     for (OutputFormat f : kAll) plan.items.push_back({f, prefix + format_extension(f)});
     return plan;
   }
-  if (format == "json") {
-    plan.items.push_back({OutputFormat::json, output});
-  } else if (format == "svg") {
-    plan.items.push_back({OutputFormat::svg, output});
-  } else if (format == "bvh") {
-    plan.items.push_back({OutputFormat::bvh, output});
-  } else {
-    return usage("unknown --format `" + format + "` (expected json, svg, bvh or all)");
+  for (std::size_t k = 0; k < std::size(kEvery); ++k) {
+    if (format != kNames[k]) continue;
+    plan.items.push_back({kEvery[k], output});
+    return plan;
   }
-  return plan;
+  return usage("unknown --format `" + format + "` (expected json, svg, bvh, gltf, glb or all)");
 }
 
 }  // namespace zebc::driver

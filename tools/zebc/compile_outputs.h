@@ -1,7 +1,8 @@
-// Which files `zebc compile` writes: `--format json|svg|bvh|all` and `-o OUT`.
-// With one format, OUT is the file itself (stdout without -o). With `all`,
-// OUT is a path prefix: OUT.json, OUT.bvh, OUT.svg, a trailing .json/.svg/.bvh
-// on OUT being dropped first; `all` needs -o.
+// Which files `zebc compile` writes: `--format json|svg|bvh|gltf|glb|all` and
+// `-o OUT`. With one format, OUT is the file itself (stdout without -o). With
+// `all`, OUT is a path prefix: OUT.json, OUT.bvh, OUT.svg, OUT.gltf, a
+// trailing .json/.svg/.bvh/.gltf/.glb on OUT being dropped first; `all` needs
+// -o (and leaves out .glb, the .gltf's binary twin).
 #pragma once
 
 #include <optional>
@@ -10,7 +11,7 @@
 
 namespace zebc::driver {
 
-enum class OutputFormat { json, svg, bvh };
+enum class OutputFormat { json, svg, bvh, gltf, glb };
 
 struct OutputPlan {
   struct Item {
@@ -20,7 +21,7 @@ struct OutputPlan {
   std::vector<Item> items;
 };
 
-const char* format_extension(OutputFormat f);  // ".json", ".svg", ".bvh"
+const char* format_extension(OutputFormat f);  // ".json", ".svg", ".bvh", ".gltf", ".glb"
 
 // The plan, or nullopt after reporting a usage error on stderr as
 // `zebc compile: error: ...` (an unknown format, `all` without -o, an OUT

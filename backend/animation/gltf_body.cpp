@@ -1,0 +1,133 @@
+#include "backend/animation/gltf_body.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "backend/kinematics/forward_kinematics.h"
+#include "backend/solver/collision.h"
+
+namespace zebc::animation {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr int kSides = 8;  // the prisms' sides
+
+Vector3d side_color(skeleton::Side side) {
+  switch (side) {
+    case skeleton::Side::right: return {0.16, 0.38, 0.75};
+    case skeleton::Side::left: return {0.85, 0.45, 0.10};
+    case skeleton::Side::none: break;
+  }
+  return {0.45, 0.45, 0.45};
+}
+
+struct MeshWriter {
+  BodyMesh& mesh;
+  double metres;  // per thesis unit
+
+  // One flat triangle bound to `bone`, its normal facing away from `inside`.
+  void triangle(int bone, Vector3d a, Vector3d b, Vector3d c, const Vector3d& inside, const Vector3d& color) {
+    Vector3d n = (b - a).cross(c - a);
+    if (n.dot(a - inside) < 0) {
+      std::swap(b, c);
+      n = -n;
+    }
+    if (n.norm() > 0) n.normalize();
+    if (mesh.positions.size() / 3 + 3 > std::numeric_limits<std::uint16_t>::max())
+      throw std::invalid_argument("glTF: the body mesh has more vertices than 16-bit indices reach");
+    for (const Vector3d* p : {&a, &b, &c}) {
+      mesh.indices.push_back(static_cast<std::uint16_t>(mesh.positions.size() / 3));
+      for (int k = 0; k < 3; ++k) {
+        mesh.positions.push_back(static_cast<float>((*p)[k] * metres));
+        mesh.normals.push_back(static_cast<float>(n[k]));
+        mesh.colors.push_back(static_cast<float>(color[k]));
+      }
+      mesh.joints.insert(mesh.joints.end(), {static_cast<std::uint8_t>(bone), 0, 0, 0});
+      mesh.weights.insert(mesh.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+    }
+  }
+
+  // The capsule from `a` to `b` of `radius` (world, units): an octagonal
+  // prism with a rounded cap on each end (a ring at 45 degrees, then a tip).
+  void capsule(int bone, const Vector3d& a, const Vector3d& b, double radius, const Vector3d& color) {
+    Vector3d axis = b - a;
+    if (axis.norm() < 1e-9) axis = Vector3d::UnitY() * 1e-3;
+    const Vector3d along = axis.normalized();
+    const Vector3d u = along.unitOrthogonal(), v = along.cross(u);
+    const Vector3d centre = 0.5 * (a + b);
+    const double c45 = std::sqrt(0.5);
+    using Ring = std::array<Vector3d, kSides>;
+    const auto ring = [&](const Vector3d& at, double r) {
+      Ring out;
+      for (int k = 0; k < kSides; ++k) {
+        const double t = 2 * std::numbers::pi * k / kSides;
+        out[static_cast<std::size_t>(k)] = at + r * (std::cos(t) * u + std::sin(t) * v);
+      }
+      return out;
+    };
+    const Ring ring_a = ring(a, radius), ring_b = ring(b, radius);
+    const Ring cap_a = ring(a - c45 * radius * along, c45 * radius), cap_b = ring(b + c45 * radius * along, c45 * radius);
+    const Vector3d tip_a = a - radius * along, tip_b = b + radius * along;
+    const auto band = [&](const Ring& p, const Ring& q, std::size_t k) {
+      const std::size_t next = (k + 1) % kSides;
+      triangle(bone, p[k], p[next], q[next], centre, color);
+      triangle(bone, p[k], q[next], q[k], centre, color);
+    };
+    for (std::size_t k = 0; k < kSides; ++k) {
+      const std::size_t next = (k + 1) % kSides;
+      band(ring_a, ring_b, k);
+      band(cap_a, ring_a, k);
+      band(ring_b, cap_b, k);
+      triangle(bone, cap_a[k], cap_a[next], tip_a, centre, color);
+      triangle(bone, cap_b[k], cap_b[next], tip_b, centre, color);
+    }
+  }
+};
+
+bool is_phalanx(const std::string& name) {
+  for (const char* finger : {"thumb_", "index_", "middle_", "ring_", "little_"})
+    if (name.rfind(finger, 0) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+BodyMesh body_mesh(const skeleton::Model& model) {
+  if (model.bone_count() > 256) throw std::invalid_argument("glTF: more bones than JOINTS_0's bytes can index");
+  BodyMesh mesh;
+  MeshWriter out{mesh, model.unit_cm / 100.0};
+  kinematics::Data rest(model);
+  kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
+  const solver::CapsuleSet capsules = solver::capsules_from_model(model);
+  for (const solver::Capsule& c : capsules.capsules) {
+    const auto b = c.bone.index();
+    const Vector3d a = kinematics::bone_vector(rest, c.bone, c.a) + rest.joint_position[b];
+    const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b];
+    out.capsule(static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b]));
+  }
+  for (int b = 0; b < model.bone_count(); ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    const skeleton::BoneId id(b);
+    if (capsules.empty()) {
+      // A skeleton without the thesis signer's capsules (the KDL arm): each
+      // bone drawn to its children's joints, as thin as a phalanx.
+      for (int c = 0; c < model.bone_count(); ++c) {
+        if (model.bone_parent[static_cast<std::size_t>(c)] == b)
+          out.capsule(b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kPhalanxRadius,
+                      side_color(model.bone_side[i]));
+      }
+    }
+    if ((capsules.empty() || is_phalanx(model.bone_name[i])) && model.bone_length[i] > 0)
+      out.capsule(b, kinematics::joint_position(rest, id), kinematics::bone_end(model, rest, id), kPhalanxRadius,
+                  side_color(model.bone_side[i]));
+  }
+  return mesh;
+}
+
+}  // namespace zebc::animation

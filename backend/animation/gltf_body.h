@@ -1,0 +1,36 @@
+// The signer's body as one skinned glTF mesh (docs/output.md, "glTF"): each
+// collision capsule of the model (the torso's six, the neck, the head, the
+// upper arms, forearms and palms: solver/collision.h) and each finger and
+// thumb phalanx drawn as an octagonal prism with a rounded cap at each end,
+// bound rigidly to its bone. At rest, in metres, in the model's world
+// axes (+Y up, +Z forward, +X the signer's left: glTF's own). Faces are flat
+// (every face has its own vertices and normal); the vertex colours say the
+// side, as the SVG sheets do (the right blue, the left orange, the spine and
+// head grey). A skeleton without those capsules has each of its bones drawn
+// as a phalanx to its children's joints and its own end; the mesh is empty
+// only for a skeleton of one bone without length.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "backend/skeleton/model.h"
+
+namespace zebc::animation {
+
+struct BodyMesh {
+  std::vector<float> positions, normals, colors;  // 3 per vertex
+  std::vector<std::uint8_t> joints;               // 4 per vertex: the bone, then 0s
+  std::vector<float> weights;                     // 4 per vertex: 1, 0, 0, 0
+  std::vector<std::uint16_t> indices;             // 3 per triangle
+};
+
+// The radius of a finger or thumb phalanx (thesis units; docs/skeleton.md:
+// 0.10-0.13).
+inline constexpr double kPhalanxRadius = 0.11;
+
+// Throws std::invalid_argument when the model has more bones than a byte of
+// JOINTS_0 can index (256) or the mesh more vertices than 16-bit indices.
+BodyMesh body_mesh(const skeleton::Model& model);
+
+}  // namespace zebc::animation

@@ -1,0 +1,171 @@
+#include "backend/animation/gltf_export.h"
+
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "backend/animation/gltf_body.h"
+#include "backend/animation/gltf_buffer.h"
+#include "backend/kinematics/forward_kinematics.h"
+
+namespace zebc::animation {
+namespace {
+
+using nlohmann::json;
+
+void push(std::vector<float>& out, const Eigen::Vector3d& v, double scale) {
+  for (int k = 0; k < 3; ++k) out.push_back(static_cast<float>(v[k] * scale));
+}
+
+// The joints: node i is bone i, translated from its parent's rest joint.
+void add_skeleton(const skeleton::Model& model, const kinematics::Data& rest, json& doc, GltfBuffer& buffer) {
+  const double metres = model.unit_cm / 100.0;
+  std::vector<float> inverse_bind;
+  for (int b = 0; b < model.bone_count(); ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    const int parent = model.bone_parent[i];
+    const Eigen::Vector3d at = rest.joint_position[i];
+    const Eigen::Vector3d offset = parent < 0 ? at : Eigen::Vector3d(at - rest.joint_position[static_cast<std::size_t>(parent)]);
+    json node = {{"name", model.bone_name[i]}};
+    node["translation"] = {offset.x() * metres, offset.y() * metres, offset.z() * metres};
+    doc["nodes"].push_back(std::move(node));
+    if (parent >= 0) doc["nodes"][static_cast<std::size_t>(parent)]["children"].push_back(b);
+    // Column-major: the identity with the rest position undone.
+    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, static_cast<float>(-at.x() * metres),
+                         static_cast<float>(-at.y() * metres), static_cast<float>(-at.z() * metres), 1};
+    inverse_bind.insert(inverse_bind.end(), m, m + 16);
+  }
+  json joints = json::array();
+  for (int b = 0; b < model.bone_count(); ++b) joints.push_back(b);
+  int root = 0;
+  while (model.bone_parent[static_cast<std::size_t>(root)] >= 0) ++root;
+  doc["skins"].push_back({{"name", "signer"},
+                          {"joints", joints},
+                          {"skeleton", root},
+                          {"inverseBindMatrices", buffer.floats(inverse_bind, "MAT4", ViewTarget::none)}});
+}
+
+// The body's mesh on a node of its own; false (nothing added) when the
+// skeleton has no bone to draw.
+bool add_body(const skeleton::Model& model, json& doc, GltfBuffer& buffer) {
+  const BodyMesh mesh = body_mesh(model);
+  if (mesh.positions.empty()) return false;
+  json attributes = {{"POSITION", buffer.floats(mesh.positions, "VEC3", ViewTarget::vertices, true)},
+                     {"NORMAL", buffer.floats(mesh.normals, "VEC3", ViewTarget::vertices)},
+                     {"COLOR_0", buffer.floats(mesh.colors, "VEC3", ViewTarget::vertices)},
+                     {"JOINTS_0", buffer.bytes(mesh.joints, "VEC4", ViewTarget::vertices)},
+                     {"WEIGHTS_0", buffer.floats(mesh.weights, "VEC4", ViewTarget::vertices)}};
+  const int indices = buffer.shorts(mesh.indices, "SCALAR", ViewTarget::indices);
+  doc["materials"].push_back({{"name", "body"},
+                              {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}});
+  doc["meshes"].push_back({{"name", "body"}, {"primitives", {{{"attributes", attributes}, {"indices", indices}, {"material", 0}}}}});
+  doc["nodes"].push_back({{"name", "body"}, {"mesh", 0}, {"skin", 0}});
+  return true;
+}
+
+// Per bone per frame, the rotation relative to rest in the parent's
+// rest-aligned frame (as the BVH's), on the previous frame's hemisphere.
+std::vector<std::vector<float>> bone_rotations(const skeleton::Model& model, const kinematics::Data& rest,
+                                               const Animation& a, std::vector<float>& root_path) {
+  const auto bones = static_cast<std::size_t>(model.bone_count());
+  std::vector<std::vector<float>> out(bones);
+  std::vector<Eigen::Quaterniond> world(bones), previous(bones, Eigen::Quaterniond::Identity());
+  kinematics::Data data(model);
+  for (const Frame& frame : a.frames) {
+    kinematics::forward_kinematics(model, data, frame.posture);
+    for (std::size_t i = 0; i < bones; ++i) {
+      world[i] = data.joint_rotation[i] * rest.joint_rotation[i].conjugate();
+      const int parent = model.bone_parent[i];
+      Eigen::Quaterniond local = parent < 0 ? world[i] : world[static_cast<std::size_t>(parent)].conjugate() * world[i];
+      local.normalize();
+      if (local.dot(previous[i]) < 0) local.coeffs() = -local.coeffs();
+      previous[i] = local;
+      for (double c : {local.x(), local.y(), local.z(), local.w()}) out[i].push_back(static_cast<float>(c));
+      if (parent < 0) push(root_path, data.joint_position[i], model.unit_cm / 100.0);
+    }
+  }
+  return out;
+}
+
+void add_animation(const skeleton::Model& model, const kinematics::Data& rest, const GltfSign& sign, json& doc,
+                   GltfBuffer& buffer) {
+  if (!sign.animation || sign.animation->frames.empty()) throw std::invalid_argument("glTF: a sign without frames");
+  std::vector<float> times;
+  for (const Frame& f : sign.animation->frames) times.push_back(static_cast<float>(f.time_s));
+  const int input = buffer.floats(times, "SCALAR", ViewTarget::none, true);
+  std::vector<float> root_path;
+  const auto rotations = bone_rotations(model, rest, *sign.animation, root_path);
+  json animation = {{"name", sign.name}, {"samplers", json::array()}, {"channels", json::array()}};
+  const auto channel = [&](int node, const char* path, int output) {
+    animation["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+    animation["channels"].push_back(
+        {{"sampler", animation["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+  };
+  for (std::size_t b = 0; b < rotations.size(); ++b) {
+    channel(static_cast<int>(b), "rotation", buffer.floats(rotations[b], "VEC4", ViewTarget::none));
+    if (model.bone_parent[b] < 0) channel(static_cast<int>(b), "translation", buffer.floats(root_path, "VEC3", ViewTarget::none));
+  }
+  json markers = json::array();
+  for (std::size_t k = 0; k < sign.key_postures.size(); ++k)
+    markers.push_back({{"key_posture", k + 1}, {"start_s", sign.key_postures[k].start_s}, {"hold_s", sign.key_postures[k].hold_s}});
+  animation["extras"] = {{"fps", sign.animation->fps}, {"key_postures", markers}};
+  doc["animations"].push_back(std::move(animation));
+}
+
+// The document with its buffer's bytes beside it (not yet referenced).
+json document(const skeleton::Model& model, const std::vector<GltfSign>& signs, const GltfOptions& options,
+              std::string& bytes) {
+  if (signs.empty()) throw std::invalid_argument("glTF: no sign to write");
+  json doc = {{"asset", {{"version", "2.0"}, {"generator", options.generator}}}, {"scene", 0}};
+  GltfBuffer buffer(doc);
+  kinematics::Data rest(model);
+  kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
+  add_skeleton(model, rest, doc, buffer);
+  const bool body = add_body(model, doc, buffer);
+  for (const GltfSign& s : signs) add_animation(model, rest, s, doc, buffer);
+  int root = 0;
+  while (model.bone_parent[static_cast<std::size_t>(root)] >= 0) ++root;
+  json nodes = {root};
+  if (body) nodes.push_back(model.bone_count());
+  doc["scenes"] = {{{"name", "signer"}, {"nodes", nodes}}};
+  bytes = buffer.data();
+  while (bytes.size() % 4 != 0) bytes.push_back('\0');
+  return doc;
+}
+
+void append_u32(std::string& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+}
+
+}  // namespace
+
+std::string write_gltf(const skeleton::Model& model, const std::vector<GltfSign>& signs, const GltfOptions& options) {
+  std::string bytes;
+  json doc = document(model, signs, options, bytes);
+  doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
+  return doc.dump() + "\n";
+}
+
+std::string write_glb(const skeleton::Model& model, const std::vector<GltfSign>& signs, const GltfOptions& options) {
+  std::string bytes;
+  json doc = document(model, signs, options, bytes);
+  doc["buffers"] = {{{"byteLength", bytes.size()}}};
+  std::string text = doc.dump();
+  while (text.size() % 4 != 0) text.push_back(' ');
+  std::string out;
+  append_u32(out, 0x46546C67);  // "glTF"
+  append_u32(out, 2);
+  append_u32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bytes.size()));
+  append_u32(out, static_cast<std::uint32_t>(text.size()));
+  append_u32(out, 0x4E4F534A);  // "JSON"
+  out += text;
+  append_u32(out, static_cast<std::uint32_t>(bytes.size()));
+  append_u32(out, 0x004E4942);  // "BIN\0"
+  out += bytes;
+  return out;
+}
+
+}  // namespace zebc::animation
