@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -17,6 +18,8 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr int kSides = 8;  // the prisms' sides
+constexpr double kEyeRadius = 0.09, kNoseRadius = 0.12;  // thesis units (6 and 8 mm)
+constexpr double kFaceForward = 0.15;                    // thesis units (1 cm)
 
 Vector3d side_color(skeleton::Side side) {
   switch (side) {
@@ -34,11 +37,13 @@ struct MeshWriter {
   // One flat triangle bound to `bone`, its normal facing away from `inside`.
   void triangle(int bone, Vector3d a, Vector3d b, Vector3d c, const Vector3d& inside, const Vector3d& color) {
     Vector3d n = (b - a).cross(c - a);
+    // A capsule of no length (an eye) has a band of no width: nothing to draw.
+    if (!(n.norm() > 1e-12)) return;
     if (n.dot(a - inside) < 0) {
       std::swap(b, c);
       n = -n;
     }
-    if (n.norm() > 0) n.normalize();
+    n.normalize();
     if (mesh.positions.size() / 3 + 3 > std::numeric_limits<std::uint16_t>::max())
       throw std::invalid_argument("glTF: the body mesh has more vertices than 16-bit indices reach");
     for (const Vector3d* p : {&a, &b, &c}) {
@@ -90,6 +95,24 @@ struct MeshWriter {
   }
 };
 
+// The face, so that the head shows where it looks: the eyes (dark) and the
+// nose (the head's grey), at the skeleton's own sites EYE(l), EYE(r) and NO.
+void add_face(const skeleton::Model& model, const kinematics::Data& rest, MeshWriter& out) {
+  const auto head = [&](const char* name) -> std::optional<skeleton::SiteId> { return skeleton::find_site(model, name); };
+  for (const char* eye : {"EYE(l)", "EYE(r)"}) {
+    if (const auto s = head(eye)) {
+      const Vector3d at = kinematics::site_position(model, rest, *s);
+      out.capsule(static_cast<int>(model.sites[s->index()].bone.index()), at, at, kEyeRadius, {0.08, 0.08, 0.08});
+    }
+  }
+  if (const auto s = head("NO")) {
+    const Vector3d tip = kinematics::site_position(model, rest, *s);
+    const Vector3d root = tip + Vector3d(0, 0.15, -0.35);  // up the bridge, back into the face
+    out.capsule(static_cast<int>(model.sites[s->index()].bone.index()), root, tip, kNoseRadius,
+                side_color(skeleton::Side::none));
+  }
+}
+
 bool is_phalanx(const std::string& name) {
   for (const char* finger : {"thumb_", "index_", "middle_", "ring_", "little_"})
     if (name.rfind(finger, 0) == 0) return true;
@@ -105,12 +128,17 @@ BodyMesh body_mesh(const skeleton::Model& model) {
   kinematics::Data rest(model);
   kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
   const solver::CapsuleSet capsules = solver::capsules_from_model(model);
+  const int head = capsules.part("head");
   for (const solver::Capsule& c : capsules.capsules) {
     const auto b = c.bone.index();
-    const Vector3d a = kinematics::bone_vector(rest, c.bone, c.a) + rest.joint_position[b];
-    const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b];
+    // The head drawn a little forward of its collision capsule, so that
+    // the face's sites (FH, EYE) lie on it.
+    const Vector3d shift = c.part == head ? Vector3d(0, 0, kFaceForward) : Vector3d::Zero();
+    const Vector3d a = kinematics::bone_vector(rest, c.bone, c.a) + rest.joint_position[b] + shift;
+    const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b] + shift;
     out.capsule(static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b]));
   }
+  if (!capsules.empty()) add_face(model, rest, out);
   for (int b = 0; b < model.bone_count(); ++b) {
     const auto i = static_cast<std::size_t>(b);
     const skeleton::BoneId id(b);
