@@ -250,7 +250,8 @@ TEST(BvhReader, MissingFileIsAnIoError) {
 // Every shipped take reads, with the CC_Base upper body the comfort fit uses.
 TEST(BvhReader, ReadsEveryShippedTake) {
   const std::filesystem::path dir = std::filesystem::path(ZEBC_SHARED_DIR) / "data/mocap/cmu-iclone";
-  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+  if (!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "no CMU motion capture folder " << dir << " (set -DZEBC_SHARED_DIR=...; README, \"Data\")";
   std::vector<std::filesystem::path> takes;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".bvh") takes.push_back(e.path());

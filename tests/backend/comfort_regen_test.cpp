@@ -24,7 +24,8 @@ const fs::path kData = fs::path(ZEBC_SHARED_DIR) / "data/mocap/cmu-iclone";
 const fs::path kCommitted = fs::path(ZEBC_SOURCE_DIR) / "stdlib/comfort.json";
 
 TEST(ComfortRegeneration, TheCommittedModelIsWhatTheFitMakesOfTheSharedTakes) {
-  ASSERT_TRUE(fs::is_directory(kData)) << kData;
+  if (!fs::is_directory(kData))
+    GTEST_SKIP() << "no CMU motion capture folder " << kData << " (set -DZEBC_SHARED_DIR=...; README, \"Data\")";
   const std::string committed = read_file(kCommitted);
   ASSERT_FALSE(committed.empty()) << kCommitted;
   const fs::path out = fs::temp_directory_path() / ("zebc-comfort-" + std::to_string(::getpid()) + ".json");

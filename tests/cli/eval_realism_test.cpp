@@ -64,8 +64,9 @@ TEST(EvalRealism, TextListsTheRatesAndTheWorstAndDrawsTheSheet) {
 // `zebc compile --format json` of the same signs: signs whose trunk bends,
 // whose elbow rises, and one with both hands used.
 TEST(EvalRealism, AgreesWithTheProbeOnCompileJson) {
-  const fs::path probe = fs::path(ZEBC_SOURCE_DIR) / ".." / "shared" / "tools" / "realism.py";
-  if (!fs::exists(probe)) GTEST_SKIP() << "no probe at " << probe.string() << " (../shared is absent)";
+  const fs::path probe = fs::path(ZEBC_SHARED_DIR) / "tools" / "realism.py";
+  if (!fs::exists(probe))
+    GTEST_SKIP() << "no probe at " << probe.string() << " (set -DZEBC_SHARED_DIR=...; README, \"Data\")";
   const std::vector<std::string> signs = {"examples/immeuble.zbd", "examples/lexicon/aller.zbd",
                                           "examples/lexicon/voir.zbd", "examples/lexicon/telephone.zbd"};
   const fs::path dir = fs::temp_directory_path() / ("zebc-realism-" + std::to_string(::getpid()));
