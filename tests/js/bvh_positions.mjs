@@ -8,17 +8,8 @@
 // A frame past a file's last is clamped to its last. Exit code 1 on any error.
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
+import { parseArgs } from './cli_args.mjs';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-
-function parseArgs(argv) {
-  const files = [];
-  let frames = [0];
-  for (let i = 0; i < argv.length; i++) {
-    if (argv[i] === '--frames') frames = argv[++i].split(',').map(Number);
-    else files.push(argv[i]);
-  }
-  return { files, frames };
-}
 
 function positionsOf(text, frames) {
   const result = new BVHLoader().parse(text);

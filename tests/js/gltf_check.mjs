@@ -13,6 +13,7 @@
 // figures), 1 on an error, 2 on a usage error.
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
+import { parseArgs } from './cli_args.mjs';
 import validator from 'gltf-validator';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
@@ -24,16 +25,6 @@ globalThis.ProgressEvent ??= class ProgressEvent extends Event {
     Object.assign(this, init);
   }
 };
-
-function parseArgs(argv) {
-  const files = [];
-  let frames = [0];
-  for (let i = 0; i < argv.length; i++) {
-    if (argv[i] === '--frames') frames = argv[++i].split(',').map(Number);
-    else files.push(argv[i]);
-  }
-  return { files, frames };
-}
 
 async function validate(bytes) {
   const report = await validator.validateBytes(new Uint8Array(bytes), { maxIssues: 50 });
