@@ -97,19 +97,19 @@ struct MeshWriter {
 
 // The face, so that the head shows where it looks: the eyes (dark) and the
 // nose (the head's grey), at the skeleton's own sites EYE(l), EYE(r) and NO.
-void add_face(const skeleton::Model& model, const kinematics::Data& rest, MeshWriter& out) {
+void add_face(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
   const auto head = [&](const char* name) -> std::optional<skeleton::SiteId> { return skeleton::find_site(model, name); };
+  const auto bone_of = [&](skeleton::SiteId s) { return static_cast<int>(model.sites[s.index()].bone.index()); };
   for (const char* eye : {"EYE(l)", "EYE(r)"}) {
     if (const auto s = head(eye)) {
       const Vector3d at = kinematics::site_position(model, rest, *s);
-      out.capsule(static_cast<int>(model.sites[s->index()].bone.index()), at, at, kEyeRadius, {0.08, 0.08, 0.08});
+      out.push_back({bone_of(*s), at, at, kEyeRadius, {0.08, 0.08, 0.08}});
     }
   }
   if (const auto s = head("NO")) {
     const Vector3d tip = kinematics::site_position(model, rest, *s);
     const Vector3d root = tip + Vector3d(0, 0.15, -0.35);  // up the bridge, back into the face
-    out.capsule(static_cast<int>(model.sites[s->index()].bone.index()), root, tip, kNoseRadius,
-                side_color(skeleton::Side::none));
+    out.push_back({bone_of(*s), root, tip, kNoseRadius, side_color(skeleton::Side::none)});
   }
 }
 
@@ -119,12 +119,23 @@ bool is_phalanx(const std::string& name) {
   return false;
 }
 
+// A skeleton without the thesis signer's capsules (the KDL arm): each bone
+// drawn to its children's joints, as thin as a phalanx.
+void add_bones_to_children(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
+  for (int b = 0; b < model.bone_count(); ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    for (int c = 0; c < model.bone_count(); ++c) {
+      if (model.bone_parent[static_cast<std::size_t>(c)] == b)
+        out.push_back({b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kPhalanxRadius,
+                       side_color(model.bone_side[i])});
+    }
+  }
+}
+
 }  // namespace
 
-BodyMesh body_mesh(const skeleton::Model& model) {
-  if (model.bone_count() > 256) throw std::invalid_argument("glTF: more bones than JOINTS_0's bytes can index");
-  BodyMesh mesh;
-  MeshWriter out{mesh, model.unit_cm / 100.0};
+std::vector<BodyPart> body_parts(const skeleton::Model& model) {
+  std::vector<BodyPart> parts;
   kinematics::Data rest(model);
   kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
   const solver::CapsuleSet capsules = solver::capsules_from_model(model);
@@ -136,25 +147,25 @@ BodyMesh body_mesh(const skeleton::Model& model) {
     const Vector3d shift = c.part == head ? Vector3d(0, 0, kFaceForward) : Vector3d::Zero();
     const Vector3d a = kinematics::bone_vector(rest, c.bone, c.a) + rest.joint_position[b] + shift;
     const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b] + shift;
-    out.capsule(static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b]));
+    parts.push_back({static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b])});
   }
-  if (!capsules.empty()) add_face(model, rest, out);
+  if (capsules.empty()) add_bones_to_children(model, rest, parts);
+  else add_face(model, rest, parts);
   for (int b = 0; b < model.bone_count(); ++b) {
     const auto i = static_cast<std::size_t>(b);
     const skeleton::BoneId id(b);
-    if (capsules.empty()) {
-      // A skeleton without the thesis signer's capsules (the KDL arm): each
-      // bone drawn to its children's joints, as thin as a phalanx.
-      for (int c = 0; c < model.bone_count(); ++c) {
-        if (model.bone_parent[static_cast<std::size_t>(c)] == b)
-          out.capsule(b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kPhalanxRadius,
-                      side_color(model.bone_side[i]));
-      }
-    }
     if ((capsules.empty() || is_phalanx(model.bone_name[i])) && model.bone_length[i] > 0)
-      out.capsule(b, kinematics::joint_position(rest, id), kinematics::bone_end(model, rest, id), kPhalanxRadius,
-                  side_color(model.bone_side[i]));
+      parts.push_back({b, kinematics::joint_position(rest, id), kinematics::bone_end(model, rest, id), kPhalanxRadius,
+                       side_color(model.bone_side[i])});
   }
+  return parts;
+}
+
+BodyMesh body_mesh(const skeleton::Model& model) {
+  if (model.bone_count() > 256) throw std::invalid_argument("glTF: more bones than JOINTS_0's bytes can index");
+  BodyMesh mesh;
+  MeshWriter out{mesh, model.unit_cm / 100.0};
+  for (const BodyPart& p : body_parts(model)) out.capsule(p.bone, p.a, p.b, p.radius, p.color);
   return mesh;
 }
 

@@ -15,9 +15,20 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "backend/skeleton/model.h"
 
 namespace zebc::animation {
+
+// One part of the body: the capsule from `a` to `b` (a == b: a sphere) of
+// `radius`, rigidly bound to `bone`; at rest, in thesis units, world axes.
+struct BodyPart {
+  int bone = 0;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double radius = 0;
+  Eigen::Vector3d color = Eigen::Vector3d::Zero();  // linear RGB, 0..1
+};
 
 struct BodyMesh {
   std::vector<float> positions, normals, colors;  // 3 per vertex
@@ -30,7 +41,10 @@ struct BodyMesh {
 // 0.10-0.13).
 inline constexpr double kPhalanxRadius = 0.11;
 
-// Throws std::invalid_argument when the model has more bones than a byte of
+// The parts the body is drawn with (the list above), in drawing order.
+std::vector<BodyPart> body_parts(const skeleton::Model& model);
+
+// The parts as one mesh of flat-shaded prisms, in metres. Throws std::invalid_argument when the model has more bones than a byte of
 // JOINTS_0 can index (256) or the mesh more vertices than 16-bit indices.
 BodyMesh body_mesh(const skeleton::Model& model);
 

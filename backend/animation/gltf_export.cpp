@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "backend/animation/bone_tracks.h"
 #include "backend/animation/gltf_body.h"
 #include "backend/animation/gltf_buffer.h"
 #include "backend/kinematics/forward_kinematics.h"
@@ -16,21 +17,17 @@ namespace {
 
 using nlohmann::json;
 
-void push(std::vector<float>& out, const Eigen::Vector3d& v, double scale) {
-  for (int k = 0; k < 3; ++k) out.push_back(static_cast<float>(v[k] * scale));
-}
-
 // The joints: node i is bone i, translated from its parent's rest joint.
 void add_skeleton(const skeleton::Model& model, const kinematics::Data& rest, json& doc, GltfBuffer& buffer) {
   const double metres = model.unit_cm / 100.0;
+  const std::vector<Eigen::Vector3d> offsets = rest_offsets(model);
   std::vector<float> inverse_bind;
   for (int b = 0; b < model.bone_count(); ++b) {
     const auto i = static_cast<std::size_t>(b);
     const int parent = model.bone_parent[i];
     const Eigen::Vector3d at = rest.joint_position[i];
-    const Eigen::Vector3d offset = parent < 0 ? at : Eigen::Vector3d(at - rest.joint_position[static_cast<std::size_t>(parent)]);
     json node = {{"name", model.bone_name[i]}};
-    node["translation"] = {offset.x() * metres, offset.y() * metres, offset.z() * metres};
+    node["translation"] = {offsets[i].x(), offsets[i].y(), offsets[i].z()};
     doc["nodes"].push_back(std::move(node));
     if (parent >= 0) doc["nodes"][static_cast<std::size_t>(parent)]["children"].push_back(b);
     // Column-major: the identity with the rest position undone.
@@ -66,38 +63,14 @@ bool add_body(const skeleton::Model& model, json& doc, GltfBuffer& buffer) {
   return true;
 }
 
-// Per bone per frame, the rotation relative to rest in the parent's
-// rest-aligned frame (as the BVH's), on the previous frame's hemisphere.
-std::vector<std::vector<float>> bone_rotations(const skeleton::Model& model, const kinematics::Data& rest,
-                                               const Animation& a, std::vector<float>& root_path) {
-  const auto bones = static_cast<std::size_t>(model.bone_count());
-  std::vector<std::vector<float>> out(bones);
-  std::vector<Eigen::Quaterniond> world(bones), previous(bones, Eigen::Quaterniond::Identity());
-  kinematics::Data data(model);
-  for (const Frame& frame : a.frames) {
-    kinematics::forward_kinematics(model, data, frame.posture);
-    for (std::size_t i = 0; i < bones; ++i) {
-      world[i] = data.joint_rotation[i] * rest.joint_rotation[i].conjugate();
-      const int parent = model.bone_parent[i];
-      Eigen::Quaterniond local = parent < 0 ? world[i] : world[static_cast<std::size_t>(parent)].conjugate() * world[i];
-      local.normalize();
-      if (local.dot(previous[i]) < 0) local.coeffs() = -local.coeffs();
-      previous[i] = local;
-      for (double c : {local.x(), local.y(), local.z(), local.w()}) out[i].push_back(static_cast<float>(c));
-      if (parent < 0) push(root_path, data.joint_position[i], model.unit_cm / 100.0);
-    }
-  }
-  return out;
-}
-
-void add_animation(const skeleton::Model& model, const kinematics::Data& rest, const GltfSign& sign, json& doc,
+void add_animation(const skeleton::Model& model, const GltfSign& sign, json& doc,
                    GltfBuffer& buffer) {
   if (!sign.animation || sign.animation->frames.empty()) throw std::invalid_argument("glTF: a sign without frames");
   std::vector<float> times;
   for (const Frame& f : sign.animation->frames) times.push_back(static_cast<float>(f.time_s));
   const int input = buffer.floats(times, "SCALAR", ViewTarget::none, true);
-  std::vector<float> root_path;
-  const auto rotations = bone_rotations(model, rest, *sign.animation, root_path);
+  const BoneTracks tracks = bone_tracks(model, *sign.animation);
+  const auto& rotations = tracks.rotations;
   json animation = {{"name", sign.name}, {"samplers", json::array()}, {"channels", json::array()}};
   const auto channel = [&](int node, const char* path, int output) {
     animation["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
@@ -106,7 +79,7 @@ void add_animation(const skeleton::Model& model, const kinematics::Data& rest, c
   };
   for (std::size_t b = 0; b < rotations.size(); ++b) {
     channel(static_cast<int>(b), "rotation", buffer.floats(rotations[b], "VEC4", ViewTarget::none));
-    if (model.bone_parent[b] < 0) channel(static_cast<int>(b), "translation", buffer.floats(root_path, "VEC3", ViewTarget::none));
+    if (model.bone_parent[b] < 0) channel(static_cast<int>(b), "translation", buffer.floats(tracks.root_path, "VEC3", ViewTarget::none));
   }
   json markers = json::array();
   for (std::size_t k = 0; k < sign.key_postures.size(); ++k)
@@ -125,7 +98,7 @@ json document(const skeleton::Model& model, const std::vector<GltfSign>& signs, 
   kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
   add_skeleton(model, rest, doc, buffer);
   const bool body = add_body(model, doc, buffer);
-  for (const GltfSign& s : signs) add_animation(model, rest, s, doc, buffer);
+  for (const GltfSign& s : signs) add_animation(model, s, doc, buffer);
   int root = 0;
   while (model.bone_parent[static_cast<std::size_t>(root)] >= 0) ++root;
   json nodes = {root};
