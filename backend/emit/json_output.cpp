@@ -274,7 +274,8 @@ class Writer {
             {"residual_unit", place ? "cm" : "deg"},
             {"met", r.met},
             {"out_of_reach", r.out_of_reach},
-            {"out_of_reach_cm", fixed_number(r.out_of_reach_cm)}};
+            {"out_of_reach_cm", fixed_number(r.out_of_reach_cm)},
+            {"origin", place ? json(nullptr) : vec3(geo.anchor, c_.model.unit_cm)}};
   }
 
   const Compilation& c_;
