@@ -20,6 +20,7 @@ using Eigen::Vector3d;
 constexpr int kSides = 8;  // the prisms' sides
 constexpr double kEyeRadius = 0.09, kNoseRadius = 0.12;  // thesis units (6 and 8 mm)
 constexpr double kFaceForward = 0.15;                    // thesis units (1 cm)
+constexpr double kClavicleRadius = 0.3;                  // thesis units (2 cm)
 
 Vector3d side_color(skeleton::Side side) {
   switch (side) {
@@ -132,6 +133,20 @@ void add_bones_to_children(const skeleton::Model& model, const kinematics::Data&
   }
 }
 
+// The collarbones, which no collision capsule covers: without them the
+// arms float beside the torso.
+void add_clavicles(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
+  for (int b = 0; b < model.bone_count(); ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    if (model.bone_name[i].rfind("clavicle", 0) != 0) continue;
+    for (int c = 0; c < model.bone_count(); ++c) {
+      if (model.bone_parent[static_cast<std::size_t>(c)] == b)
+        out.push_back({b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kClavicleRadius,
+                       side_color(model.bone_side[i])});
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<BodyPart> body_parts(const skeleton::Model& model) {
@@ -149,8 +164,12 @@ std::vector<BodyPart> body_parts(const skeleton::Model& model) {
     const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b] + shift;
     parts.push_back({static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b])});
   }
-  if (capsules.empty()) add_bones_to_children(model, rest, parts);
-  else add_face(model, rest, parts);
+  if (capsules.empty()) {
+    add_bones_to_children(model, rest, parts);
+  } else {
+    add_clavicles(model, rest, parts);
+    add_face(model, rest, parts);
+  }
   for (int b = 0; b < model.bone_count(); ++b) {
     const auto i = static_cast<std::size_t>(b);
     const skeleton::BoneId id(b);

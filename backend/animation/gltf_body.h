@@ -1,8 +1,9 @@
 // The signer's body as one skinned glTF mesh (docs/output.md, "glTF"): each
 // collision capsule of the model (the torso's six, the neck, the head, the
-// upper arms, forearms and palms: solver/collision.h) and each finger and
-// thumb phalanx drawn as an octagonal prism with a rounded cap at each end,
-// bound rigidly to its bone, and a face (two dark eyes and a nose at the
+// upper arms, forearms and palms: solver/collision.h), the collarbones
+// (2 cm thick, drawn only) and each finger and thumb phalanx, drawn as an
+// octagonal prism with a rounded cap at each end, bound rigidly to its
+// bone, and a face (two dark eyes and a nose at the
 // sites EYE and NO) so that the head shows where it looks. At rest, in metres, in the model's world
 // axes (+Y up, +Z forward, +X the signer's left: glTF's own). Faces are flat
 // (every face has its own vertices and normal); the vertex colours say the
