@@ -25,6 +25,9 @@ find_package(antlr4-runtime REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# cpp-httplib (Debian's libcpp-httplib-dev): the `zebc view --watch` server.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 
 # Warnings for our own code only; generated ANTLR code is compiled without them.

@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema  # the tests validate SARIF and JSON outputs against their schemas
+  libcpp-httplib-dev  # the `zebc view --watch` server
+  chromium            # the viewer's tests open its pages in headless Chromium
 )
 # The three.js BVH client test runs Node and installs three with npm; a Node
 # already installed otherwise (e.g. NodeSource, which bundles npm) is kept.
@@ -19,11 +21,21 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
 
-echo "install-deps: installing ${missing[*]}" >&2
-sudo=""
-[ "$(id -u)" -ne 0 ] && sudo="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+# The viewer's three.js (zebc view inlines it into its pages), from npm at
+# the version tools/viewer/package-lock.json pins; again when the lock changes.
+viewer="$(cd "$(dirname "$0")/.." && pwd)/tools/viewer"
+stamp="$viewer/node_modules/.zebc-lock"
+if ! cmp -s "$viewer/package-lock.json" "$stamp"; then
+  echo "install-deps: npm ci in tools/viewer" >&2
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error >&2)
+  cp "$viewer/package-lock.json" "$stamp"
+fi

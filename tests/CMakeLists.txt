@@ -30,10 +30,13 @@ endfunction()
 zebc_test_suite(zebc_frontend_tests frontend zebc_frontend)
 zebc_test_suite(zebc_ir_tests ir zebc_ir)
 zebc_test_suite(zebc_backend_tests backend zebc_backend)
-zebc_test_suite(zebc_cli_tests cli zebc_backend)
+zebc_test_suite(zebc_cli_tests cli zebc_backend PkgConfig::HTTPLIB)
 
-# The three.js BVH client (tests/backend/bvh_threejs_test.cpp) is installed
-# from tests/js with npm and run in this build-tree folder.
-if(TARGET zebc_backend_tests)
-  target_compile_definitions(zebc_backend_tests PRIVATE ZEBC_JS_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/js")
-endif()
+# The JavaScript clients (tests/js: three.js, the glTF validator, Playwright
+# driving Chromium for the viewer) are installed with npm and run in this
+# build-tree folder (tests/support/js_client.h).
+foreach(suite zebc_backend_tests zebc_cli_tests)
+  if(TARGET ${suite})
+    target_compile_definitions(${suite} PRIVATE ZEBC_JS_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/js")
+  endif()
+endforeach()

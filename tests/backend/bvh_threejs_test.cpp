@@ -13,7 +13,7 @@
 #include "animation_fixture.h"
 #include "backend/animation/bvh_export.h"
 #include "backend/kinematics/forward_kinematics.h"
-#include "js_client.h"
+#include "tests/support/js_client.h"
 
 namespace zebc::testing {
 namespace {

@@ -17,7 +17,7 @@
 #include "backend/animation/gltf_export.h"
 #include "backend/emit/key_posture_times.h"
 #include "backend/kinematics/forward_kinematics.h"
-#include "js_client.h"
+#include "tests/support/js_client.h"
 
 namespace zebc::testing {
 namespace {

@@ -13,11 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/json_schema.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/process.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using zebc::testing::read_file;
+using zebc::testing::TempDir;
 using zebc::testing::run_zebc;
 using zebc::testing::validate_json;
 
@@ -26,30 +28,6 @@ namespace {
 const std::string kSchema = std::string(ZEBC_SOURCE_DIR) + "/docs/output.schema.json";
 
 // A fresh empty directory, removed with its contents at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() / ("zebc-compile-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(path_)) ++n;
-    return n;
-  }
-
- private:
-  fs::path path_;
-};
-
 std::vector<fs::path> examples() {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(fs::path(ZEBC_SOURCE_DIR) / "examples"))
@@ -88,6 +66,8 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
     EXPECT_EQ(read_file(prefix + ".bvh").rfind("HIERARCHY\nROOT ", 0), 0u) << f;
     ASSERT_TRUE(fs::is_regular_file(prefix + ".gltf")) << f;
     EXPECT_EQ(json::parse(read_file(prefix + ".gltf"))["asset"]["version"], "2.0") << f;
+    ASSERT_TRUE(fs::is_regular_file(prefix + ".html")) << f;
+    EXPECT_EQ(read_file(prefix + ".html").rfind("<!DOCTYPE html>", 0), 0u) << f;
     const std::string document = read_file(prefix + ".json");
     auto [status, messages] = validate_json(kSchema, document);
     EXPECT_EQ(status, 0) << f << "\n" << messages;
@@ -100,7 +80,7 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
       EXPECT_NE(svg.find(">[" + s["name"].get<std::string>() + "]</text>"), std::string::npos) << f << s["name"];
   }
   // Nothing else was left in the folder (no temporary file).
-  EXPECT_EQ(out.entries(), 4 * files.size());
+  EXPECT_EQ(out.entries(), 5 * files.size());
 }
 
 TEST(ZebcCompile, TheSchemaRejectsAMalformedOutput) {
@@ -247,7 +227,7 @@ TEST(ZebcCompile, UsageErrors) {
   fs::current_path(ZEBC_SOURCE_DIR);
   auto png = run_zebc({"compile", "examples/immeuble.zbd", "--format", "png"});
   EXPECT_EQ(png.exit_code, 2);
-  EXPECT_NE(png.err.find("unknown --format `png` (expected json, svg, bvh, gltf, glb or all)"), std::string::npos) << png.err;
+  EXPECT_NE(png.err.find("unknown --format `png` (expected json, svg, bvh, gltf, glb, html or all)"), std::string::npos) << png.err;
   auto all = run_zebc({"compile", "examples/immeuble.zbd", "--format", "all"});
   EXPECT_EQ(all.exit_code, 2);
   EXPECT_NE(all.err.find("-o"), std::string::npos);

@@ -18,7 +18,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "../support/process.h"
+#include "process.h"
 
 namespace zebc::testing {
 

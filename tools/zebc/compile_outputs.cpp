@@ -17,10 +17,11 @@ std::optional<OutputPlan> usage(const std::string& message) {
 
 // The formats `all` writes: every format zebc can write but .glb, the
 // .gltf's binary twin.
-constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::bvh, OutputFormat::svg, OutputFormat::gltf};
+constexpr OutputFormat kAll[] = {OutputFormat::json, OutputFormat::bvh, OutputFormat::svg, OutputFormat::gltf,
+                                 OutputFormat::html};
 constexpr OutputFormat kEvery[] = {OutputFormat::json, OutputFormat::svg, OutputFormat::bvh, OutputFormat::gltf,
-                                   OutputFormat::glb};
-constexpr const char* kNames[] = {"json", "svg", "bvh", "gltf", "glb"};
+                                   OutputFormat::glb, OutputFormat::html};
+constexpr const char* kNames[] = {"json", "svg", "bvh", "gltf", "glb", "html"};
 
 }  // namespace
 
@@ -31,6 +32,7 @@ const char* format_extension(OutputFormat f) {
     case OutputFormat::bvh: return ".bvh";
     case OutputFormat::gltf: return ".gltf";
     case OutputFormat::glb: return ".glb";
+    case OutputFormat::html: return ".html";
   }
   return "";
 }
@@ -56,7 +58,7 @@ std::optional<OutputPlan> plan_outputs(const std::string& format, const std::str
     plan.items.push_back({kEvery[k], output});
     return plan;
   }
-  return usage("unknown --format `" + format + "` (expected json, svg, bvh, gltf, glb or all)");
+  return usage("unknown --format `" + format + "` (expected json, svg, bvh, gltf, glb, html or all)");
 }
 
 }  // namespace zebc::driver

@@ -1,7 +1,7 @@
-// Which files `zebc compile` writes: `--format json|svg|bvh|gltf|glb|all` and
-// `-o OUT`. With one format, OUT is the file itself (stdout without -o). With
-// `all`, OUT is a path prefix: OUT.json, OUT.bvh, OUT.svg, OUT.gltf, a
-// trailing .json/.svg/.bvh/.gltf/.glb on OUT being dropped first; `all` needs
+// Which files `zebc compile` writes: `--format json|svg|bvh|gltf|glb|html|all`
+// and `-o OUT`. With one format, OUT is the file itself (stdout without -o).
+// With `all`, OUT is a path prefix: OUT.json, OUT.bvh, OUT.svg, OUT.gltf,
+// OUT.html, a trailing extension of one of the formats on OUT being dropped first; `all` needs
 // -o (and leaves out .glb, the .gltf's binary twin).
 #pragma once
 
@@ -11,7 +11,7 @@
 
 namespace zebc::driver {
 
-enum class OutputFormat { json, svg, bvh, gltf, glb };
+enum class OutputFormat { json, svg, bvh, gltf, glb, html };
 
 struct OutputPlan {
   struct Item {
@@ -21,7 +21,7 @@ struct OutputPlan {
   std::vector<Item> items;
 };
 
-const char* format_extension(OutputFormat f);  // ".json", ".svg", ".bvh", ".gltf", ".glb"
+const char* format_extension(OutputFormat f);  // ".json", ".svg", ".bvh", ".gltf", ".glb", ".html"
 
 // The plan, or nullopt after reporting a usage error on stderr as
 // `zebc compile: error: ...` (an unknown format, `all` without -o, an OUT
