@@ -1,4 +1,4 @@
-// The handshape library against the thesis' thumb evaluation (anatomy.md
+// The handshape library against the thesis' thumb evaluation (docs/anatomy.md
 // section 3; issue 6 goal: every thumb constraint >= 0.98, the thesis'
 // minimum was 0.694): every sign of tests/eval/handshapes.zbd (one key
 // posture calling one stdlib handshape on the strong hand) solved over

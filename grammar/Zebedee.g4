@@ -1,4 +1,4 @@
-// The Zebedee language (zebedee.md sections 2-5), as implemented by zebc.
+// The Zebedee language (docs/language.md sections 2-5), as implemented by zebc.
 //
 // The grammar is deliberately permissive: it accepts everything that has the
 // *shape* of Zebedee and leaves the rest to later stages. In particular

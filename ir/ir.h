@@ -31,7 +31,7 @@ namespace zebc::ir {
 
 // ------------------------------------------------------------------ types
 
-// zebedee.md section 5.
+// docs/language.md section 5.
 enum class Type : std::uint8_t { Number, Length, Hand, Direction, Vector, Point, BoneVector, Site };
 const char* type_name(Type t);  // "number", "length", ... (as diagnostics print them)
 
@@ -85,7 +85,7 @@ struct Scaled { ExprId vector, length; };              // `<V | L>`
 enum class Op : std::uint8_t { Add, Sub, Mul, Neg };
 struct Arith { Op op = Op::Add; ExprId lhs, rhs; };    // rhs unused for Neg
 // A target already computed by another constraint of the same key posture
-// (static substitution, zebedee.md section 7): reads that constraint's target.
+// (static substitution, docs/language.md section 7): reads that constraint's target.
 struct TargetOf { ConstraintId constraint; };
 
 using ExprNode = std::variant<ConstNumber, ConstVector, SiteValue, BoneVectorValue, VectorOf,
@@ -101,7 +101,7 @@ struct Expr {
 
 enum class ConstraintKind : std::uint8_t { Place, OrientAlong, OrientPerp };
 // Here: this key posture only. Keep: declared KEEP here. Kept: a KEEP of an
-// earlier key posture still in force (zebedee.md section 4).
+// earlier key posture still in force (docs/language.md section 4).
 enum class Scope : std::uint8_t { Here, Keep, Kept };
 
 // One level of the expansion stack: the macro call (or For loop) that

@@ -1,4 +1,4 @@
-// A sign's timeline as frames (issue 7; zebedee.md section 4): key postures
+// A sign's timeline as frames (issue 7; docs/language.md section 4): key postures
 // hold their solved posture for their duration; transitions interpolate every
 // joint (posture_interpolation.h) with the transition's `Accel` easing
 // (easing.h); a transition with `Arc`s or KEEP constraints in force solves
@@ -30,7 +30,7 @@ inline constexpr std::size_t kMaxFrames = 1000000;  // a sign of 11 hours at 25 
 
 struct AnimationOptions {
   double fps = 25.0;          // frames per second
-  double time_unit_s = 0.04;  // seconds per abstract duration unit (zebedee.md: 0.04 by default)
+  double time_unit_s = 0.04;  // seconds per abstract duration unit (docs/language.md section 4: 0.04 by default)
   // Descent iterations per solved frame and the largest change of a DOF in
   // one of them (degrees): together they bound a frame's correction.
   int frame_iterations = 30;

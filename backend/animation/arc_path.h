@@ -1,4 +1,4 @@
-// The path of an `Arc S : B` (zebedee.md section 4): the circular arc from
+// The path of an `Arc S : B` (docs/language.md section 4): the circular arc from
 // `from` (S in the previous key posture) to `to` (S in the next one) through
 // the point `(from + to) / 2 + bulge`. A bulge of zero, or one along the
 // chord, makes the three points collinear: the path is then the straight

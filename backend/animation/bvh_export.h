@@ -1,5 +1,5 @@
 // An animation as BVH, in the profile every common importer reads
-// (architecture.md "Output formats"; Blender's importer and three.js'
+// (docs/architecture.md "Output formats"; Blender's importer and three.js'
 // BVHLoader are the references):
 //  - one joint per skeleton bone, named like the bone (`elbow_l`,
 //    `index_2_r`: letters, digits and `_` only), in the model's depth-first

@@ -1,4 +1,4 @@
-// The speed profile of a transition (zebedee.md section 4, `Accel k`): the
+// The speed profile of a transition (docs/language.md section 4, `Accel k`): the
 // fraction of the movement done after a fraction t of the transition's time.
 //   k >= 0: p(t) = t^(1+k)          (k = 0 constant speed; k > 0 starts slow, accelerates)
 //   k <  0: p(t) = 1 - (1-t)^(1-k)  (starts fast, decelerates)

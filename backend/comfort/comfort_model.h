@@ -1,5 +1,5 @@
 // The comfort model as data: for each degree of freedom of the comfort
-// domain (spine, clavicles, shoulders, elbows; anatomy.md section 5) the
+// domain (spine, clavicles, shoulders, elbows; docs/anatomy.md section 5) the
 // histogram of the angles seen in motion capture and its kernel density,
 // normalised so that its mode is 1, plus the provenance of the fit. This is
 // what `stdlib/comfort.json` holds; `ComfortScorer` (scoring.h) turns it into

@@ -1,4 +1,4 @@
-// Scoring the comfort of a posture (anatomy.md section 5): per DOF
+// Scoring the comfort of a posture (docs/anatomy.md section 5): per DOF
 // c_i = p_i(angle) / max p_i in [0, 1]; the posture's comfort is the
 // geometric mean exp(mean(log c_i)); the thesis' raw product prod(c_i) is
 // reported beside it. Everything comes from tables of log(max(c, floor))

@@ -1,5 +1,5 @@
 // The solver's comfort hook backed by the fitted comfort model
-// (stdlib/comfort.json, anatomy.md section 5): a posture's comfort is the
+// (stdlib/comfort.json, docs/anatomy.md section 5): a posture's comfort is the
 // geometric mean of its per-DOF comforts over the DOFs the model knows
 // (spine, clavicles, shoulders, elbows); the others are not scored.
 #pragma once

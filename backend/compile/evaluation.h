@@ -1,4 +1,4 @@
-// What the thesis' evaluation (anatomy.md section 6) measures with, shared
+// What the thesis' evaluation (docs/anatomy.md section 6) measures with, shared
 // by `zebc eval` and the solver benches (bench/quality_bench, solve_bench):
 // the seven signs it solves, and the statistics of a list of scores.
 #pragma once

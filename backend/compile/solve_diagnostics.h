@@ -1,4 +1,4 @@
-// The diagnostics of solving (zebedee.md section 9), from the solver's
+// The diagnostics of solving (docs/language.md section 9), from the solver's
 // verdicts on each constraint (ConstraintResult: met, score, residual,
 // out_of_reach) and the joints it left on a bound. Each points at the
 // constraint's source range, quotes its source text, and carries one note per

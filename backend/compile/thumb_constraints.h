@@ -1,5 +1,5 @@
 // The thumb's constraints of a solved key posture: the ones the thesis'
-// thumb evaluation scores (anatomy.md section 3; thesis IV.1.1: "for every
+// thumb evaluation scores (docs/anatomy.md section 3; thesis IV.1.1: "for every
 // placement constraint imposed on the thumb, the IK score"), used by the
 // handshape test, bench/handshape_bench.cpp and `zebc eval`.
 #pragma once

@@ -1,4 +1,4 @@
-// The JSON output of `zebc compile` (architecture.md "Output formats"): what
+// The JSON output of `zebc compile` (docs/architecture.md "Output formats"): what
 // a user loads elsewhere. Documented in docs/output.md, with its JSON Schema
 // docs/output.schema.json.
 //

@@ -1,5 +1,5 @@
 // When each key posture of a sign starts and how long it holds, on the
-// sign's timeline (zebedee.md: KEY_POSTURE(n) TRANSITION(n) ... in abstract
+// sign's timeline (docs/language.md section 4: KEY_POSTURE(n) TRANSITION(n) ... in abstract
 // time units), and in seconds at a given time unit.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The mutable workspace of one solving thread (architecture.md, "Data"): the
+// The mutable workspace of one solving thread (docs/architecture.md, "Data"): the
 // posture and the frames forward kinematics caches from it. Built once from a
 // model and reused: no algorithm allocates on it after construction, but for
 // the first forward_kinematics, which sizes `computed`.

@@ -1,4 +1,4 @@
-// The thesis' functional blocks (anatomy.md section 1; thesis chapter II 2.1):
+// The thesis' functional blocks (docs/anatomy.md section 1; thesis chapter II 2.1):
 // a hierarchy of nested blocks, terminal ones being real bones, with oriented
 // horizontal connections between siblings and, in every non-terminal block, an
 // entry and/or exit sub-block through which connections reach the bones.

@@ -1,10 +1,10 @@
-// The immutable skeleton model (architecture.md, "Model"): built once from
+// The immutable skeleton model (docs/architecture.md, "Model"): built once from
 // `stdlib/skeleton.json`, then only read, so one model is shared by every
 // solving thread without locks. Pinocchio/ozz style: the bone tree is flat
 // arrays in depth-first order (a parent's index is below its children's),
 // DOFs are slices of the posture vector, everything is addressed by typed ids.
 //
-// Conventions (anatomy.md 1.2): world +Y up, +Z forward, +X the signer's left;
+// Conventions (docs/anatomy.md 1.2): world +Y up, +Z forward, +X the signer's left;
 // lengths in thesis units (`unit_cm` centimetres each); angles in degrees.
 // Each bone's local frame: x its directing axis (joint towards child), z its
 // flexion axis, y = z x x (the side flexion moves towards: palmar, anterior).
@@ -38,12 +38,12 @@ struct Dof {
   BoneId bone;
   Axis axis = Axis::x;
   double sign = 1.0;       // +1 or -1: mirrors the movement on the right side
-  double min_deg = 0.0;    // simple range (anatomy.md 2.1)
+  double min_deg = 0.0;    // simple range (docs/anatomy.md 2.1)
   double max_deg = 0.0;
 };
 
 // (min, max) of `dof` interpolated linearly as `driver` goes over
-// [driver_lo, driver_hi], held outside (anatomy.md 2.2).
+// [driver_lo, driver_hi], held outside (docs/anatomy.md 2.2).
 struct DynamicRange {
   DofId dof;
   DofId driver;
@@ -52,7 +52,7 @@ struct DynamicRange {
   double max_at_lo = 0, max_at_hi = 0;
 };
 
-// A distribution of a conscious movement over unconscious DOFs (anatomy.md 2.3).
+// A distribution of a conscious movement over unconscious DOFs (docs/anatomy.md 2.3).
 struct Distribution {
   enum class Kind : std::uint8_t {
     ratio,            // dofs {source, target}: target = weights[0] * source (DIP = 2/3 PIP)
@@ -66,7 +66,7 @@ struct Distribution {
   std::vector<double> weights;
 };
 
-// The thumb's carpo-metacarpal complex (anatomy.md section 3).
+// The thumb's carpo-metacarpal complex (docs/anatomy.md section 3).
 struct ThumbCmc {
   Side side = Side::none;
   BlockId block;

@@ -1,4 +1,4 @@
-// The chain rule through the distributive dependencies (anatomy.md 2.3): a
+// The chain rule through the distributive dependencies (docs/anatomy.md 2.3): a
 // descent step moves only the "conscious" DOF of each distribution (the PIP
 // of a finger, the gleno-humeral angles of the shoulder complex, the lower
 // spine segment), and the others follow when the dependencies are re-applied.

@@ -9,7 +9,7 @@
 //  - anything else (`@PA(r) + <FWD | small>`, a TargetOf, arithmetic on
 //    live reads) becomes a live expression, re-evaluated on the current
 //    posture at every descent iteration; TargetOf reads the target of the
-//    constraint it names (static substitution, zebedee.md section 7).
+//    constraint it names (static substitution, docs/language.md section 7).
 // Scope Kept constraints are included like the others (a KEEP in force).
 #pragma once
 

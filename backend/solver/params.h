@@ -1,4 +1,4 @@
-// Every parameter of the posture solver (thesis annexe 3, anatomy.md section
+// Every parameter of the posture solver (thesis annexe 3, docs/anatomy.md section
 // 6) in one struct, with the defaults chosen by measurement (docs/solver.md).
 // `validate` names the first bad field; the solver refuses invalid params.
 #pragma once

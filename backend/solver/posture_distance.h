@@ -1,4 +1,4 @@
-// The thesis' distance between two postures (anatomy.md 6.2): the Euclidean
+// The thesis' distance between two postures (docs/anatomy.md 6.2): the Euclidean
 // norm over bones of acos(t1 . t2), t = q_local (1,0,0) q_local* the bone's
 // directing vector under its local rotation. In radians. A twist about the
 // directing axis does not count (the thesis' definition).

@@ -2,7 +2,7 @@
 // vectors of the model, with fixed or live targets, and the posture solving
 // starts from (the previous key posture: continuity).
 //
-// Scores (anatomy.md section 6): Place exp(-|pos - target|) in thesis units;
+// Scores (docs/anatomy.md section 6): Place exp(-|pos - target|) in thesis units;
 // OrientAlong (1 + dir . target) / 2; OrientPerp 1 - |dir . target|. The IK
 // score of a posture is their product.
 #pragma once

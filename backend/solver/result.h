@@ -1,6 +1,6 @@
 // What the solver returns: the posture, and for every constraint its score,
 // residual and whether it is met, with statistics and the joints held at a
-// limit, so that the compiler can emit the diagnostics of zebedee.md section 9.
+// limit, so that the compiler can emit the diagnostics of docs/language.md section 9.
 #pragma once
 
 #include <string>

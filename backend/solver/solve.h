@@ -1,4 +1,4 @@
-// The posture solver (thesis chapter III, anatomy.md section 6), for one key
+// The posture solver (thesis chapter III, docs/anatomy.md section 6), for one key
 // posture or a sequence of them:
 //  1. exploration: N random postures, each movable DOF uniform in its range,
 //     the dependencies applied, plus the starting posture; scored by IK score;
@@ -26,7 +26,7 @@
 
 namespace zebc::solver {
 
-// The comfort hook: a posture's comfort in [0, 1] (anatomy.md section 5).
+// The comfort hook: a posture's comfort in [0, 1] (docs/anatomy.md section 5).
 // The real model comes from backend/comfort; until it is plugged in,
 // neutral_comfort (1 everywhere) makes the lexicographic rule pick the
 // accepted posture nearest to the start.

@@ -1,4 +1,4 @@
-// Canonical spellings and spacing, following zebedee.md section 1
+// Canonical spellings and spacing, following docs/language.md section 1
 // ([IMMEUBLE]): keywords as `SEQUENCE End DEP MACRO KEY_POSTURE TRANSITION
 // KEEP HERE For Place at Orient along Accel Arc USE` and `DIR!` `NRM!`;
 // two spaces per level; spaces around binary operators, `=`, `:=`, `|`, `:`

@@ -1,5 +1,5 @@
 // Loading: the stdlib prelude, the file, and every file reached by `USE`,
-// each parsed once (zebedee.md section 3).
+// each parsed once (docs/language.md section 3).
 //
 // Order of the loaded files: the stdlib's *.zbd files (by name, each after
 // the files it USEs), then the main file's USEs (depth first, each after the

@@ -1,6 +1,6 @@
 // The language's vocabulary of body sites and bones, read from the
 // `vocabulary` part of stdlib/skeleton.json: the one list of these names
-// (zebedee.md sections 5 and 6). Only the names and their argument forms are
+// (docs/language.md sections 5 and 6). Only the names and their argument forms are
 // read here; the geometry is the backend's (the frontend never links it).
 //
 //   "vocabulary": {

@@ -1,4 +1,4 @@
-// Conflicting constraints (zebedee.md section 9), per key posture, after
+// Conflicting constraints (docs/language.md section 9), per key posture, after
 // KEEP propagation. Two constraints of one key posture with the same subject
 // (exact match of site or bone vector, see names.h):
 //

@@ -1,5 +1,5 @@
-// The constraint-dependency graph of each key posture (zebedee.md section 7,
-// anatomy.md section 6.1, thesis chapter III 3.1).
+// The constraint-dependency graph of each key posture (docs/language.md section 7,
+// docs/anatomy.md section 6.1, thesis chapter III 3.1).
 //
 // Edge C1 -> C2 when C1's target reads a value that C2 determines:
 //   - a site (`SiteValue`) that C2 places (C2 is `Place` of exactly that site:

@@ -1,4 +1,4 @@
-// KEEP propagation along the timeline (zebedee.md section 4).
+// KEEP propagation along the timeline (docs/language.md section 4).
 //
 // A `KEEP` constraint of key posture k holds over k, over transition k (the
 // one that follows), and over key posture k+1, unless k+1 constrains the same

@@ -1,5 +1,5 @@
 // The IR passes, plain functions over a sign that return diagnostics
-// (architecture.md, "ir/"). run_passes runs them in the order they need:
+// (docs/architecture.md, "ir/"). run_passes runs them in the order they need:
 //
 //   1. propagate_keeps     KEEP constraints copied into the next key posture
 //                          (keep_propagation.h)

@@ -1,4 +1,4 @@
-// Expressions: name resolution, type checking (zebedee.md section 5) and
+// Expressions: name resolution, type checking (docs/language.md section 5) and
 // constant folding, producing typed IR expressions.
 #include <cmath>
 
@@ -20,7 +20,7 @@ struct Word {
   Type type;
   std::array<double, 3> value;  // a length in value[0]
 };
-// The builtin words: size words (zebedee.md section 5, [choice] 0.5, 1, 2)
+// The builtin words: size words (docs/language.md section 5, [choice] 0.5, 1, 2)
 // and the named directions (frame: +Y up, +Z forward, +X the signer's left).
 constexpr Word kWords[] = {
     {"small", Type::Length, {0.5, 0, 0}}, {"medium", Type::Length, {1, 0, 0}}, {"large", Type::Length, {2, 0, 0}},

@@ -11,7 +11,7 @@
 //   3. resolution of sites, bones, phalanx ranges (against the vocabulary of
 //                stdlib/skeleton.json), macros, DEPs, aliases, variables and
 //                hands (s/w bound to sides by `handedness`);
-//   4. type checking (zebedee.md section 5) and constant folding;
+//   4. type checking (docs/language.md section 5) and constant folding;
 //   5. dependency binding: defaults, then the --deps JSON file, then --dep
 //                overrides (the command line wins); unused DEP warnings.
 //
@@ -64,7 +64,7 @@ struct LowerOptions {
   std::string deps_json_path;
   // The standard library: skeleton.json (the vocabulary) and the *.zbd prelude.
   std::string stdlib_dir;
-  // Limits, each with its own diagnostic (zebedee.md section 4).
+  // Limits, each with its own diagnostic (docs/language.md section 4).
   std::size_t max_macro_depth = 64;
   std::size_t max_constraints_per_key_posture = 100000;
 };

@@ -87,7 +87,7 @@ class Lowerer {
   // Arguments of a site or bone: the side and the phalanx (0 if none).
   bool eval_body_args(const std::vector<ast::ExprId>& args, const vocabulary::Entry& entry, const std::string& shown,
                       SourceRange at, ir::Side& side, std::uint8_t& phalanx);
-  // `v` converted to `expected` (zebedee.md section 5 coercions) or a
+  // `v` converted to `expected` (docs/language.md section 5 coercions) or a
   // TypeMismatch naming `what` ("the point of `Place`").
   std::optional<Value> coerce(Value v, ir::Type expected, const std::string& what);
   std::optional<double> constant_number(const Value& v, const std::string& what);

@@ -1,4 +1,4 @@
-// The thumb's CMC complex (anatomy.md section 3): the MCP joint runs on a
+// The thumb's CMC complex (docs/anatomy.md section 3): the MCP joint runs on a
 // circle as the scaphoid turns, the opposition axis is 9 degrees off the
 // forearm, and opposition brings the thumb tip towards the little fingertip.
 #include <gtest/gtest.h>

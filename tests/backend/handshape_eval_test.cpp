@@ -1,5 +1,5 @@
-// The handshape library (zebedee.md section 10) against the thesis' thumb
-// evaluation (anatomy.md section 3): every sign of tests/eval/handshapes.zbd
+// The handshape library (docs/language.md section 10) against the thesis' thumb
+// evaluation (docs/anatomy.md section 3): every sign of tests/eval/handshapes.zbd
 // (the 22 configurations, each one key posture calling one stdlib handshape
 // on the strong hand) solves with every constraint met and every thumb
 // constraint at a score >= 0.98 (the thesis' minimum was 0.694), whatever

@@ -1,4 +1,4 @@
-// One check per DOF (anatomy.md 1.2): a positive angle is the anatomical
+// One check per DOF (docs/anatomy.md 1.2): a positive angle is the anatomical
 // movement its name says, on both sides. Every DOF of the skeleton must have
 // a rule here, so a new DOF without a tested meaning fails the suite.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Forward kinematics at the rest pose against positions computed by hand
-// from anatomy.md 1.1 (lengths) and the file's [choice]s (pelvis at 15.5,
+// from docs/anatomy.md 1.1 (lengths) and the file's [choice]s (pelvis at 15.5,
 // clavicle joint 0.3 to the side, 1.5 up and 0.35 forward of the thorax
 // joint, the clavicle 10 degrees back), and the left/right mirror symmetry.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The standard skeleton loads, and carries the whole vocabulary of
-// zebedee.md section 6 (sites) and 5 (bones) with the right argument forms.
+// docs/language.md section 6 (sites) and 5 (bones) with the right argument forms.
 #include <gtest/gtest.h>
 
 #include <set>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes stdlib/skeleton.json, the thesis signer (anatomy.md sections 1-4).
+"""Writes stdlib/skeleton.json, the thesis signer (docs/anatomy.md sections 1-4).
 
 The JSON file is the source of truth that zebc loads; this script is how its
 first version was produced, so that the left/right mirroring and the hand

@@ -1,6 +1,6 @@
 // `zebc eval [--examples DIR] [--handshapes FILE] [--seeds S] [--hs-solves K]
 // [--svg FILE] [solver options] [--stdlib DIR]`: the thesis' chapter IV
-// protocol (anatomy.md sections 3 and 6) rerun on our solver, printed beside
+// protocol (docs/anatomy.md sections 3 and 6.7) rerun on our solver, printed beside
 // the thesis' figures:
 //  - the seven signs (DIR/table.zbd, miroir, appartement, froid, arbre, a_moi,
 //    vingt) x S solves (seeds 1..S): the quantiles of the key postures' IK

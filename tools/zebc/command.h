@@ -10,7 +10,7 @@
 
 namespace zebc::driver {
 
-// Exit codes shared by every subcommand (architecture.md).
+// Exit codes shared by every subcommand (docs/architecture.md, "Exit codes").
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputErrors = 1;
 inline constexpr int kExitUsage = 2;  // usage or I/O failure
