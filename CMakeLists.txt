@@ -30,6 +30,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 
+# The shared data some tests and benchmarks read (the CMU motion capture
+# takes, the realism probe, the KDL anchor's targets): `../shared` beside
+# the clone unless -DZEBC_SHARED_DIR=... says otherwise. Those tests are
+# skipped, with a message naming what is missing, when it is absent, and
+# those benchmarks say so (README, "Data").
+set(ZEBC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "the shared data folder (data/mocap/cmu-iclone, tools/realism.py, anchors/kdl-bench)")
+get_filename_component(ZEBC_SHARED_DIR "${ZEBC_SHARED_DIR}" ABSOLUTE)
+
 # Warnings for our own code only; generated ANTLR code is compiled without them.
 set(ZEBC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
 

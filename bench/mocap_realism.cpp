@@ -51,7 +51,7 @@ using compile::quantile;
 namespace {
 
 struct Options {
-  fs::path data = fs::path(ZEBC_SOURCE_DIR) / ".." / "shared" / "data" / "mocap" / "cmu-iclone";
+  fs::path data = fs::path(ZEBC_SHARED_DIR) / "data" / "mocap" / "cmu-iclone";
   // Every qualifying frame: the whole run takes seconds at the default
   // configurations (60 fps frames are strongly correlated, so a stride
   // changes the figures little: docs/evaluation.md).
@@ -366,8 +366,8 @@ int main(int argc, char** argv) {
   std::error_code ec;
   if (!fs::is_directory(o.data, ec)) {
     std::fprintf(stderr,
-                 "mocap_realism: no motion capture folder %s (the CMU takes of ../shared/data/mocap/cmu-iclone; "
-                 "give another with --data DIR)\n",
+                 "mocap_realism: no motion capture folder %s (the CMU takes, data/mocap/cmu-iclone of the shared "
+                 "data folder: cmake -DZEBC_SHARED_DIR=DIR, or --data DIR)\n",
                  o.data.string().c_str());
     return 2;
   }

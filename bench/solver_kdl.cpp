@@ -1,4 +1,4 @@
-// The IK anchor (../shared/anchors/kdl-bench, issue 6): our solver on the
+// The IK anchor (anchors/kdl-bench of the shared data folder, ZEBC_SHARED_DIR; issue 6): our solver on the
 // 2000 palm-centre targets (position and full rotation) of Orocos KDL's
 // benchmark, on a skeleton file reproducing its 9-DOF arm (bench/kdl/arm9.json).
 // Success as in kdl-bench: every joint within its limits, |dp| < 1e-3 units,
@@ -38,7 +38,7 @@ struct KdlTarget {
 std::vector<KdlTarget> read_targets(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
-    fmt::print(stderr, "cannot open {}\n", path);
+    fmt::print(stderr, "solver_kdl: cannot open {} (the KDL anchor's targets, anchors/kdl-bench of the shared data folder: cmake -DZEBC_SHARED_DIR=DIR, or --csv FILE)\n", path);
     std::exit(2);
   }
   std::vector<KdlTarget> out;
@@ -67,7 +67,7 @@ double percentile(std::vector<double> v, double f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string csv = std::string(ZEBC_SOURCE_DIR) + "/../shared/anchors/kdl-bench/targets.csv";
+  std::string csv = std::string(ZEBC_SHARED_DIR) + "/anchors/kdl-bench/targets.csv";
   std::size_t limit = 0;
   bool print_failures = false;
   solver::SolverParams params;

@@ -2,14 +2,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The shared data some tests read (the CMU motion capture takes, the
-# realism probe): `../shared` beside the clone unless -DZEBC_SHARED_DIR=...
-# says otherwise. Those tests are skipped, with a message naming what is
-# missing, when it is absent (README, "Data").
-set(ZEBC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
-    "the shared data folder (data/mocap/cmu-iclone, tools/realism.py)")
-get_filename_component(ZEBC_SHARED_DIR "${ZEBC_SHARED_DIR}" ABSOLUTE)
-
 # zebc_test_suite(NAME DIR LIBS...): TEST_TIMEOUT bounds a whole test case.
 function(zebc_test_suite name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
