@@ -36,11 +36,9 @@ const compile::StdlibModels& models() {
 // Examples with a constraint still unmet at the default seed (measured with
 // bench/quality_bench --all --unmet, docs/solver.md "Quality and speed on the
 // examples"): their joint ranges are checked, their constraints reported but
-// not asserted until the descriptions or the solver are fixed. pluie: since
-// references are held (the neck read by `@SH($h) - @NK` no longer turns to
-// help), key postures 1 and 2 (the palms facing down and back, the hands high) miss
-// by up to 0.2 cm and 80 degrees (docs/solver.md, "What is left").
-const std::vector<std::string> kKnownUnmet = {"pluie"};
+// not asserted until the descriptions or the solver are fixed. None today:
+// every example meets every constraint at the default seed.
+const std::vector<std::string> kKnownUnmet = {};
 
 class SolverExamples : public ::testing::TestWithParam<std::string> {};
 
