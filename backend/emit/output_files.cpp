@@ -25,19 +25,19 @@ void remove_all(const std::vector<fs::path>& paths) {
 
 }  // namespace
 
-std::string check_output_path(const fs::path& target) {
+std::optional<std::string> check_output_path(const fs::path& target) {
   if (target.empty() || target.filename().empty()) return fmt::format("`{}` is not a file name", target.string());
   std::error_code ec;
   if (fs::is_directory(target, ec)) return fmt::format("`{}` is a directory", target.string());
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (!fs::exists(parent, ec)) return fmt::format("cannot write `{}`: no such directory `{}`", target.string(), parent.string());
   if (!fs::is_directory(parent, ec)) return fmt::format("cannot write `{}`: `{}` is not a directory", target.string(), parent.string());
-  return {};
+  return std::nullopt;
 }
 
-std::string write_outputs(const std::vector<OutputFile>& files) {
+std::optional<std::string> write_outputs(const std::vector<OutputFile>& files) {
   for (const OutputFile& f : files)
-    if (std::string err = check_output_path(f.path); !err.empty()) return err;
+    if (auto err = check_output_path(f.path)) return err;
   std::vector<fs::path> temporaries;
   for (const OutputFile& f : files) {
     const fs::path tmp = temporary_for(f.path);
@@ -64,7 +64,7 @@ std::string write_outputs(const std::vector<OutputFile>& files) {
       return fmt::format("cannot write `{}`: {}", files[i].path.string(), ec.message());
     }
   }
-  return {};
+  return std::nullopt;
 }
 
 }  // namespace zebc::emit

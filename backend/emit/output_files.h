@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,14 @@ struct OutputFile {
   std::string bytes;
 };
 
-// Empty on success, else what failed, naming the path (e.g. "`out/x.json` is
-// a directory", "cannot create `out/.x.json.tmp-42`: Permission denied").
-// On failure no target is created or changed.
-std::string write_outputs(const std::vector<OutputFile>& files);
+// What failed, naming the path (e.g. "`out/x.json` is a directory",
+// "cannot create `out/.x.json.tmp-42`: Permission denied"), or nullopt when
+// every file was written. On failure no target is created or changed.
+std::optional<std::string> write_outputs(const std::vector<OutputFile>& files);
 
-// What can be told before writing (so before a long solve): empty when
-// `path` names a possible file in an existing directory, else why not.
-std::string check_output_path(const std::filesystem::path& path);
+// What can be told before writing (so before a long solve): why `path`
+// cannot be written, or nullopt when it names a possible file in an
+// existing directory.
+std::optional<std::string> check_output_path(const std::filesystem::path& path);
 
 }  // namespace zebc::emit

@@ -123,19 +123,19 @@ ast::File parse_file(const SourceManager& sources, FileId file, diag::Diagnostic
     return empty;
   } catch (const std::bad_alloc&) {
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::NestingTooDeep,
+    diags.report(diag::Diagnostic::make(diag::Code::InternalError,
                                         "out of memory while parsing this file", SourceRange{file, 0, 0}));
     return empty;
   } catch (const std::exception& e) {
     // An ANTLR failure we did not foresee: still a diagnostic, not a crash.
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::UnexpectedToken,
+    diags.report(diag::Diagnostic::make(diag::Code::InternalError,
                                         fmt::format("the parser gave up: {}", e.what()),
                                         SourceRange{file, 0, 0}));
     return empty;
   } catch (...) {
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "the parser gave up on this file",
+    diags.report(diag::Diagnostic::make(diag::Code::InternalError, "the parser gave up on this file",
                                         SourceRange{file, 0, 0}));
     return empty;
   }

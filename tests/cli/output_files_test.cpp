@@ -34,7 +34,7 @@ std::size_t entries(const fs::path& dir) {
 TEST(WriteOutputs, WritesEveryFileAndReplacesAnOldOne) {
   const fs::path dir = fresh_dir();
   std::ofstream(dir / "a.json") << "old";
-  EXPECT_EQ(write_outputs({{dir / "a.json", "{}\n"}, {dir / "a.svg", "<svg/>\n"}}), "");
+  EXPECT_EQ(write_outputs({{dir / "a.json", "{}\n"}, {dir / "a.svg", "<svg/>\n"}}), std::nullopt);
   EXPECT_EQ(read_file(dir / "a.json"), "{}\n");
   EXPECT_EQ(read_file(dir / "a.svg"), "<svg/>\n");
   EXPECT_EQ(entries(dir), 2u);
@@ -45,7 +45,7 @@ TEST(WriteOutputs, AFailureOnTheSecondFileLeavesTheFirstUntouched) {
   const fs::path dir = fresh_dir();
   std::ofstream(dir / "a.json") << "old";
   // /proc refuses new files even to root.
-  const std::string err = write_outputs({{dir / "a.json", "new"}, {"/proc/zebc-test.svg", "x"}});
+  const std::string err = write_outputs({{dir / "a.json", "new"}, {"/proc/zebc-test.svg", "x"}}).value_or("");
   EXPECT_NE(err.find("/proc/zebc-test.svg"), std::string::npos) << err;
   EXPECT_EQ(read_file(dir / "a.json"), "old");
   EXPECT_EQ(entries(dir), 1u);  // no temporary left
@@ -55,8 +55,8 @@ TEST(WriteOutputs, AFailureOnTheSecondFileLeavesTheFirstUntouched) {
 TEST(WriteOutputs, RefusesADirectoryOrAMissingFolderBeforeWritingAnything) {
   const fs::path dir = fresh_dir();
   fs::create_directories(dir / "sub");
-  EXPECT_NE(write_outputs({{dir / "a.json", "x"}, {dir / "sub", "y"}}).find("is a directory"), std::string::npos);
-  EXPECT_NE(write_outputs({{dir / "a.json", "x"}, {dir / "none/b.svg", "y"}}).find("no such directory"),
+  EXPECT_NE(write_outputs({{dir / "a.json", "x"}, {dir / "sub", "y"}}).value_or("").find("is a directory"), std::string::npos);
+  EXPECT_NE(write_outputs({{dir / "a.json", "x"}, {dir / "none/b.svg", "y"}}).value_or("").find("no such directory"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "a.json"));
   EXPECT_EQ(entries(dir), 1u);

@@ -159,8 +159,8 @@ int write_compiled(const OutputPlan& plan, const std::string& output, const Comp
     std::cout.flush();
     return std::cout ? exit_code : kExitUsage;
   }
-  if (std::string err = emit::write_outputs(outputs); !err.empty()) {
-    std::cerr << "zebc compile: error: " << err << "\n";
+  if (auto err = emit::write_outputs(outputs)) {
+    std::cerr << "zebc compile: error: " << *err << "\n";
     return kExitUsage;
   }
   print_summary(*compiled.module, *compiled.solved, compiled.sources);
@@ -192,8 +192,8 @@ int run_compile(std::span<const std::string> args) {
   if (!plan) return kExitUsage;
   for (const OutputPlan::Item& item : plan->items) {
     if (item.path.empty()) continue;
-    if (std::string err = emit::check_output_path(item.path); !err.empty()) {
-      std::cerr << "zebc compile: error: " << err << "\n";
+    if (auto err = emit::check_output_path(item.path)) {
+      std::cerr << "zebc compile: error: " << *err << "\n";
       return kExitUsage;
     }
   }

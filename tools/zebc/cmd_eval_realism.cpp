@@ -211,8 +211,8 @@ int realism_report(const Run& run, const std::vector<std::string>& files) {
     print_worst(rows, run.worst);
   }
   if (!run.svg.empty()) {
-    if (const std::string why = emit::write_outputs({{run.svg, sheet(run, rows, postures)}}); !why.empty()) {
-      std::cerr << "zebc eval: error: " << why << "\n";
+    if (const auto why = emit::write_outputs({{run.svg, sheet(run, rows, postures)}})) {
+      std::cerr << "zebc eval: error: " << *why << "\n";
       return kExitUsage;
     }
   }
@@ -250,8 +250,8 @@ int run_eval_realism(std::span<const std::string> args) {
   auto params = solver_params("eval", solver_args);
   if (!options || !params) return kExitUsage;
   if (!svg.empty()) {
-    if (const std::string why = emit::check_output_path(svg); !why.empty()) {
-      std::cerr << "zebc eval: error: " << why << "\n";
+    if (const auto why = emit::check_output_path(svg)) {
+      std::cerr << "zebc eval: error: " << *why << "\n";
       return kExitUsage;
     }
   }

@@ -73,7 +73,7 @@ int write_page(const std::vector<std::string>& files, const std::string& output,
   const std::string path = output.empty() ? default_page(files[0]) : output;
   try {
     const std::string page = view_page(*assets, std::move(views), settings, nullptr);
-    if (std::string err = emit::write_outputs({{path, page}}); !err.empty()) throw std::runtime_error(err);
+    if (auto err = emit::write_outputs({{path, page}})) throw std::runtime_error(*err);
   } catch (const std::exception& e) {
     std::cerr << "zebc view: error: " << e.what() << "\n";
     return kExitUsage;
@@ -107,8 +107,8 @@ int run_view(std::span<const std::string> args) {
     return kExitUsage;
   }
   if (!output.empty()) {
-    if (std::string err = emit::check_output_path(output); !err.empty()) {
-      std::cerr << "zebc view: error: " << err << "\n";
+    if (auto err = emit::check_output_path(output)) {
+      std::cerr << "zebc view: error: " << *err << "\n";
       return kExitUsage;
     }
   }
