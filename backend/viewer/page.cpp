@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "backend/emit/svg_view.h"
+
 namespace zebc::viewer {
 namespace {
 
@@ -21,20 +23,6 @@ void check_inlinable(const std::string& text, const char* what) {
   const std::string l = lower(text);
   if (l.find("</script") != std::string::npos || l.find("</style") != std::string::npos)
     throw PageError(fmt::format("the viewer's {} contains `</script` or `</style`, which would end its element", what));
-}
-
-std::string escape_html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -55,7 +43,7 @@ std::string viewer_page(const PageAssets& assets, const nlohmann::json& data, co
   check_inlinable(assets.viewer_js, "script");
   check_inlinable(assets.three_js, "three.js");
   check_inlinable(assets.orbit_controls_js, "OrbitControls.js");
-  const std::array<std::pair<const char*, std::string>, 6> parts = {{{"{{TITLE}}", escape_html(title)},
+  const std::array<std::pair<const char*, std::string>, 6> parts = {{{"{{TITLE}}", emit::xml_escape(title)},
                                                                      {"{{CSS}}", assets.css},
                                                                      {"{{THREE}}", assets.three_js},
                                                                      {"{{ORBIT}}", assets.orbit_controls_js},
