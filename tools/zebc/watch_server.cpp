@@ -75,9 +75,18 @@ void recompile(const std::string& file, const CompileSettings& settings, WatchSt
   }
   json view, errors = json::array();
   const bool lowered = compiled->module && !compiled->diags.has_errors();
+  bool ok = lowered;
   if (lowered) {
-    solve_file(*compiled, settings, true);
-    view = compiled_view(*compiled, settings);
+    // A failure past the input's checks is zebc's, not the file's: the
+    // server reports it in the page and keeps serving the last good signer.
+    try {
+      solve_file(*compiled, settings, true);
+      view = compiled_view(*compiled, settings);
+    } catch (const std::exception& e) {
+      ok = false;
+      errors.push_back({{"code", "Z0005"}, {"severity", "error"}, {"message", fmt::format("internal error: {}", e.what())},
+                        {"location", file}, {"source", ""}, {"notes", json::array()}});
+    }
   } else {
     compiled->diags.finish();
     viewer::SourceLines lines(settings.lower.stdlib_dir);
@@ -89,11 +98,11 @@ void recompile(const std::string& file, const CompileSettings& settings, WatchSt
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   std::lock_guard lock(state.mutex);
   ++state.generation;
-  state.ok = lowered;
+  state.ok = ok;
   state.errors = std::move(errors);
-  if (lowered) state.views = json::array({std::move(view)});
+  if (ok) state.views = json::array({std::move(view)});
   state.files = std::move(files);
-  std::cout << fmt::format("generation {}: {} in {:.0f} ms\n", state.generation, lowered ? "compiled" : "errors", ms);
+  std::cout << fmt::format("generation {}: {} in {:.0f} ms\n", state.generation, ok ? "compiled" : "errors", ms);
   std::cout.flush();
 }
 
