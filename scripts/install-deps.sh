@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-jsonschema  # the tests validate SARIF and JSON outputs against their schemas
   libcpp-httplib-dev  # the `zebc view --watch` server
+  libpugixml-dev      # reads SiGML (`zebc import-sigml`, `zebc check FILE.sigml`)
   chromium            # the viewer's tests open its pages in headless Chromium
 )
 # The three.js BVH client test runs Node and installs three with npm; a Node

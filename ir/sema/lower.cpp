@@ -10,6 +10,7 @@
 
 #include "frontend/load/loader.h"
 #include "frontend/parse/parse_expression.h"
+#include "frontend/sigml/import.h"
 #include "frontend/vocabulary/vocabulary.h"
 #include "ir/sema/lowerer.h"
 #include "ir/sema/suggest.h"
@@ -120,6 +121,18 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
   return module;
 }
 
+// A SiGML file is read through its translation (docs/sigml.md): the signs'
+// Zebedee text, one file registered beside the XML as `PATH.zbd`, so that
+// every command takes `.sigml` as it takes `.zbd`. The importer's own
+// diagnostics point into the XML.
+static FileId translate_sigml(FileId xml, SourceManager& sources, diag::DiagnosticEngine& diags) {
+  const sigml::ImportedFile imported = sigml::import_file(sources, xml, diags);
+  std::string text;
+  for (const sigml::ImportedSign& sign : imported.signs)
+    if (sign.coverage != sigml::Coverage::None) text += (text.empty() ? "" : "\n") + sign.zebedee;
+  return sources.add_file(sources.name(xml) + ".zbd", std::move(text));
+}
+
 std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions& options, SourceManager& sources,
                                      diag::DiagnosticEngine& diags) {
   LoadResult r = sources.load_file(path);
@@ -131,6 +144,7 @@ std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions
     diags.report(diag::Diagnostic::make(code, fmt::format("cannot read `{}`: {}", e.path, e.reason)));
     return std::nullopt;
   }
+  if (sigml::is_sigml_path(path)) return lower_loaded(translate_sigml(*r.file, sources, diags), options, sources, diags);
   return lower_loaded(*r.file, options, sources, diags);
 }
 

@@ -11,26 +11,11 @@
 
 #include "backend/compile/solve_module.h"
 #include "backend/compile/thumb_constraints.h"
-#include "frontend/diagnostics/engine.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "eval_fixture.h"
 #include "solver_fixture.h"
 
 namespace zebc::testing {
 namespace {
-
-ir::Module lower_eval_file(const std::string& name) {
-  const std::string root = ZEBC_SOURCE_DIR;
-  SourceManager sources;
-  diag::DiagnosticEngine diags(sources);
-  sema::LowerOptions options;
-  options.stdlib_dir = root + "/stdlib";
-  std::optional<ir::Module> m = sema::lower_file(root + "/tests/eval/" + name, options, sources, diags);
-  if (!m) throw std::runtime_error("tests/eval/" + name + " does not lower");
-  for (auto& d : ir::run_passes(*m)) diags.report(std::move(d));
-  if (diags.has_errors()) throw std::runtime_error("tests/eval/" + name + " has errors");
-  return std::move(*m);
-}
 
 const ir::Module& handshapes() {
   static const ir::Module module = lower_eval_file("handshapes.zbd");

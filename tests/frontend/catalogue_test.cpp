@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 TEST(Catalogue, CodesAreUniqueAndWellFormed) {
   std::set<std::string_view> ids, names;
   auto well_formed = [](std::string_view id) {
-    return id.size() == 5 && id[0] == 'Z' && id[1] == '0' && id[2] >= '0' && id[2] <= '7' &&
+    return id.size() == 5 && id[0] == 'Z' && id[1] == '0' && id[2] >= '0' && id[2] <= '8' &&
            std::isdigit(static_cast<unsigned char>(id[3])) && std::isdigit(static_cast<unsigned char>(id[4]));
   };
   for (const auto& c : catalogue()) {

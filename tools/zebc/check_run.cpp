@@ -8,6 +8,7 @@
 #include "backend/compile/solve_diagnostics.h"
 #include "backend/compile/solve_module.h"
 #include "frontend/parse/parser.h"
+#include "frontend/sigml/import.h"
 #include "ir/passes/notes.h"
 #include "ir/passes/lower_and_check.h"
 
@@ -37,11 +38,13 @@ bool inside(SourceRange inner, SourceRange outer) {
 }
 
 // Every SEQUENCE of the file as written, including those that failed to
-// lower (parsed again, quietly: its syntax errors are already reported).
+// lower (parsed again, quietly: its syntax errors are already reported). A
+// SiGML file's are those of its translation, `PATH.zbd`.
 std::vector<SignReport> sequences_of(const SourceManager& sources, const std::string& path) {
   std::vector<SignReport> out;
+  const std::string zebedee = sigml::is_sigml_path(path) ? path + ".zbd" : path;
   for (std::uint32_t i = 0; i < sources.file_count(); ++i) {
-    if (sources.name(FileId{i}) != path) continue;
+    if (sources.name(FileId{i}) != zebedee) continue;
     diag::DiagnosticEngine quiet(sources);
     const ast::File file = parse::parse_file(sources, FileId{i}, quiet);
     for (const ast::Item& item : file.items)

@@ -45,6 +45,7 @@
 #include "tools/zebc/check_report.h"
 #include "tools/zebc/check_run.h"
 #include "tools/zebc/command.h"
+#include "tools/zebc/input_files.h"
 #include "tools/zebc/sema_options.h"
 #include "tools/zebc/solver_options.h"
 
@@ -52,40 +53,6 @@ namespace zebc::driver {
 namespace {
 namespace fs = std::filesystem;
 
-// The files to check, in order: each PATH's files, directories expanded to
-// their `*.zbd` files sorted by path; a file named twice is checked once.
-// A PATH that does not exist is reported and skipped (exit code 2).
-std::vector<std::string> collect_files(const std::vector<std::string>& paths, diag::DiagnosticEngine& diags,
-                                       bool& io_failure) {
-  std::vector<std::string> files;
-  for (const std::string& path : paths) {
-    std::error_code ec;
-    fs::file_status status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) {
-      diags.report(diag::Diagnostic::make(diag::Code::FileNotFound, fmt::format("cannot read `{}`: no such file or directory", path)));
-      io_failure = true;
-      continue;
-    }
-    if (!fs::is_directory(status)) {
-      files.push_back(path);
-      continue;
-    }
-    std::vector<std::string> found;
-    fs::recursive_directory_iterator it(path, fs::directory_options::skip_permission_denied, ec), end;
-    for (; !ec && it != end; it.increment(ec))
-      if (it->path().extension() == ".zbd" && it->is_regular_file(ec)) found.push_back(it->path().generic_string());
-    if (ec) {
-      diags.report(diag::Diagnostic::make(diag::Code::FileUnreadable, fmt::format("cannot list `{}`: {}", path, ec.message())));
-      io_failure = true;
-    }
-    std::sort(found.begin(), found.end());
-    files.insert(files.end(), found.begin(), found.end());
-  }
-  std::vector<std::string> unique;
-  for (const auto& f : files)
-    if (std::find(unique.begin(), unique.end(), f) == unique.end()) unique.push_back(f);
-  return unique;
-}
 
 // "[3/60] signs/a.zbd" on one terminal line, rewritten in place; nothing at
 // all when stderr is not a terminal.
@@ -173,7 +140,7 @@ int run_check(std::span<const std::string> args) {
   ArgParser ap("check",
                "check PATH... [--jobs N] [--format text|json|sarif|junit] [--werror] [--no-solve] [--no-time] "
                "[solver options] [--dep NAME=EXPR]...");
-  ap.positionals(&paths, "PATH", 1, "Zebedee files, or directories searched recursively for *.zbd");
+  ap.positionals(&paths, "PATH", 1, "Zebedee or SiGML files, or directories searched recursively for *.zbd and *.sigml");
   ap.flag("--no-solve", &no_solve, "stop before solving: report everything semantic analysis and the IR passes find");
   ap.option("--format", &format, "text|json|sarif|junit",
             "report format (text on stderr; json, sarif, junit on stdout)");
@@ -210,7 +177,7 @@ int run_check(std::span<const std::string> args) {
   SourceManager global_sources;
   diag::DiagnosticEngine global(global_sources);
   bool io_failure = false;
-  const std::vector<std::string> files = collect_files(paths, global, io_failure);
+  const std::vector<std::string> files = collect_files(paths, {".zbd", ".sigml"}, global, io_failure);
   Progress progress(files.size());
   if (format == "text")
     for (const auto& d : global.diagnostics()) std::cerr << diag::render_text(d, global_sources);

@@ -1,0 +1,61 @@
+// A HamNoSys handshape as calls of stdlib/hamnosys.zbd: the base shape's macro
+// when it is unmodified, else one state macro per finger and one for the thumb.
+#include <fmt/format.h>
+
+#include "frontend/sigml/sign_model.h"
+#include "frontend/sigml/tables.h"
+
+namespace zebc::sigml {
+namespace {
+
+constexpr const char* kFinger[] = {"I", "M", "R", "L"};
+
+// The thumb of a pinch or a C is part of the shape: `thumbpos` does not move it.
+bool thumb_in_contact(std::string_view thumb) { return thumb == "pinch" || thumb == "pinchall" || thumb == "cee"; }
+
+std::string cee_gap(std::string_view opening) {
+  return opening == "slack" ? "0.9" : opening == "tight" ? "0.35" : "0.6";
+}
+
+std::string thumb_call(const Handshape& s, std::string_view base_thumb) {
+  std::string_view thumb = base_thumb;
+  if (!s.thumb.empty() && !thumb_in_contact(base_thumb)) thumb = s.thumb;
+  if (thumb == "cee") return fmt::format("#HN_T_cee($h, {})", cee_gap(s.cee_opening));
+  return fmt::format("#HN_T_{}($h)", thumb);
+}
+
+// A finger's state: its own bend, else the main bend when the base shape
+// selects it (extends it), else the base's state.
+std::string_view finger_state(const Handshape& s, std::string_view base_state, int finger) {
+  if (!s.bend[finger].empty()) return s.bend[finger];
+  const bool selected = base_state == "straight" || base_state == "spread";
+  if (selected && !s.main_bend.empty()) return s.main_bend;
+  return base_state;
+}
+
+}  // namespace
+
+std::vector<std::string> handshape_calls(const Handshape& s) {
+  const auto def = handshape_definition(s.base);
+  if (!def) return {};
+  Handshape plain = s;
+  if (plain.thumb == def->thumb) plain.thumb.clear();  // the base's own thumb, said again
+  if (!plain.modified()) return {fmt::format("#HN_{}($h)", s.base)};
+  std::vector<std::string> calls;
+  for (int f = 0; f < 4; ++f)
+    calls.push_back(fmt::format("#HN_{}_{}($h)", kFinger[f], finger_state(s, def->fingers[f], f)));
+  calls.push_back(thumb_call(s, def->thumb));
+  return calls;
+}
+
+std::string handshape_comment(const Handshape& s) {
+  std::string out = fmt::format("handshape {}", s.base);
+  if (!s.thumb.empty()) out += fmt::format(", thumb {}", s.thumb);
+  if (!s.main_bend.empty()) out += fmt::format(", {}", s.main_bend);
+  for (int f = 0; f < 4; ++f)
+    if (!s.bend[f].empty()) out += fmt::format(", finger {} {}", f + 2, s.bend[f]);
+  if (!s.cee_opening.empty()) out += fmt::format(", opening {}", s.cee_opening);
+  return out;
+}
+
+}  // namespace zebc::sigml

@@ -1,0 +1,45 @@
+// SiGML import: each `hamgestural_sign` of a gestural SiGML file translated
+// into a Zebedee sign (docs/sigml.md). Everything the importer does not
+// translate, or finds invalid, is a diagnostic (Z08xx) at the XML element's
+// position; nothing is dropped without one.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frontend/diagnostics/engine.h"
+#include "frontend/source/source_manager.h"
+
+namespace zebc::sigml {
+
+// How much of a sign's manual part the Zebedee sign carries.
+enum class Coverage {
+  Full,     // every manual element and attribute translated
+  Partial,  // some left out or invalid (each reported)
+  None,     // nothing to write (no manual part, or a file that is not SiGML)
+};
+
+struct ImportedSign {
+  std::string gloss;
+  std::string zebedee;  // the sign as Zebedee source, in the canonical layout
+  Coverage coverage = Coverage::None;
+  SourceRange range;    // the `hamgestural_sign` element
+  // What was left out, one entry per occurrence: "element `fingerplay`",
+  // "attribute `specialfingers`", "value `mainbend=\"410\"`".
+  std::vector<std::string> missing;
+};
+
+struct ImportedFile {
+  std::vector<ImportedSign> signs;
+  bool malformed = false;  // not well-formed XML, or not SiGML
+};
+
+// Translates the SiGML file `file` (registered with `sources`); diagnostics
+// go to `diags`. `display` names the file in the signs' header comments.
+ImportedFile import_file(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags);
+
+bool is_sigml_path(std::string_view path);
+
+}  // namespace zebc::sigml

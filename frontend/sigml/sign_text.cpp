@@ -1,0 +1,137 @@
+// Writing a SignDraft as Zebedee source.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "frontend/sigml/sign_model.h"
+
+namespace zebc::sigml {
+namespace {
+
+std::string with_hand(std::string call, Hand h) {
+  for (std::size_t at = call.find("$h"); at != std::string::npos; at = call.find("$h", at))
+    call.replace(at, 2, hand_arg(h));
+  return call;
+}
+
+// Components within 1e-9 of a whole number made whole, so that an axis
+// direction turned by right angles is written as words.
+Vec round_whole(Vec v) {
+  auto snap = [](double c) { return std::fabs(c - std::round(c)) < 1e-9 ? std::round(c) : c; };
+  return {snap(v.x), snap(v.y), snap(v.z)};
+}
+
+// A gloss inside a Zebedee string: quotes and backslashes escaped.
+std::string quoted(const std::string& gloss) {
+  std::string out;
+  for (char c : gloss) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+void write_hand(std::string& out, const HandState& state, Hand h) {
+  if (!state.shape.base.empty()) {
+    out += fmt::format("    // {}\n", handshape_comment(state.shape));
+    for (const std::string& call : handshape_calls(state.shape)) out += fmt::format("    {}\n", with_hand(call, h));
+  }
+  if (state.finger_dir)
+    out += fmt::format("    Orient DIR!palm({}) along {}\n", hand_arg(h), direction_text(*state.finger_dir));
+  if (auto n = palm_normal(state))
+    out += fmt::format("    Orient NRM!palm({}) along {}\n", hand_arg(h), direction_text(*n));
+  if (state.place)
+    out += fmt::format("    Place {} at {}\n", state.place->part.text(h), state.place->target.text(h));
+}
+
+void write_transition(std::string& out, const Step& step) {
+  out += fmt::format("  TRANSITION({}) {{\n", number_text(step.transition.duration));
+  if (step.transition.accel != 0) out += fmt::format("    Accel {}\n", number_text(step.transition.accel));
+  for (Hand h : {Hand::Strong, Hand::Weak}) {
+    const auto& arc = step.transition.arc[static_cast<int>(h)];
+    const HandState& state = step.posture.hand(h);
+    if (!arc || arc->zero() || !state.place || !step.posture.is_active(h)) continue;
+    out += fmt::format("    Arc {} : <{} | {}>\n", state.place->part.text(h), direction_text(arc->unit()),
+                       number_text(arc->norm()));
+  }
+  out += "  }\n";
+}
+
+}  // namespace
+
+std::optional<Vec> palm_normal(const HandState& state) {
+  if (!state.palm_dir) return std::nullopt;
+  if (state.palm_absolute) return state.palm_dir;
+  const Vec p{state.palm_dir->x, state.palm_dir->y, 0};
+  if (p.zero()) return std::nullopt;  // reported when read (SigmlContradiction)
+  if (!state.finger_dir) return p;
+  const Vec e = state.finger_dir->unit();
+  const double elevation = std::asin(std::clamp(e.y, -1.0, 1.0));
+  const double bearing = std::atan2(e.x, e.z);
+  // Pitch about x by -elevation, then yaw about y by the bearing.
+  const Vec pitched{p.x, p.y * std::cos(elevation), -p.y * std::sin(elevation)};
+  const Vec turned{pitched.x * std::cos(bearing) + pitched.z * std::sin(bearing), pitched.y,
+                   -pitched.x * std::sin(bearing) + pitched.z * std::cos(bearing)};
+  return round_whole(turned);
+}
+
+std::string HandSite::text(Hand h) const {
+  if (phalanx > 0) return fmt::format("@{}({}, {})", name, hand_arg(h), phalanx);
+  return fmt::format("@{}({})", name, hand_arg(h));
+}
+
+std::string Length::text() const {
+  if (dep.empty()) return number_text(value);
+  if (std::fabs(value - 1) < 1e-9) return fmt::format("[{}]", dep);
+  return fmt::format("{} * [{}]", number_text(value), dep);
+}
+
+Point Point::mirrored() const {
+  Point p = *this;
+  if (p.side) p.side = p.side == 'l' ? 'r' : 'l';
+  for (Offset& o : p.offsets) o.dir = o.dir.mirrored();
+  return p;
+}
+
+std::string Point::text(Hand placed) const {
+  std::string out = on_hand ? on_hand->text(other(placed))
+                    : side  ? fmt::format("@{}({})", site, side)
+                            : fmt::format("@{}", site);
+  for (const Offset& o : offsets) {
+    if (!o.bone_dir.empty()) {
+      std::string dir = o.bone_dir;
+      dir.replace(dir.find("$o"), 2, hand_arg(other(placed)));
+      out += fmt::format(" + <{} | {}>", dir, o.length.text());
+      continue;
+    }
+    if (o.dir.zero()) continue;
+    out += fmt::format(" + <{} | {}>", direction_text(o.dir), o.length.text());
+  }
+  return out;
+}
+
+std::string zebedee_text(const SignDraft& sign) {
+  std::string out;
+  for (const std::string& line : sign.header) out += line.empty() ? "//\n" : fmt::format("// {}\n", line);
+  out += fmt::format("\nSEQUENCE \"{}\"\n", quoted(sign.gloss));
+  std::string body;
+  for (std::size_t i = 0; i < sign.steps.size(); ++i) {
+    const Step& step = sign.steps[i];
+    if (i > 0) write_transition(body, step);
+    body += fmt::format("\n  KEY_POSTURE({}) {{  // {}\n", number_text(step.hold), step.comment);
+    for (Hand h : {Hand::Strong, Hand::Weak})
+      if (step.posture.is_active(h)) write_hand(body, step.posture.hand(h), h);
+    body += "  }\n";
+  }
+  // Only the dependencies the sign reads (an offset a later motion took back
+  // is no longer there).
+  for (const auto& [name, dep] : sign.deps)
+    if (body.find(fmt::format("[{}]", name)) != std::string::npos)
+      out += fmt::format("  DEP {} = {}  // {}\n", name, number_text(dep.first), dep.second);
+  out += body;
+  out += fmt::format("End \"{}\"\n", quoted(sign.gloss));
+  return out;
+}
+
+}  // namespace zebc::sigml

@@ -1,0 +1,216 @@
+// Locations: `location_bodyarm` (a place on the body), `location_hand` (a
+// place on the other hand), `handconstellation` (the two hands against each
+// other) and `split_location`, each as a `Place` of one site of the hand.
+#include <fmt/format.h>
+
+#include "frontend/sigml/translator.h"
+
+namespace zebc::sigml {
+namespace {
+
+constexpr std::string_view kBodyLocations =
+    "head, headtop, forehead, eyebrows, eyes, nose, nostrils, lips, teeth, tongue, chin, underchin, cheek, ear, "
+    "earlobe, neck, shoulders, shouldertop, chest, stomach, belowstomach, upperarm, elbow, elbowinside, lowerarm";
+constexpr std::string_view kHandLocations =
+    "tip, nail, midjoint, base, thumbside, pinkyside, palm, handback, wristback, thumbball";
+constexpr Vec kRightward{-1, 0, 0};
+
+Vec toward(Hand h) { return h == Hand::Strong ? kRightward : kRightward.mirrored(); }
+
+// The attribute for the hand: `second_name` on the weak hand when present.
+const char* for_hand(pugi::xml_node e, const char* name, Hand h, std::string& buffer) {
+  buffer = fmt::format("second_{}", name);
+  if (h == Hand::Weak && e.attribute(buffer.c_str())) return buffer.c_str();
+  return name;
+}
+
+std::string_view contact_dep(std::string_view contact, Region region) {
+  if (contact == "touch") return "touch";
+  if (contact == "close") return "close";
+  if (contact == "armextended") return "extended";
+  return region == Region::Head ? "near_head" : "near_body";
+}
+
+// The site of the hand a contact with the body is made with, when the SiGML
+// does not say: the index tip of a pointing hand, else the palm.
+HandSite default_part(const HandState& s, std::string_view contact) {
+  const std::string& b = s.shape.base;
+  const bool pointing = b == "finger2" || b == "finger23" || b == "finger23spread" || b.starts_with("pinch");
+  if (!contact.empty() && contact != "armextended" && pointing) return HandSite{"I_TIP"};
+  return HandSite{"PA"};
+}
+
+}  // namespace
+
+void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional<Hand> only) {
+  check_attributes(e, {"location", "side", "contact", "second_location", "second_side", "second_contact"},
+                   {"approx_location"});
+  std::vector<pugi::xml_node> parts;
+  for (pugi::xml_node c : e.children())
+    if (c.type() == pugi::node_element) {
+      if (std::string_view(c.name()) == "location_hand") parts.push_back(c);
+      else unknown_element(c, "`location_bodyarm` (a `location_hand`: the part of the hand at the place)");
+    }
+  const std::vector<Hand> hands = hands_of(symmetry, only, e);
+  for (std::size_t k = 0; k < hands.size(); ++k) {
+    const Hand h = hands[k];
+    std::string b1, b2, b3;
+    const char* loc_attr = for_hand(e, "location", h, b1);
+    const auto loc = body_location(e.attribute(loc_attr).value());
+    if (!loc) {
+      invalid_value(e, loc_attr, kBodyLocations);
+      continue;
+    }
+    const bool own_location = h == Hand::Weak && std::string_view(loc_attr) != "location";
+    const char* side_attr = for_hand(e, "side", h, b2);
+    std::string side = own_location && std::string_view(side_attr) == "side" ? "" : e.attribute(side_attr).value();
+    const bool mirror = h == Hand::Weak && !own_location && std::string_view(side_attr) == "side";
+    if (mirror && side.starts_with("right")) side.replace(0, 5, "left");
+    else if (mirror && side.starts_with("left")) side.replace(0, 4, "right");
+    const std::string contact = e.attribute(for_hand(e, "contact", h, b3)).value();
+    std::optional<Point> p = body_point(e, *loc, side, contact, h, hands.size() == 2);
+    if (!p) continue;
+    HandState& state = into.hand(h);
+    std::optional<HandSite> part;
+    if (k < parts.size()) part = hand_part(parts[k]);
+    state.place = Placement{part.value_or(default_part(state, contact)), *p};
+    into.active[static_cast<int>(h)] = true;
+  }
+}
+
+std::optional<Point> Translator::body_point(pugi::xml_node e, const BodyLocation& loc, const std::string& side,
+                                            const std::string& contact, Hand h, bool two_hands) {
+  if (!contact.empty() && contact != "touch" && contact != "close" && contact != "armextended") {
+    invalid_value(e, "contact", "touch, close or armextended");
+    return std::nullopt;
+  }
+  if (side == "dorsal") {
+    unsupported(e, "side", "side `dorsal` of a body location");
+    return std::nullopt;
+  }
+  if (!side.empty() && side != "front" && side != "right_at" && side != "left_at" && side != "right_beside" &&
+      side != "left_beside") {
+    invalid_value(e, "side", "right_at, left_at, right_beside, left_beside or front");
+    return std::nullopt;
+  }
+  char s = side.starts_with("right") ? 'r' : side.starts_with("left") ? 'l' : 0;
+  if (!s && !loc.centred) s = h == Hand::Strong ? loc.default_side : (loc.default_side == 'r' ? 'l' : 'r');
+  Point p;
+  p.site = std::string(loc.site);
+  const Vec side_dir = s == 'l' ? kRightward.mirrored() : kRightward;
+  if (s && loc.sided) p.side = s;
+  else if (s) p.offsets.push_back(along(side_dir, Length{"", 0.6}));
+  if (!loc.shift.zero()) p.offsets.push_back(along(loc.shift, Length{"", loc.shift.norm()}));
+  if (side.ends_with("beside")) p.offsets.push_back(along(side_dir, dep("beside")));
+  if (!s && two_hands) p.offsets.push_back(along(toward(h), dep("apart")));
+  const Vec out = s == 'l' ? loc.out.mirrored() : loc.out;
+  p.offsets.push_back(along(out, dep(contact_dep(contact, loc.region))));
+  return p;
+}
+
+std::optional<HandSite> Translator::hand_part(pugi::xml_node e) {
+  check_attributes(e, {"location", "digits", "side", "contact", "second_location", "second_digits", "second_side"});
+  const std::string_view location = e.attribute("location").value();
+  const std::string_view digits = e.attribute("digits").value();
+  const std::string_view side = e.attribute("side").value();
+  if (!side.empty() && side != "palmar" && side != "dorsal" && side != "right_beside" && side != "left_beside") {
+    invalid_value(e, "side", "palmar, dorsal, right_beside or left_beside");
+    return std::nullopt;
+  }
+  const int digit = digits.empty() ? 0 : digits.front() - '0';
+  if (!digits.empty() && (digit < 1 || digit > 5 || digits.find_first_not_of("12345") != std::string_view::npos)) {
+    invalid_value(e, "digits", "the digits 1 (thumb) to 5 (little finger), e.g. `2` or `23`");
+    return std::nullopt;
+  }
+  if (location.empty()) return digit ? hand_location("tip", digit, side) : HandSite{"PA"};
+  auto site = hand_location(location, digit, side);
+  if (!site) invalid_value(e, "location", kHandLocations);
+  return site;
+}
+
+// The strong hand at a place on the weak hand (or the reverse): the strong
+// hand's own site is a nested `location_hand`, else its default part.
+void Translator::location_hand(pugi::xml_node e, Posture& into, Hand placed) {
+  auto target = hand_part(e);
+  if (!target) return;
+  std::optional<HandSite> part;
+  for (pugi::xml_node c : e.children())
+    if (c.type() == pugi::node_element) {
+      if (std::string_view(c.name()) == "location_hand" && !part) part = hand_part(c);
+      else unknown_element(c, "`location_hand` (one `location_hand`: the part of the hand placed there)");
+    }
+  const std::string contact = e.attribute("contact").value();
+  if (!contact.empty() && contact != "touch" && contact != "close") invalid_value(e, "contact", "touch or close");
+  Point p;
+  p.on_hand = *target;
+  const std::string_view side = e.attribute("side").value();
+  const std::string normal = side == "dorsal" ? "-NRM!palm($o)" : "NRM!palm($o)";
+  p.offsets.push_back({{}, dep(contact == "close" ? "close" : "touch"), normal});
+  HandState& state = into.hand(placed);
+  state.place = Placement{part.value_or(default_part(state, "touch")), p};
+  into.active[static_cast<int>(placed)] = true;
+  if (!into.is_active(other(placed)) || !into.hand(other(placed)).place) place_default(into, other(placed));
+}
+
+void Translator::handconstellation(pugi::xml_node e, Posture& into) {
+  check_attributes(e, {"contact"});
+  std::vector<HandSite> parts;
+  std::optional<pugi::xml_node> where;
+  for (pugi::xml_node c : e.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = c.name();
+    if (name == "location_hand" && parts.size() < 2) {
+      if (auto site = hand_part(c)) parts.push_back(*site);
+      else parts.push_back(HandSite{"PA"});
+    } else if (name == "location_bodyarm" && !where) {
+      where = c;
+    } else {
+      unknown_element(c, "`handconstellation` (two `location_hand`, then a `location_bodyarm`)");
+    }
+  }
+  if (parts.size() == 2) constellation_ = {parts[0], parts[1]};
+  const std::string contact = e.attribute("contact").value();
+  if (!contact.empty() && contact != "touch" && contact != "close") invalid_value(e, "contact", "touch or close");
+  HandState& strong = into.hand(Hand::Strong);
+  if (where) location_bodyarm(*where, into, Hand::Strong);
+  if (!strong.place) strong.place = Placement{constellation_[0], neutral_space(Hand::Strong)};
+  strong.place->part = constellation_[0];
+  Point p;
+  p.on_hand = constellation_[0];
+  if (contact != "touch") p.offsets.push_back(along(kRightward.mirrored(), dep(contact == "close" ? "close" : "apart")));
+  into.hand(Hand::Weak).place = Placement{constellation_[1], p};
+  into.active = {true, true};
+}
+
+void Translator::split_location(pugi::xml_node e, Posture& into) {
+  check_attributes(e, {});
+  int k = 0;
+  for (pugi::xml_node c : e.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = c.name();
+    const Hand h = k == 0 ? Hand::Strong : Hand::Weak;
+    if (k > 1) unknown_element(c, "`split_location` (two locations, one a hand)");
+    else if (name == "location_bodyarm") location_bodyarm(c, into, h);
+    else if (name == "location_hand") location_hand(c, into, h);
+    else unknown_element(c, "`split_location` (a `location_bodyarm` or `location_hand` a hand)");
+    ++k;
+  }
+}
+
+// Where a hand is when the SiGML gives no location: the signing space in
+// front of the body, the hand on its own side.
+Point Translator::neutral_space(Hand h) {
+  Point p;
+  p.site = "ABST";
+  p.offsets.push_back(along(toward(h), dep("apart")));
+  p.offsets.push_back(along({0, 0, 1}, dep("near_body")));
+  return p;
+}
+
+void Translator::place_default(Posture& p, Hand h) {
+  HandState& state = p.hand(h);
+  if (!state.place) state.place = Placement{HandSite{"PA"}, neutral_space(h)};
+  p.active[static_cast<int>(h)] = true;
+}
+
+}  // namespace zebc::sigml

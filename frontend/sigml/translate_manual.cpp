@@ -1,0 +1,159 @@
+// A sign's manual part: its postures (hand configurations and locations)
+// and its motions, in the order SiGML gives them, as a timeline.
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "frontend/sigml/translator.h"
+
+namespace zebc::sigml {
+namespace {
+
+constexpr double kFirstHold = 4, kLastHold = 4;
+
+bool named(pugi::xml_node e, std::string_view name) { return name == e.name(); }
+
+constexpr std::string_view kNonManual[] = {
+    "mouthing_tier", "mouth_picture", "mouth_gesture", "mouthing_par", "facialexpr_tier", "facial_expr_par",
+    "eye_brows",     "eye_lids",      "eye_gaze",      "eyegaze_tier", "body_tier",       "body_movement",
+    "head_tier",     "head_movement", "head_par",      "shoulder_tier", "shoulder_movement", "extra_tier",
+    "extra_movement", "nose"};
+
+bool non_manual_element(std::string_view name) {
+  return std::find(std::begin(kNonManual), std::end(kNonManual), name) != std::end(kNonManual);
+}
+
+}  // namespace
+
+// Non-manual features: kept in the header comment, reported once (a note).
+void Translator::nonmanual(pugi::xml_node n) {
+  std::vector<std::string> features;
+  for (const pugi::xpath_node& found : n.select_nodes(".//*")) {
+    const pugi::xml_node e = found.node();
+    if (!non_manual_element(e.name())) {
+      unknown_element(e, "`sign_nonmanual`");
+      continue;
+    }
+    std::vector<std::string> values;
+    for (pugi::xml_attribute a : e.attributes()) values.push_back(fmt::format("{}={}", a.name(), a.value()));
+    if (!values.empty()) features.push_back(fmt::format("{} {}", e.name(), fmt::join(values, " ")));
+  }
+  if (features.empty()) return;
+  non_manual_ = features;
+  auto d = diag::Diagnostic::make(diag::Code::SigmlNonManual,
+                                  fmt::format("the non-manual features of `{}` are kept as a comment, not animated",
+                                              sign_->gloss),
+                                  element_range(n));
+  diags_.report(std::move(d));
+}
+
+std::vector<std::string> Translator::header(const ImportedSign& sign) const {
+  std::vector<std::string> lines = {
+      fmt::format("[{}] imported from {} by `zebc import-sigml`", sign.gloss, sources_.display_name(file_)),
+      "(gestural SiGML, HamNoSys 4; docs/sigml.md says how each element is read)."};
+  if (!non_manual_.empty())
+    lines.push_back(fmt::format("Non-manual, not animated: {}.", fmt::join(non_manual_, "; ")));
+  if (!sign.missing.empty()) lines.push_back(fmt::format("Not translated: {}.", fmt::join(sign.missing, "; ")));
+  return lines;
+}
+
+bool Translator::is_posture_item(pugi::xml_node e) const {
+  for (std::string_view n : {"handconfig", "split_handconfig", "location_bodyarm", "location_hand",
+                             "handconstellation", "split_location"})
+    if (named(e, n)) return true;
+  return false;
+}
+
+void Translator::posture_item(pugi::xml_node e) {
+  const std::string_view n = e.name();
+  if (n == "handconfig") handconfig(e, current);
+  else if (n == "split_handconfig") split_handconfig(e, current);
+  else if (n == "location_bodyarm") location_bodyarm(e, current);
+  else if (n == "location_hand") location_hand(e, current, Hand::Strong);
+  else if (n == "handconstellation") handconstellation(e, current);
+  else if (n == "split_location") split_location(e, current);
+}
+
+// The first key posture: every hand in use placed (in the signing space when
+// the SiGML gives no location).
+void Translator::start() {
+  if (started_) return;
+  for (Hand h : {Hand::Strong, Hand::Weak})
+    if (current.is_active(h)) place_default(current, h);
+  draft.steps.push_back(Step{{}, current, kFirstHold, "the initial posture"});
+  started_ = true;
+}
+
+void Translator::motion_item(pugi::xml_node e) {
+  start();
+  for (Step& s : motion(e, current)) {
+    current = s.posture;
+    draft.steps.push_back(std::move(s));
+  }
+}
+
+void Translator::manual(pugi::xml_node m) {
+  check_attributes(m, {"both_hands", "lr_symm"}, {"nondominant", "oi_symm", "ud_symm", "outofphase", "holdover"});
+  const Symmetry saved = symmetry;
+  symmetry.both_hands = m.attribute("both_hands").as_bool() || m.attribute("lr_symm").as_bool();
+  symmetry.mirrored = m.attribute("lr_symm").as_bool();
+  if (symmetry.both_hands) current.active = {true, true};
+  for (pugi::xml_node c : m.children()) {
+    if (c.type() != pugi::node_element) continue;
+    if (named(c, "sign_manual")) {
+      manual(c);
+    } else if (is_posture_item(c)) {
+      if (!started_) {
+        posture_item(c);
+        continue;
+      }
+      posture_item(c);
+      draft.steps.push_back(Step{{}, current, 0, fmt::format("`{}`", c.name())});
+    } else {
+      motion_item(c);
+    }
+  }
+  symmetry = saved;
+}
+
+ImportedSign Translator::translate(pugi::xml_node sign) {
+  ImportedSign out;
+  sign_ = &out;
+  out.coverage = Coverage::Full;
+  out.range = element_range(sign);
+  out.gloss = sign.attribute("gloss").value();
+  draft = SignDraft{};
+  draft.gloss = out.gloss;
+  current = Posture{};
+  started_ = false;
+  non_manual_.clear();
+  check_attributes(sign, {"gloss"});
+  bool any_manual = false;
+  for (pugi::xml_node c : sign.children()) {
+    if (c.type() != pugi::node_element) continue;
+    if (named(c, "sign_manual")) {
+      manual(c);
+      any_manual = true;
+    } else if (named(c, "sign_nonmanual")) {
+      nonmanual(c);
+    } else {
+      unknown_element(c, "`hamgestural_sign` (a `sign_nonmanual` and a `sign_manual`)");
+    }
+  }
+  if (!any_manual || (!started_ && !current.is_active(Hand::Strong) && !current.is_active(Hand::Weak)) ||
+      (!started_ && current.hand(Hand::Strong).shape.base.empty() && !current.hand(Hand::Strong).place)) {
+    diags_.report(diag::Diagnostic::make(diag::Code::SigmlNoManual,
+                                         fmt::format("sign `{}` has no manual part; no Zebedee sign is written", out.gloss),
+                                         out.range));
+    out.coverage = Coverage::None;
+    return out;
+  }
+  start();
+  draft.steps.back().hold = kLastHold;
+  draft.header = header(out);
+  out.zebedee = zebedee_text(draft);
+  sign_ = nullptr;
+  return out;
+}
+
+}  // namespace zebc::sigml

@@ -1,0 +1,143 @@
+// `zebc import-sigml` and `.sigml` files given to the other commands, end to
+// end: what is written (canonical, checks clean), the diagnostics of
+// malformed, unknown and contradictory SiGML at their XML positions in every
+// format, the summary, and the corpus of ZEBC_SHARED_DIR when it is there.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+#include "tests/support/temp_dir.h"
+
+namespace fs = std::filesystem;
+using zebc::testing::read_file;
+using zebc::testing::run_zebc;
+using zebc::testing::TempDir;
+
+namespace {
+
+std::string data(const std::string& name) { return std::string(ZEBC_SOURCE_DIR) + "/tests/data/sigml/" + name; }
+
+TEST(ImportSigml, WritesOneCanonicalSignPerFileThatChecksClean) {
+  TempDir out;
+  auto r = run_zebc({"import-sigml", data("one_hand.sigml"), data("two_hands.sigml"), "-o", out.path().string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"one_hand.zbd", "two_hands_1.zbd", "two_hands_2.zbd"})
+    EXPECT_TRUE(fs::exists(out.path() / name)) << name;
+  auto fmt = run_zebc({"fmt", "--check", out / "one_hand.zbd", out / "two_hands_1.zbd", out / "two_hands_2.zbd"});
+  EXPECT_EQ(fmt.exit_code, 0) << fmt.out << fmt.err;
+  auto check = run_zebc({"check", "--no-solve", out.path().string()});
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.err.find("0 errors, 0 warnings"), std::string::npos) << check.err;
+}
+
+TEST(ImportSigml, TranslatesHandshapeOrientationLocationAndMotion) {
+  auto r = run_zebc({"import-sigml", data("one_hand.sigml")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"SEQUENCE \"TEST_POINT\"", "#HN_finger2(s)", "Orient DIR!palm(s) along FWD",
+                           "Orient NRM!palm(s) along LEFT", "Place @PA(s) at @ST(r) + <FWD | [near_body]>",
+                           "Arc @PA(s) : <UP |", "<FWD | [move_small]>", "mouth_picture picture=pOInt"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  EXPECT_NE(r.err.find("note[Z0808]"), std::string::npos) << r.err;
+}
+
+// HamNoSys gives the palm as if the fingers pointed out: with the fingers
+// up, "palm down" faces away from the signer, and a mirrored weak hand's
+// fingers point the other way.
+TEST(ImportSigml, PalmOrientationIsRelativeToTheFingersAndMirrored) {
+  TempDir dir;
+  const std::string path = dir / "palm.sigml";
+  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"P\"><sign_manual both_hands=\"true\" lr_symm=\"true\">"
+                         "<handconfig handshape=\"flat\" extfidir=\"ul\" palmor=\"d\"/>"
+                         "<location_bodyarm location=\"chest\"/></sign_manual></hamgestural_sign></sigml>";
+  auto r = run_zebc({"import-sigml", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Orient DIR!palm(s) along UP + LEFT"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Orient DIR!palm(w) along UP + RIGHT"), std::string::npos) << r.out;
+  // Fingers out, palm down, pitched up 45 degrees and turned 90 to the left.
+  EXPECT_NE(r.out.find("Orient NRM!palm(s) along DOWN + LEFT"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Orient NRM!palm(w) along DOWN + RIGHT"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Place @PA(w) at @ST + <LEFT | [apart]>"), std::string::npos) << r.out;
+}
+
+TEST(ImportSigml, TruncatedXmlIsAnErrorAtWhereItStops) {
+  TempDir out;
+  auto r = run_zebc({"import-sigml", data("truncated.sigml"), "-o", out.path().string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("truncated.sigml:6:40: error[Z0801]"), std::string::npos) << r.err;
+  EXPECT_EQ(out.entries(), 0u);
+}
+
+TEST(ImportSigml, UnknownValuesAttributesAndElementsArePlaced) {
+  auto r = run_zebc({"import-sigml", data("unknown_values.sigml")});
+  EXPECT_EQ(r.exit_code, 1);
+  for (const char* at : {"unknown_values.sigml:5:19: error[Z0805]", "unknown_values.sigml:5:37: error[Z0805]",
+                         "unknown_values.sigml:6:19: error[Z0805]", "unknown_values.sigml:6:30: error[Z0804]",
+                         "unknown_values.sigml:7:25: error[Z0805]", "unknown_values.sigml:8:7: error[Z0803]",
+                         "unknown_values.sigml:9:7: warning[Z0806]"})
+    EXPECT_NE(r.err.find(at), std::string::npos) << at << "\n" << r.err;
+}
+
+TEST(ImportSigml, PalmAlongTheFingersIsAContradiction) {
+  auto r = run_zebc({"import-sigml", data("contradiction.sigml")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("contradiction.sigml:5:7: error[Z0807]"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("NRM!palm"), std::string::npos) << r.out;
+}
+
+TEST(ImportSigml, AFileThatIsNotSigmlIsRefused) {
+  auto r = run_zebc({"import-sigml", data("not_sigml.sigml")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not_sigml.sigml:2:1: error[Z0802]"), std::string::npos) << r.err;
+}
+
+TEST(ImportSigml, JsonDiagnosticsCarryTheXmlRange) {
+  auto r = run_zebc({"import-sigml", "--format", "json", data("contradiction.sigml")});
+  EXPECT_EQ(r.exit_code, 1);
+  const auto d = nlohmann::json::parse(r.err.substr(0, r.err.find('\n')));
+  EXPECT_EQ(d["code"], "Z0807");
+  EXPECT_EQ(d["range"]["begin"]["line"], 5);
+  EXPECT_EQ(d["range"]["begin"]["column"], 7);
+}
+
+TEST(ImportSigml, SummaryCountsFullPartlyAndLeftOut) {
+  auto r = run_zebc({"import-sigml", "--summary", data("one_hand.sigml"), data("unknown_values.sigml")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("2 signs in 2 files"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("translated fully       1 (50.0 %)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("translated partly      1 (50.0 %)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("element `fingerplay`"), std::string::npos) << r.out;
+}
+
+TEST(ImportSigml, CheckReadsSigmlDirectlyInEveryFormat) {
+  auto text = run_zebc({"check", data("one_hand.sigml")});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.err.find("1 sign, 2 key postures"), std::string::npos) << text.err;
+  auto sarif = run_zebc({"check", "--no-solve", "--format", "sarif", data("contradiction.sigml")});
+  EXPECT_EQ(sarif.exit_code, 1);
+  EXPECT_NE(sarif.out.find("Z0807"), std::string::npos) << sarif.out;
+  auto junit = run_zebc({"check", "--no-solve", "--format", "junit", data("one_hand.sigml")});
+  EXPECT_EQ(junit.exit_code, 0) << junit.err;
+  EXPECT_NE(junit.out.find("TEST_POINT"), std::string::npos) << junit.out;
+}
+
+TEST(ImportSigml, CorpusImportsWithoutAnErrorOfItsOwnAndChecksClean) {
+  const fs::path corpus = fs::path(ZEBC_SHARED_DIR) / "data/sigml-ngt/signs";
+  if (!fs::is_directory(corpus)) GTEST_SKIP() << "no SiGML corpus " << corpus << " (set -DZEBC_SHARED_DIR=...)";
+  TempDir out;
+  auto r = run_zebc({"import-sigml", "--summary", corpus.string(), "-o", out.path().string()}, 600);
+  EXPECT_LE(r.exit_code, 1) << r.err.substr(0, 2000);
+  EXPECT_EQ(r.err.find("Z0005"), std::string::npos);
+  const std::size_t at = r.out.find("translated fully");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double full = std::stod(r.out.substr(r.out.find('(', at) + 1));
+  EXPECT_GE(full, 85.0) << r.out;
+  auto check = run_zebc({"check", "--no-solve", out.path().string()}, 600);
+  EXPECT_EQ(check.exit_code, 0) << check.err.substr(0, 2000);
+}
+
+}  // namespace
