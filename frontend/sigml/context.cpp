@@ -39,7 +39,12 @@ SourceRange Translator::attribute_range(pugi::xml_node e, std::string_view attri
   return tag;
 }
 
+bool Translator::first_report(pugi::xml_node e, std::string_view attribute) {
+  return reported_.insert({e.offset_debug(), std::string(attribute)}).second;
+}
+
 void Translator::unsupported(pugi::xml_node e, std::string_view attribute, std::string what) {
+  if (!first_report(e, attribute)) return;
   const SourceRange at = attribute.empty() ? element_range(e) : attribute_range(e, attribute);
   diags_.report(diag::Diagnostic::make(diag::Code::SigmlNotTranslated,
                                        fmt::format("{} is not translated; the sign is written without it", what), at));
@@ -48,6 +53,7 @@ void Translator::unsupported(pugi::xml_node e, std::string_view attribute, std::
 }
 
 void Translator::invalid_value(pugi::xml_node e, std::string_view attribute, std::string_view expected) {
+  if (!first_report(e, attribute)) return;
   const std::string value = e.attribute(std::string(attribute).c_str()).value();
   auto d = diag::Diagnostic::make(diag::Code::SigmlInvalidValue,
                                   fmt::format("`{}=\"{}\"` is not a value of `{}`", attribute, value, e.name()),
@@ -55,6 +61,15 @@ void Translator::invalid_value(pugi::xml_node e, std::string_view attribute, std
   d.note(fmt::format("`{}` takes {}", attribute, expected));
   diags_.report(std::move(d));
   sign_->missing.push_back(fmt::format("value `{}=\"{}\"`", attribute, value));
+  sign_->coverage = Coverage::Partial;
+}
+
+void Translator::missing_attribute(pugi::xml_node e, std::string_view attribute) {
+  if (!first_report(e, attribute)) return;
+  diags_.report(diag::Diagnostic::make(diag::Code::SigmlInvalidValue,
+                                       fmt::format("`{}` has no `{}`; it is left out", e.name(), attribute),
+                                       element_range(e)));
+  sign_->missing.push_back(fmt::format("`{}` without `{}`", e.name(), attribute));
   sign_->coverage = Coverage::Partial;
 }
 
@@ -115,11 +130,9 @@ Length Translator::dep(std::string_view name) {
   return Length{std::string(name), 1};
 }
 
-std::vector<Hand> hands_of(const Symmetry& s, std::optional<Hand> only, pugi::xml_node e) {
+std::vector<Hand> hands_of(const Symmetry& s, std::optional<Hand> only) {
   if (only) return {*only};
-  bool second = false;
-  for (pugi::xml_attribute a : e.attributes()) second = second || std::string_view(a.name()).starts_with("second_");
-  if (s.both_hands || second) return {Hand::Strong, Hand::Weak};
+  if (s.both_hands) return {Hand::Strong, Hand::Weak};
   return {Hand::Strong};
 }
 

@@ -33,6 +33,20 @@ std::string_view finger_state(const Handshape& s, std::string_view base_state, i
   return base_state;
 }
 
+// A finger halfway between two states: between extended and folded it is
+// rounded; otherwise the first shape's state is kept.
+std::string_view halfway(std::string_view a, std::string_view b) {
+  const bool a_out = a == "straight" || a == "spread", b_out = b == "straight" || b == "spread";
+  if ((a_out && b == "closed") || (b_out && a == "closed")) return "round";
+  return a;
+}
+
+std::array<std::string_view, 4> finger_states(const Handshape& s, const HandshapeDefinition& def) {
+  std::array<std::string_view, 4> states;
+  for (int f = 0; f < 4; ++f) states[f] = finger_state(s, def.fingers[f], f);
+  return states;
+}
+
 }  // namespace
 
 std::vector<std::string> handshape_calls(const Handshape& s) {
@@ -41,9 +55,14 @@ std::vector<std::string> handshape_calls(const Handshape& s) {
   Handshape plain = s;
   if (plain.thumb == def->thumb) plain.thumb.clear();  // the base's own thumb, said again
   if (!plain.modified()) return {fmt::format("#HN_{}($h)", s.base)};
+  std::array<std::string_view, 4> states = finger_states(s, *def);
+  if (s.between)
+    if (const auto other = handshape_definition(s.between->base)) {
+      const auto second = finger_states(*s.between, *other);
+      for (int f = 0; f < 4; ++f) states[f] = halfway(states[f], second[f]);
+    }
   std::vector<std::string> calls;
-  for (int f = 0; f < 4; ++f)
-    calls.push_back(fmt::format("#HN_{}_{}($h)", kFinger[f], finger_state(s, def->fingers[f], f)));
+  for (int f = 0; f < 4; ++f) calls.push_back(fmt::format("#HN_{}_{}($h)", kFinger[f], states[f]));
   calls.push_back(thumb_call(s, def->thumb));
   return calls;
 }
@@ -55,6 +74,7 @@ std::string handshape_comment(const Handshape& s) {
   for (int f = 0; f < 4; ++f)
     if (!s.bend[f].empty()) out += fmt::format(", finger {} {}", f + 2, s.bend[f]);
   if (!s.cee_opening.empty()) out += fmt::format(", opening {}", s.cee_opening);
+  if (s.between) out += fmt::format("; between it and {}", handshape_comment(*s.between));
   return out;
 }
 

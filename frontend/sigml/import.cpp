@@ -5,6 +5,8 @@
 
 #include <pugixml.hpp>
 
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "frontend/format/format.h"
@@ -54,7 +56,19 @@ void lay_out(ImportedSign& sign, diag::DiagnosticEngine& diags) {
 
 }  // namespace
 
-bool is_sigml_path(std::string_view path) { return path.ends_with(".sigml") || path.ends_with(".SiGML"); }
+bool is_sigml_path(std::string_view path) {
+  if (path.size() < 6) return false;
+  std::string ext(path.substr(path.size() - 6));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".sigml";
+}
+
+std::string joined_text(const ImportedFile& file) {
+  std::string text;
+  for (const ImportedSign& sign : file.signs)
+    if (sign.coverage != Coverage::None) text += (text.empty() ? "" : "\n") + sign.zebedee;
+  return text;
+}
 
 ImportedFile import_file(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags) {
   ImportedFile out;

@@ -37,9 +37,14 @@ struct ImportedFile {
 };
 
 // Translates the SiGML file `file` (registered with `sources`); diagnostics
-// go to `diags`. `display` names the file in the signs' header comments.
+// go to `diags`. The signs' header comments name the file by its display name.
 ImportedFile import_file(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags);
 
+// `.sigml`, whatever the case of its letters.
 bool is_sigml_path(std::string_view path);
+
+// The file's signs as one Zebedee text, a blank line between two: what
+// `zebc check FILE.sigml` reads as `FILE.sigml.zbd` and `import-sigml` prints.
+std::string joined_text(const ImportedFile& file);
 
 }  // namespace zebc::sigml

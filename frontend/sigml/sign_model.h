@@ -8,6 +8,7 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,8 +51,12 @@ struct Point {
   std::string site;       // "ST", "SH"; empty when `on_hand` is set
   char side = 0;          // 0 none, 'l' or 'r': the site's side argument
   std::optional<HandSite> on_hand;  // a site of the other hand
-  std::vector<Offset> offsets;
+  std::vector<Offset> anchor;   // offsets that belong to the place itself (below the chin)
+  std::vector<Offset> offsets;  // distances, sides, movements
+  // `second_location`: the place is halfway between this one and `between`.
+  std::shared_ptr<const Point> between;
   Point mirrored() const;
+  std::string anchor_text(Hand placed) const;  // the site and its anchor offsets
   std::string text(Hand placed) const;  // `placed`: the hand the point is for
 };
 
@@ -67,6 +72,8 @@ struct Handshape {
   std::string main_bend;           // mainbend, for the selected fingers
   std::array<std::string, 4> bend;  // bend2..bend5 (index .. little)
   std::string cee_opening;         // slack, tight
+  // `second_handshape`...: the shape is between this one and `between`.
+  std::shared_ptr<const Handshape> between;
   bool modified() const;
 };
 
@@ -120,6 +127,9 @@ struct SignDraft {
   std::map<std::string, std::pair<double, std::string>> deps;  // name -> default, comment
   std::vector<Step> steps;
 };
+
+// A key posture's statements (to tell two postures apart).
+std::string posture_text(const Posture& p);
 
 // The sign as Zebedee source (not yet in the canonical layout).
 std::string zebedee_text(const SignDraft& sign);

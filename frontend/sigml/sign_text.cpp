@@ -58,6 +58,17 @@ void write_transition(std::string& out, const Step& step) {
   out += "  }\n";
 }
 
+// ` + <DIR | LENGTH>`, or nothing for a zero offset.
+std::string offset_text(const Offset& o, Hand placed) {
+  if (!o.bone_dir.empty()) {
+    std::string dir = o.bone_dir;
+    dir.replace(dir.find("$o"), 2, hand_arg(other(placed)));
+    return fmt::format(" + <{} | {}>", dir, o.length.text());
+  }
+  if (o.dir.zero()) return "";
+  return fmt::format(" + <{} | {}>", direction_text(o.dir), o.length.text());
+}
+
 }  // namespace
 
 std::optional<Vec> palm_normal(const HandState& state) {
@@ -90,24 +101,36 @@ std::string Length::text() const {
 Point Point::mirrored() const {
   Point p = *this;
   if (p.side) p.side = p.side == 'l' ? 'r' : 'l';
+  for (Offset& o : p.anchor) o.dir = o.dir.mirrored();
   for (Offset& o : p.offsets) o.dir = o.dir.mirrored();
+  if (p.between) p.between = std::make_shared<const Point>(p.between->mirrored());
   return p;
 }
 
-std::string Point::text(Hand placed) const {
+std::string Point::anchor_text(Hand placed) const {
   std::string out = on_hand ? on_hand->text(other(placed))
                     : side  ? fmt::format("@{}({})", site, side)
                             : fmt::format("@{}", site);
-  for (const Offset& o : offsets) {
-    if (!o.bone_dir.empty()) {
-      std::string dir = o.bone_dir;
-      dir.replace(dir.find("$o"), 2, hand_arg(other(placed)));
-      out += fmt::format(" + <{} | {}>", dir, o.length.text());
-      continue;
-    }
-    if (o.dir.zero()) continue;
-    out += fmt::format(" + <{} | {}>", direction_text(o.dir), o.length.text());
+  for (const Offset& o : anchor) out += offset_text(o, placed);
+  return out;
+}
+
+// A place between two: `A + 0.5 * (B - A)`, then the offsets.
+std::string Point::text(Hand placed) const {
+  std::string out = anchor_text(placed);
+  if (between) {
+    const std::string a = anchor.empty() ? out : fmt::format("({})", out);
+    const std::string b = between->anchor_text(placed);
+    out += fmt::format(" + 0.5 * ({} - {})", b, a);
   }
+  for (const Offset& o : offsets) out += offset_text(o, placed);
+  return out;
+}
+
+std::string posture_text(const Posture& p) {
+  std::string out;
+  for (Hand h : {Hand::Strong, Hand::Weak})
+    if (p.is_active(h)) write_hand(out, p.hand(h), h);
   return out;
 }
 

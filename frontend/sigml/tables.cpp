@@ -31,7 +31,7 @@ constexpr Vec kFwd{0, 0, 1}, kUp{0, 1, 0}, kRight{-1, 0, 0}, kDown{0, -1, 0};
 const std::map<std::string_view, BodyLocation>& body_locations() {
   static const std::map<std::string_view, BodyLocation> all = {
       {"head", {"HEAD", true, true, Region::Head}},
-      {"headtop", {"CH", true, true, Region::Head, kUp}},
+      {"headtop", {"CH", false, true, Region::Head, kUp}},
       {"forehead", {"FH", true, true, Region::Head}},
       {"eyebrows", {"FH", true, true, Region::Head, kFwd, {0, -0.3, 0}}},
       {"eyes", {"EYE", true, false, Region::Head}},

@@ -11,21 +11,14 @@ constexpr std::string_view kShapeList =
     "fist, flat, finger2, finger23, finger23spread, finger2345, pinch12, pinch12open, pinchall, cee12, "
     "cee12open, ceeall";
 
-// The attributes of a handconfig that describe one hand, without the
-// `second_` prefix.
+// The attributes of a handconfig. Each `second_NAME` gives, with NAME, a
+// value between two (HamNoSys' "between" sign): a handshape between two, a
+// direction between two (docs/sigml.md, "Between two values").
 constexpr std::string_view kHandAttributes[] = {"handshape", "thumbpos", "mainbend", "bend1",   "bend2",
                                                 "bend3",     "bend4",    "bend5",    "ceeopening", "extfidir",
-                                                "palmor"};
-constexpr std::string_view kNotTranslated[] = {"specialfingers", "exempteddigits", "contactpair", "contactkind",
-                                               "thumbenclosed",  "thumbcontact",   "abs_palmor",  "rel_palmor"};
-
-// The attribute `name` for the hand, read from `second_name` on the weak
-// hand when the element has it (and `weak_second`).
-std::string attribute_name(pugi::xml_node e, std::string_view name, bool weak_second) {
-  const std::string second = fmt::format("second_{}", name);
-  if (weak_second && e.attribute(second.c_str())) return second;
-  return std::string(name);
-}
+                                                "palmor",    "rel_palmor", "abs_palmor"};
+constexpr std::string_view kNotTranslated[] = {"specialfingers", "exempteddigits", "contactpair",
+                                               "contactkind",    "thumbenclosed",  "thumbcontact"};
 
 // The names and their `second_` forms (kept alive for the string_views).
 template <std::size_t N>
@@ -38,80 +31,147 @@ std::vector<std::string_view> with_second(const std::string_view (&names)[N]) {
   return out;
 }
 
+bool is_cee_opening(std::string_view w) { return w == "slack" || w == "tight"; }
+
+// The sum of two unit directions: the one between them.
+std::optional<Vec> between(std::optional<Vec> a, std::optional<Vec> b) {
+  if (!a || !b) return a ? a : b;
+  const Vec sum = a->unit() + b->unit();
+  if (sum.zero()) return std::nullopt;
+  return sum;
+}
+
 }  // namespace
 
 bool Handshape::modified() const {
-  if (!thumb.empty() || !main_bend.empty() || !cee_opening.empty()) return true;
+  if (!thumb.empty() || !main_bend.empty() || !cee_opening.empty() || between) return true;
   for (const std::string& b : bend)
     if (!b.empty()) return true;
   return false;
 }
 
-// Reads one hand's attributes (`second_` ones on the weak hand) into `state`.
+// Reads a handconfig's attributes (`prefix` "" or "second_") into a hand's state.
 struct HandconfigReader {
   Translator& t;
   pugi::xml_node e;
-  bool weak_second;
-  bool mirror;
 
-  std::string name(std::string_view a) const { return attribute_name(e, a, weak_second); }
-  const char* value(std::string_view a) const { return e.attribute(name(a).c_str()).value(); }
-  bool has(std::string_view a) const { return static_cast<bool>(e.attribute(name(a).c_str())); }
+  static std::string name(std::string_view prefix, std::string_view a) { return fmt::format("{}{}", prefix, a); }
+  const char* value(const std::string& a) const { return e.attribute(a.c_str()).value(); }
+  bool has(const std::string& a) const { return static_cast<bool>(e.attribute(a.c_str())); }
 
-  void shape(Handshape& s) const {
-    if (has("handshape")) {
-      if (!handshape_definition(value("handshape"))) t.invalid_value(e, name("handshape"), kShapeList);
-      else s = Handshape{value("handshape"), "", "", {}, ""};
+  // The handshape and its modifiers with `prefix`, over `s`; false when none is there.
+  bool shape(Handshape& s, std::string_view prefix) const {
+    bool any = false;
+    const std::string hs = name(prefix, "handshape");
+    if (has(hs)) {
+      any = true;
+      if (!handshape_definition(value(hs))) t.invalid_value(e, hs, kShapeList);
+      else s = Handshape{value(hs), "", "", {}, "", nullptr};
     }
-    word(s.thumb, "thumbpos", is_thumb_position, "out, across or opposed");
-    word(s.main_bend, "mainbend", is_finger_bend, "bent, round, hooked, dblbent or dblhooked");
+    any |= word(s.thumb, name(prefix, "thumbpos"), is_thumb_position, "out, across or opposed");
+    any |= word(s.main_bend, name(prefix, "mainbend"), is_finger_bend, "bent, round, hooked, dblbent or dblhooked");
     for (int digit = 2; digit <= 5; ++digit)
-      word(s.bend[digit - 2], fmt::format("bend{}", digit), is_finger_bend, "bent, round, hooked, dblbent or dblhooked");
-    if (has("bend1")) t.unsupported(e, name("bend1"), "attribute `bend1` (the thumb's bend)");
-    word(s.cee_opening, "ceeopening", [](std::string_view w) { return w == "slack" || w == "tight"; }, "slack or tight");
+      any |= word(s.bend[digit - 2], name(prefix, fmt::format("bend{}", digit)), is_finger_bend,
+                  "bent, round, hooked, dblbent or dblhooked");
+    if (has(name(prefix, "bend1"))) t.unsupported(e, name(prefix, "bend1"), "attribute `bend1` (the thumb's bend)");
+    any |= word(s.cee_opening, name(prefix, "ceeopening"), is_cee_opening, "slack or tight");
+    modifiers_that_apply(s, prefix);
+    return any;
   }
 
-  void word(std::string& into, std::string_view a, bool (*valid)(std::string_view), std::string_view expected) const {
-    if (!has(a)) return;
+  // A pinch's or a C's thumb and index are the shape: `thumbpos` and
+  // `mainbend` do not change them; `ceeopening` is only a C's.
+  void modifiers_that_apply(Handshape& s, std::string_view prefix) const {
+    const auto def = handshape_definition(s.base);
+    if (!def) return;
+    const bool contact = def->thumb == "pinch" || def->thumb == "pinchall" || def->thumb == "cee";
+    if (contact && !s.thumb.empty() && has(name(prefix, "thumbpos"))) {
+      t.unsupported(e, name(prefix, "thumbpos"), fmt::format("`thumbpos` of the `{}` handshape (its thumb is part of it)", s.base));
+      s.thumb.clear();
+    }
+    if (contact && !s.main_bend.empty() && has(name(prefix, "mainbend"))) {
+      t.unsupported(e, name(prefix, "mainbend"), fmt::format("`mainbend` of the `{}` handshape", s.base));
+      s.main_bend.clear();
+    }
+    if (def->thumb != "cee" && !s.cee_opening.empty() && has(name(prefix, "ceeopening"))) {
+      t.unsupported(e, name(prefix, "ceeopening"), fmt::format("`ceeopening` of the `{}` handshape (not a C)", s.base));
+      s.cee_opening.clear();
+    }
+  }
+
+  bool word(std::string& into, const std::string& a, bool (*valid)(std::string_view), std::string_view expected) const {
+    if (!has(a)) return false;
     if (valid(value(a))) into = value(a);
-    else t.invalid_value(e, name(a), expected);
+    else t.invalid_value(e, a, expected);
+    return true;
   }
 
-  void orientation(HandState& s) const {
-    auto finger = t.direction_attribute(e, name("extfidir").c_str());
-    auto palm = t.direction_attribute(e, name("palmor").c_str());
+  void shapes(Handshape& s) const {
+    shape(s, "");
+    Handshape second = s;
+    second.between.reset();
+    if (shape(second, "second_") && !second.base.empty()) s.between = std::make_shared<const Handshape>(second);
+  }
+
+  // The palm orientation as written (one or two of the eight directions
+  // around the fingers), or nullopt after a diagnostic.
+  std::optional<Vec> palm() const {
+    std::optional<Vec> p = between(t.direction_attribute(e, "palmor"), t.direction_attribute(e, "second_palmor"));
+    if (!p && (has("palmor") || has("second_palmor")) && e.attribute("palmor") && e.attribute("second_palmor"))
+      t.invalid_value(e, "second_palmor", "a palm orientation that is not the opposite of `palmor`");
+    if (!p) return std::nullopt;
+    if (p->x == 0 && p->y == 0) {
+      t.contradiction(e,
+                      fmt::format("`palmor=\"{}\"` faces along the extended fingers", value("palmor")),
+                      "HamNoSys gives the palm orientation as if the fingers pointed out, so it faces up, down, "
+                      "left, right or between them (u, d, l, r, ul, ur, dl, dr); `o` and `i` are along the fingers");
+      return std::nullopt;
+    }
+    if (p->z != 0)
+      t.unsupported(e, "palmor", fmt::format("the out or in part of `palmor=\"{}\"` (along the fingers)", value("palmor")));
+    return Vec{p->x, p->y, 0};
+  }
+
+  void orientation(HandState& s, bool mirror) const {
+    auto finger = between(t.direction_attribute(e, "extfidir"), t.direction_attribute(e, "second_extfidir"));
+    if (!finger && has("extfidir") && has("second_extfidir"))
+      t.invalid_value(e, "second_extfidir", "a direction that is not the opposite of `extfidir`");
+    auto p = palm();
     if (mirror) {
       if (finger) finger = finger->mirrored();
-      if (palm) palm = palm->mirrored();
+      if (p) p = p->mirrored();
     }
     if (finger) s.finger_dir = finger;
-    if (palm && palm->x == 0 && palm->y == 0) {
-      t.contradiction(e, "the palm cannot face along the extended fingers (`palmor` out or in)",
-                      "HamNoSys gives the palm orientation as if the fingers pointed out: it faces up, down, "
-                      "left, right or between them (u, d, l, r, ul, ur, dl, dr)");
-      palm.reset();
-    }
-    if (palm) {
-      s.palm_dir = palm;
-      s.palm_absolute = false;
+    if (p) {
+      s.palm_dir = p;
+      s.palm_absolute = e.attribute("abs_palmor").as_bool();
     }
   }
 };
 
+// Reported once per element, whatever the number of hands it is read for.
 void Translator::handconfig(pugi::xml_node e, Posture& into, std::optional<Hand> only) {
   static const std::vector<std::string_view> known = with_second(kHandAttributes);
   static const std::vector<std::string_view> not_translated = with_second(kNotTranslated);
   check_attributes(e, known, not_translated);
-  std::vector<Hand> hands = hands_of(symmetry, only, e);
-  // A weak hand already in the sign shares what has no `second_` form.
-  if (!only && hands.size() == 1 && into.is_active(Hand::Weak)) hands.push_back(Hand::Weak);
-  for (Hand h : hands) {
-    const bool weak = h == Hand::Weak;
-    const bool mirror = weak && symmetry.mirrored && !only;
-    HandconfigReader reader{*this, e, weak, mirror};
+  HandState read = {};
+  const HandconfigReader reader{*this, e};
+  for (Hand h : hands_of(symmetry, only)) {
     HandState& state = into.hand(h);
-    reader.shape(state.shape);
-    reader.orientation(state);
+    if (h == hands_of(symmetry, only).front()) {
+      reader.shapes(state.shape);
+      reader.orientation(state, false);
+      read = state;
+    } else {
+      // The other hand of a symmetric sign: the same, mirrored under lr_symm.
+      state.shape = read.shape;
+      if (read.finger_dir && e.attribute("extfidir"))
+        state.finger_dir = symmetry.mirrored ? read.finger_dir->mirrored() : *read.finger_dir;
+      if (read.palm_dir && e.attribute("palmor")) {
+        state.palm_dir = symmetry.mirrored ? read.palm_dir->mirrored() : *read.palm_dir;
+        state.palm_absolute = read.palm_absolute;
+      }
+    }
     into.active[static_cast<int>(h)] = true;
   }
 }

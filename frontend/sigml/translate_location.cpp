@@ -17,13 +17,6 @@ constexpr Vec kRightward{-1, 0, 0};
 
 Vec toward(Hand h) { return h == Hand::Strong ? kRightward : kRightward.mirrored(); }
 
-// The attribute for the hand: `second_name` on the weak hand when present.
-const char* for_hand(pugi::xml_node e, const char* name, Hand h, std::string& buffer) {
-  buffer = fmt::format("second_{}", name);
-  if (h == Hand::Weak && e.attribute(buffer.c_str())) return buffer.c_str();
-  return name;
-}
-
 std::string_view contact_dep(std::string_view contact, Region region) {
   if (contact == "touch") return "touch";
   if (contact == "close") return "close";
@@ -43,73 +36,75 @@ HandSite default_part(const HandState& s, std::string_view contact) {
 }  // namespace
 
 void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional<Hand> only) {
-  check_attributes(e, {"location", "side", "contact", "second_location", "second_side", "second_contact"},
-                   {"approx_location"});
+  check_attributes(e, {"location", "side", "contact", "second_location", "second_side"}, {"approx_location"});
   std::vector<pugi::xml_node> parts;
   for (pugi::xml_node c : e.children())
     if (c.type() == pugi::node_element) {
-      if (std::string_view(c.name()) == "location_hand") parts.push_back(c);
+      if (std::string_view(c.name()) == "location_hand" && parts.size() < 2) parts.push_back(c);
       else unknown_element(c, "`location_bodyarm` (a `location_hand`: the part of the hand at the place)");
     }
-  const std::vector<Hand> hands = hands_of(symmetry, only, e);
+  const std::vector<Hand> hands = hands_of(symmetry, only);
+  std::optional<BodyLocation> loc;
+  std::optional<Point> p = place_of(e, "location", "side", loc);
+  if (!p) return;
+  if (e.attribute("second_location")) {
+    std::optional<BodyLocation> second;
+    if (auto q = place_of(e, "second_location", "second_side", second)) p->between = std::make_shared<const Point>(*q);
+  }
+  const std::string contact = e.attribute("contact").value();
+  if (!contact.empty() && contact != "touch" && contact != "close" && contact != "armextended")
+    invalid_value(e, "contact", "touch, close or armextended");
+  // Two hands at one place on the midline stand side by side.
+  const bool centred = !p->side && p->anchor.empty() && (!p->between || (!p->between->side && p->between->anchor.empty()));
+  if (hands.size() == 2 && centred) p->offsets.push_back(along(toward(Hand::Strong), dep("apart")));
+  const Vec out = p->side == 'l' ? loc->out.mirrored() : loc->out;
+  p->offsets.push_back(along(out, dep(contact_dep(contact, loc->region))));
   for (std::size_t k = 0; k < hands.size(); ++k) {
     const Hand h = hands[k];
-    std::string b1, b2, b3;
-    const char* loc_attr = for_hand(e, "location", h, b1);
-    const auto loc = body_location(e.attribute(loc_attr).value());
-    if (!loc) {
-      invalid_value(e, loc_attr, kBodyLocations);
-      continue;
-    }
-    const bool own_location = h == Hand::Weak && std::string_view(loc_attr) != "location";
-    const char* side_attr = for_hand(e, "side", h, b2);
-    std::string side = own_location && std::string_view(side_attr) == "side" ? "" : e.attribute(side_attr).value();
-    const bool mirror = h == Hand::Weak && !own_location && std::string_view(side_attr) == "side";
-    if (mirror && side.starts_with("right")) side.replace(0, 5, "left");
-    else if (mirror && side.starts_with("left")) side.replace(0, 4, "right");
-    const std::string contact = e.attribute(for_hand(e, "contact", h, b3)).value();
-    std::optional<Point> p = body_point(e, *loc, side, contact, h, hands.size() == 2);
-    if (!p) continue;
     HandState& state = into.hand(h);
     std::optional<HandSite> part;
-    if (k < parts.size()) part = hand_part(parts[k]);
-    state.place = Placement{part.value_or(default_part(state, contact)), *p};
+    if (!parts.empty()) part = hand_part(parts[std::min(k, parts.size() - 1)]);
+    const Point at = k == 0 ? *p : p->mirrored();  // the other hand of a symmetric sign
+    state.place = Placement{part.value_or(default_part(state, contact)), at};
     into.active[static_cast<int>(h)] = true;
   }
 }
 
-std::optional<Point> Translator::body_point(pugi::xml_node e, const BodyLocation& loc, const std::string& side,
-                                            const std::string& contact, Hand h, bool two_hands) {
-  if (!contact.empty() && contact != "touch" && contact != "close" && contact != "armextended") {
-    invalid_value(e, "contact", "touch, close or armextended");
+// A body location as written by `location` and `side` (or their `second_`
+// forms): the site, its side and its anchor offsets; nullopt after a
+// diagnostic.
+std::optional<Point> Translator::place_of(pugi::xml_node e, const char* location, const char* side_attr,
+                                          std::optional<BodyLocation>& loc) {
+  loc = body_location(e.attribute(location).value());
+  if (!loc) {
+    if (!e.attribute(location)) missing_attribute(e, location);
+    else invalid_value(e, location, kBodyLocations);
     return std::nullopt;
   }
+  const std::string side = e.attribute(side_attr).value();
   if (side == "dorsal") {
-    unsupported(e, "side", "side `dorsal` of a body location");
+    unsupported(e, side_attr, "side `dorsal` of a body location (the location is left out)");
     return std::nullopt;
   }
   if (!side.empty() && side != "front" && side != "right_at" && side != "left_at" && side != "right_beside" &&
       side != "left_beside") {
-    invalid_value(e, "side", "right_at, left_at, right_beside, left_beside or front");
+    invalid_value(e, side_attr, "right_at, left_at, right_beside, left_beside or front");
     return std::nullopt;
   }
   char s = side.starts_with("right") ? 'r' : side.starts_with("left") ? 'l' : 0;
-  if (!s && !loc.centred) s = h == Hand::Strong ? loc.default_side : (loc.default_side == 'r' ? 'l' : 'r');
+  if (!s && !loc->centred) s = loc->default_side;
   Point p;
-  p.site = std::string(loc.site);
+  p.site = std::string(loc->site);
   const Vec side_dir = s == 'l' ? kRightward.mirrored() : kRightward;
-  if (s && loc.sided) p.side = s;
-  else if (s) p.offsets.push_back(along(side_dir, Length{"", 0.6}));
-  if (!loc.shift.zero()) p.offsets.push_back(along(loc.shift, Length{"", loc.shift.norm()}));
-  if (side.ends_with("beside")) p.offsets.push_back(along(side_dir, dep("beside")));
-  if (!s && two_hands) p.offsets.push_back(along(toward(h), dep("apart")));
-  const Vec out = s == 'l' ? loc.out.mirrored() : loc.out;
-  p.offsets.push_back(along(out, dep(contact_dep(contact, loc.region))));
+  if (s && loc->sided) p.side = s;
+  else if (s) p.anchor.push_back(along(side_dir, Length{"", 0.6}));
+  if (!loc->shift.zero()) p.anchor.push_back(along(loc->shift, Length{"", loc->shift.norm()}));
+  if (side.ends_with("beside")) p.anchor.push_back(along(side_dir, dep("beside")));
   return p;
 }
 
 std::optional<HandSite> Translator::hand_part(pugi::xml_node e) {
-  check_attributes(e, {"location", "digits", "side", "contact", "second_location", "second_digits", "second_side"});
+  check_attributes(e, {"location", "digits", "side", "contact"}, {"second_location", "second_digits", "second_side"});
   const std::string_view location = e.attribute("location").value();
   const std::string_view digits = e.attribute("digits").value();
   const std::string_view side = e.attribute("side").value();
@@ -118,12 +113,15 @@ std::optional<HandSite> Translator::hand_part(pugi::xml_node e) {
     return std::nullopt;
   }
   const int digit = digits.empty() ? 0 : digits.front() - '0';
+  if (digits.size() > 1) unsupported(e, "digits", fmt::format("the digits after the first of `digits=\"{}\"`", digits));
   if (!digits.empty() && (digit < 1 || digit > 5 || digits.find_first_not_of("12345") != std::string_view::npos)) {
     invalid_value(e, "digits", "the digits 1 (thumb) to 5 (little finger), e.g. `2` or `23`");
     return std::nullopt;
   }
   if (location.empty()) return digit ? hand_location("tip", digit, side) : HandSite{"PA"};
+  // A location of the whole hand (the palm) with digits is that location.
   auto site = hand_location(location, digit, side);
+  if (!site && digit) site = hand_location(location, 0, side);
   if (!site) invalid_value(e, "location", kHandLocations);
   return site;
 }
@@ -143,9 +141,14 @@ void Translator::location_hand(pugi::xml_node e, Posture& into, Hand placed) {
   if (!contact.empty() && contact != "touch" && contact != "close") invalid_value(e, "contact", "touch or close");
   Point p;
   p.on_hand = *target;
+  // Off the other hand's surface: out of its palm, or out of its back for a
+  // site on the back (a knuckle, a nail, the back of the hand or wrist).
   const std::string_view side = e.attribute("side").value();
-  const std::string normal = side == "dorsal" ? "-NRM!palm($o)" : "NRM!palm($o)";
-  p.offsets.push_back({{}, dep(contact == "close" ? "close" : "touch"), normal});
+  const std::string& n = target->name;
+  const bool back = side == "dorsal" || n.ends_with("_NA") || n.ends_with("_KN") || n == "H_BACK" || n == "WRt";
+  // No contact written: near the place, as on the body.
+  p.offsets.push_back({{}, dep(contact == "touch" ? "touch" : "close"), back ? "-NRM!palm($o)" : "NRM!palm($o)"});
+  if (side.ends_with("beside")) p.offsets.push_back(along(side == "right_beside" ? kRightward : kRightward.mirrored(), dep("close")));
   HandState& state = into.hand(placed);
   state.place = Placement{part.value_or(default_part(state, "touch")), p};
   into.active[static_cast<int>(placed)] = true;
@@ -177,7 +180,8 @@ void Translator::handconstellation(pugi::xml_node e, Posture& into) {
   strong.place->part = constellation_[0];
   Point p;
   p.on_hand = constellation_[0];
-  if (contact != "touch") p.offsets.push_back(along(kRightward.mirrored(), dep(contact == "close" ? "close" : "apart")));
+  // Apart along the strong palm's normal: the way it faces the weak hand.
+  if (contact != "touch") p.offsets.push_back({{}, dep(contact == "close" ? "close" : "apart"), "NRM!palm($o)"});
   into.hand(Hand::Weak).place = Placement{constellation_[1], p};
   into.active = {true, true};
 }

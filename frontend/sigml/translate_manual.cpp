@@ -127,6 +127,7 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
   current = Posture{};
   started_ = false;
   non_manual_.clear();
+  constellation_ = {};
   check_attributes(sign, {"gloss"});
   bool any_manual = false;
   for (pugi::xml_node c : sign.children()) {

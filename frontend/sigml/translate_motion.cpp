@@ -21,14 +21,14 @@ std::vector<pugi::xml_node> children(pugi::xml_node e) {
   return out;
 }
 
-// The speed words of a motion: `fast` and `slow` scale its time, `halt`
-// stops it sharply (a deceleration into the end).
+// The speed words of a motion: `fast` and `slow` scale its time; `halt`
+// stops it sharply, at full speed (Accel > 0: no slowing into the end).
 Transition timed(pugi::xml_node e, double time) {
   Transition t;
   t.duration = time;
   if (e.attribute("fast").as_bool()) t.duration = time * 0.6;
   if (e.attribute("slow").as_bool()) t.duration = time * 1.5;
-  if (e.attribute("halt").as_bool()) t.accel = -2;
+  if (e.attribute("halt").as_bool()) t.accel = 1;
   return t;
 }
 
@@ -76,33 +76,59 @@ void merge_place(Placement& s, const Placement& o) {
   s.part = o.part;
 }
 
+// A hand placed on the other hand moves with it: moving both would move it twice.
+bool carried(const HandState& s, const std::vector<Hand>& moving) {
+  return moving.size() == 2 && s.place && s.place->target.on_hand;
+}
+
 Vec for_hand(Vec v, Hand h, const Symmetry& s) { return h == Hand::Weak && s.mirrored ? v.mirrored() : v; }
 
 }  // namespace
+
+// `NAME` and `second_NAME`: a direction, or the one between the two; nullopt
+// after a diagnostic.
+std::optional<Vec> Translator::between_directions(pugi::xml_node e, const char* name) {
+  const std::string second = fmt::format("second_{}", name);
+  auto a = direction_attribute(e, name);
+  auto b = direction_attribute(e, second.c_str());
+  if (!e.attribute(name)) {
+    missing_attribute(e, name);
+    return std::nullopt;
+  }
+  if (!a) return std::nullopt;
+  if (!b) return a;
+  const Vec sum = a->unit() + b->unit();
+  if (sum.zero()) {
+    invalid_value(e, second, fmt::format("a direction that is not the opposite of `{}`", name));
+    return std::nullopt;
+  }
+  return sum;
+}
 
 // A directed motion: the hand's site moves by a straight (or curved) stroke.
 std::vector<Step> Translator::directed(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
   check_attributes(e, {"direction", "size", "curve", "curve_size", "second_direction", "fast", "slow", "halt"},
                    {"ellipse_direction", "zigzag_size", "zigzag_style", "alternating", "rest", "tense", "speed"});
-  auto dir = direction_attribute(e, "direction");
-  if (!dir) {
-    if (!e.attribute("direction")) invalid_value(e, "direction", "a direction (u d o i l r and their combinations)");
-    return {};
-  }
-  auto second = direction_attribute(e, "second_direction");
+  auto dir = between_directions(e, "direction");
+  if (!dir) return {};
   auto curve = direction_attribute(e, "curve");
   const std::string_view size = e.attribute("size").value();
   if (!size.empty() && size != "small" && size != "big") invalid_value(e, "size", "small or big");
+  const std::string_view curve_size_word = e.attribute("curve_size").value();
+  if (!curve_size_word.empty() && curve_size_word != "small" && curve_size_word != "big")
+    invalid_value(e, "curve_size", "small or big");
   std::string b;
   const Length length = dep(size_dep(size, "move", b));
   const double units = distance(length.dep).units;
   const std::string_view curve_size = e.attribute("curve_size").value();
   const double bulge = units * (curve_size == "small" ? 0.15 : curve_size == "big" ? 0.45 : 0.3);
   Step step{timed(e, kMoveTime), from, 0, fmt::format("directedmotion {}", e.attribute("direction").value())};
-  for (Hand h : hands_of(symmetry, only, e)) {
+  const std::vector<Hand> hands = hands_of(symmetry, only);
+  for (Hand h : hands) {
     HandState& s = step.posture.hand(h);
     if (!s.place) place_default(step.posture, h);
-    const Vec d = h == Hand::Weak && second ? *second : for_hand(*dir, h, symmetry);
+    if (carried(s, hands)) continue;
+    const Vec d = for_hand(*dir, h, symmetry);
     move_point(s.place->target, Offset{d, length, ""});
     if (curve) step.transition.arc[static_cast<int>(h)] = for_hand(curve->unit(), h, symmetry) * bulge;
   }
@@ -115,11 +141,8 @@ std::vector<Step> Translator::circular(pugi::xml_node e, const Posture& from, st
   check_attributes(e, {"axis", "size", "start", "end", "fast", "slow", "halt", "second_axis"},
                    {"clockplus", "alternating", "rest", "tense", "speed", "ellipse_direction", "zigzag_size",
                     "zigzag_style"});
-  auto axis = direction_attribute(e, "axis");
-  if (!axis) {
-    if (!e.attribute("axis")) invalid_value(e, "axis", "a direction (u d o i l r and their combinations)");
-    return {};
-  }
+  auto axis = between_directions(e, "axis");
+  if (!axis) return {};
   const std::string_view size = e.attribute("size").value();
   if (!size.empty() && size != "small" && size != "big") invalid_value(e, "size", "small or big");
   std::string b;
@@ -147,9 +170,11 @@ std::vector<Step> Translator::circular(pugi::xml_node e, const Posture& from, st
     if (from_start.norm() < 1e-9) from_start = {};
     const Vec outward = s0 * std::cos(mid) + t * std::sin(mid);
     Step step{timed(e, kQuarterTime), p, 0, fmt::format("circularmotion {}, quarter {}", e.attribute("axis").value(), q)};
-    for (Hand h : hands_of(symmetry, only, e)) {
+    const std::vector<Hand> hands = hands_of(symmetry, only);
+    for (Hand h : hands) {
       HandState& s = step.posture.hand(h);
       if (!s.place) place_default(step.posture, h);
+      if (carried(s, hands)) continue;
       s.place->target = from.hand(h).place ? from.hand(h).place->target : neutral_space(h);
       const Vec c = for_hand(from_start, h, symmetry);
       if (!c.zero()) move_point(s.place->target, Offset{c, Length{radius.dep, c.norm()}, ""});
@@ -167,6 +192,7 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
   check_attributes(e, {"motion", "size", "fast", "slow", "halt"}, {"alternating", "speed", "rest", "tense"});
   const std::string_view motion = e.attribute("motion").value();
   const std::string_view size = e.attribute("size").value();
+  if (!size.empty() && size != "small" && size != "big") invalid_value(e, "size", "small or big");
   const double k = size == "small" ? 0.25 : size == "big" ? 0.7 : 0.45;  // tan of the angle
   // Each motion as the (finger, palm) turns of its key postures, in the
   // hand's frame: E the finger direction, N the palm normal, R = E x N.
@@ -184,7 +210,7 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
   Posture p = from;
   for (const auto& w : turns) {
     Step step{timed(e, kWristTime), p, 0, fmt::format("wristmotion {}", motion)};
-    for (Hand h : hands_of(symmetry, only, e)) {
+    for (Hand h : hands_of(symmetry, only)) {
       const HandState& start = from.hand(h);
       HandState& s = step.posture.hand(h);
       const std::optional<Vec> normal = palm_normal(start);
@@ -194,7 +220,8 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
       }
       const Vec E = start.finger_dir->unit();
       const Vec N = (*normal - E * normal->dot(E)).unit();
-      const Vec R = E.cross(N);
+      // The mirrored hand turns the mirrored way (R flips with the mirror).
+      const Vec R = h == Hand::Weak && symmetry.mirrored && hands_of(symmetry, only).size() == 2 ? N.cross(E) : E.cross(N);
       s.finger_dir = E + N * w[0] + R * w[1];
       s.palm_dir = N - E * w[0] + R * w[2];
       s.palm_absolute = true;
@@ -219,24 +246,31 @@ std::vector<Step> Translator::targeted(pugi::xml_node e, const Posture& from, st
   for (pugi::xml_node c : children(e)) {
     if (named(c, "changeposture")) check_attributes(c, {});
     else if (is_posture_item(c)) targets.push_back(c);
-    else steps = combine(steps, motion(c, steps.empty() ? from : steps.back().posture, only));
+    else steps = combine(steps, motion(c, from, only), from);
   }
-  if (steps.empty()) steps.push_back(Step{timed(e, kMoveTime), from, 0, "tgt_motion"});
+  const bool moved = !steps.empty();
+  if (!moved) steps.push_back(Step{timed(e, kMoveTime), from, 0, "tgt_motion"});
   Posture end = steps.back().posture;
   const Posture saved = current;
   current = end;
   for (pugi::xml_node t : targets) posture_item(t);
   steps.back().posture = current;
   current = saved;
+  if (!moved) return steps;  // its speed is already the target's own
   const Transition speed = timed(e, steps.back().transition.duration);
   steps.back().transition.duration = speed.duration;
   if (speed.accel != 0) steps.back().transition.accel = speed.accel;
   return steps;
 }
 
-// Steps of two motions made at once: the longer one, with the other's end
-// applied to its last key posture (the hands' changes merged).
-std::vector<Step> Translator::combine(std::vector<Step> a, std::vector<Step> b) {
+bool same(const std::optional<Vec>& a, const std::optional<Vec>& b) {
+  return a.has_value() == b.has_value() && (!a || (*a - *b).zero());
+}
+
+// Steps of two motions made at once from `from`: the longer one, with what
+// the other changed (handshape, orientation, place) applied to its last key
+// posture.
+std::vector<Step> Translator::combine(std::vector<Step> a, std::vector<Step> b, const Posture& from) {
   if (a.empty()) return b;
   if (b.empty()) return a;
   if (b.size() > a.size()) std::swap(a, b);
@@ -245,15 +279,16 @@ std::vector<Step> Translator::combine(std::vector<Step> a, std::vector<Step> b) 
   for (Hand h : {Hand::Strong, Hand::Weak}) {
     const int i = static_cast<int>(h);
     const HandState& o = other.posture.hand(h);
+    const HandState& start = from.hand(h);
     HandState& s = last.posture.hand(h);
-    if (!o.shape.base.empty()) s.shape = o.shape;
-    if (o.finger_dir) s.finger_dir = o.finger_dir;
-    if (o.palm_dir) s.palm_dir = o.palm_dir;
-    if (o.place && s.place) {
-      merge_place(*s.place, *o.place);
-    } else if (o.place) {
-      s.place = o.place;
+    if (handshape_comment(o.shape) != handshape_comment(start.shape)) s.shape = o.shape;
+    if (!same(o.finger_dir, start.finger_dir)) s.finger_dir = o.finger_dir;
+    if (!same(o.palm_dir, start.palm_dir) || o.palm_absolute != start.palm_absolute) {
+      s.palm_dir = o.palm_dir;
+      s.palm_absolute = o.palm_absolute;
     }
+    if (o.place && s.place) merge_place(*s.place, *o.place);
+    else if (o.place) s.place = o.place;
     if (other.transition.arc[i] && !last.transition.arc[i]) last.transition.arc[i] = other.transition.arc[i];
     last.posture.active[i] = last.posture.active[i] || other.posture.active[i];
   }
@@ -272,23 +307,26 @@ std::vector<Step> Translator::sequence(pugi::xml_node e, const Posture& from, st
 std::vector<Step> Translator::parallel(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
   check_attributes(e, {}, {"alternating"});
   std::vector<Step> steps;
-  for (pugi::xml_node c : children(e)) steps = combine(std::move(steps), motion(c, from, only));
+  for (pugi::xml_node c : children(e)) steps = combine(std::move(steps), motion(c, from, only), from);
   return steps;
 }
 
 // A repeated motion: `fromstart` comes back to the start and does it again
 // (`fromstart_several`: three times in all); `reverse` goes back the way it came.
 std::vector<Step> Translator::repeated(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"repetition", "second_repetition"}, {"repetition_baseshift", "speed", "alternating"});
-  const std::string_view kind = e.attribute("repetition").value();
+  check_attributes(e, {"repetition"}, {"second_repetition", "repetition_baseshift", "speed", "alternating"});
+  std::string_view kind = e.attribute("repetition").value();
   if (kind != "fromstart" && kind != "fromstart_several" && kind != "reverse") {
-    invalid_value(e, "repetition", "fromstart, fromstart_several or reverse");
-    return {};
+    if (!e.attribute("repetition")) missing_attribute(e, "repetition");
+    else invalid_value(e, "repetition", "fromstart, fromstart_several or reverse");
+    kind = "once";
   }
   std::vector<Step> body;
-  for (pugi::xml_node c : children(e)) body = combine(std::move(body), motion(c, from, only));
+  for (pugi::xml_node c : children(e)) body = combine(std::move(body), motion(c, from, only), from);
   if (body.empty()) return body;
   std::vector<Step> steps = body;
+  if (kind == "once") return steps;
+  const bool back_at_start = posture_text(body.back().posture) == posture_text(from);
   const Step back{timed({}, kReturnTime), from, 0, fmt::format("rpt_motion {}: back to the start", kind)};
   if (kind == "reverse") {
     for (std::size_t i = body.size() - 1; i-- > 0;)
@@ -298,7 +336,7 @@ std::vector<Step> Translator::repeated(pugi::xml_node e, const Posture& from, st
   }
   const int times = kind == "fromstart" ? 2 : 3;
   for (int k = 1; k < times; ++k) {
-    steps.push_back(back);
+    if (!back_at_start) steps.push_back(back);
     steps.insert(steps.end(), body.begin(), body.end());
   }
   return steps;

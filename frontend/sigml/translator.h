@@ -34,6 +34,10 @@ class Translator {
   SourceRange attribute_range(pugi::xml_node e, std::string_view attribute) const;
   void unsupported(pugi::xml_node e, std::string_view attribute, std::string what);
   void invalid_value(pugi::xml_node e, std::string_view attribute, std::string_view expected);
+  void missing_attribute(pugi::xml_node e, std::string_view attribute);
+  // False when this element's attribute was already reported (an element
+  // read for both hands is reported once).
+  bool first_report(pugi::xml_node e, std::string_view attribute);
   void unknown_element(pugi::xml_node e, std::string_view parent_kind);
   void contradiction(pugi::xml_node e, std::string message, std::string note);
   // Reports every attribute of `e` not in `known` (unknown: an error) or in
@@ -62,13 +66,14 @@ class Translator {
   void handconstellation(pugi::xml_node e, Posture& into);
   void split_location(pugi::xml_node e, Posture& into);
   Point neutral_space(Hand h);
-  std::optional<Point> body_point(pugi::xml_node e, const BodyLocation& loc, const std::string& side,
-                                  const std::string& contact, Hand h, bool two_hands);
+  std::optional<Point> place_of(pugi::xml_node e, const char* location, const char* side_attr,
+                                std::optional<BodyLocation>& loc);
   std::optional<HandSite> hand_part(pugi::xml_node e);
   void place_default(Posture& p, Hand h);
 
   // ---- motions (translate_motion.cpp): each returns the steps it adds after `from`
   std::vector<Step> motion(pugi::xml_node e, const Posture& from, std::optional<Hand> only = {});
+  std::optional<Vec> between_directions(pugi::xml_node e, const char* name);
   std::vector<Step> directed(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> circular(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> wrist(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
@@ -78,7 +83,7 @@ class Translator {
   std::vector<Step> parallel(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> repeated(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> split(pugi::xml_node e, const Posture& from);
-  std::vector<Step> combine(std::vector<Step> a, std::vector<Step> b);
+  std::vector<Step> combine(std::vector<Step> a, std::vector<Step> b, const Posture& from);
 
   Symmetry symmetry;
   Posture current;
@@ -91,12 +96,12 @@ class Translator {
   ImportedSign* sign_ = nullptr;
   bool started_ = false;  // the first key posture has been written
   std::array<HandSite, 2> constellation_;
-  std::vector<std::string> non_manual_;  // the sites of the last handconstellation
+  std::vector<std::string> non_manual_;
+  std::set<std::pair<std::ptrdiff_t, std::string>> reported_;  // the sites of the last handconstellation
 };
 
 // The hands a statement concerns: the strong one, and the weak one when both
 // move (or `only`).
-// (`e` brings the weak hand in when it has a `second_` attribute.)
-std::vector<Hand> hands_of(const Symmetry& s, std::optional<Hand> only, pugi::xml_node e = {});
+std::vector<Hand> hands_of(const Symmetry& s, std::optional<Hand> only);
 
 }  // namespace zebc::sigml

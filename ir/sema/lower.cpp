@@ -126,11 +126,7 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
 // every command takes `.sigml` as it takes `.zbd`. The importer's own
 // diagnostics point into the XML.
 static FileId translate_sigml(FileId xml, SourceManager& sources, diag::DiagnosticEngine& diags) {
-  const sigml::ImportedFile imported = sigml::import_file(sources, xml, diags);
-  std::string text;
-  for (const sigml::ImportedSign& sign : imported.signs)
-    if (sign.coverage != sigml::Coverage::None) text += (text.empty() ? "" : "\n") + sign.zebedee;
-  return sources.add_file(sources.name(xml) + ".zbd", std::move(text));
+  return sources.add_file(sources.name(xml) + ".zbd", sigml::joined_text(sigml::import_file(sources, xml, diags)));
 }
 
 std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions& options, SourceManager& sources,

@@ -64,6 +64,50 @@ TEST(ImportSigml, PalmOrientationIsRelativeToTheFingersAndMirrored) {
   EXPECT_NE(r.out.find("Place @PA(w) at @ST + <LEFT | [apart]>"), std::string::npos) << r.out;
 }
 
+// `second_*` is HamNoSys' "between two values", on the same hand: no weak
+// hand appears in a one-handed sign.
+TEST(ImportSigml, SecondValuesAreBetweenTwoOnTheSameHand) {
+  TempDir dir;
+  const std::string path = dir / "between.sigml";
+  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"B\"><sign_manual>"
+                         "<handconfig handshape=\"flat\" extfidir=\"u\" second_extfidir=\"o\" palmor=\"l\"/>"
+                         "<location_bodyarm location=\"chin\" second_location=\"chest\"/>"
+                         "<directedmotion direction=\"u\" second_direction=\"l\"/></sign_manual></hamgestural_sign></sigml>";
+  auto r = run_zebc({"import-sigml", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("(w)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Orient DIR!palm(s) along UP + FWD"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Place @PA(s) at @CHIN + 0.5 * (@ST - @CHIN)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("<UP + LEFT | [move]>"), std::string::npos) << r.out;
+}
+
+// A weak hand placed on the strong one moves with it: a symmetric motion
+// does not move it a second time.
+TEST(ImportSigml, AHandOnTheOtherIsCarriedNotMovedTwice) {
+  TempDir dir;
+  const std::string path = dir / "carried.sigml";
+  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"C\"><sign_manual both_hands=\"true\" lr_symm=\"true\">"
+                         "<handconfig handshape=\"flat\" extfidir=\"o\" palmor=\"l\"/>"
+                         "<handconstellation contact=\"touch\"><location_hand location=\"palm\"/>"
+                         "<location_hand location=\"palm\"/></handconstellation>"
+                         "<directedmotion direction=\"o\"/></sign_manual></hamgestural_sign></sigml>";
+  auto r = run_zebc({"import-sigml", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Place @PA(w) at @PA(s)\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Place @PA(w) at @PA(s) +"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("<FWD | [move]>"), std::string::npos) << r.out;
+}
+
+TEST(ImportSigml, TwoInputsWithOneStemGetTwoNames) {
+  TempDir a, b, out;
+  fs::copy_file(data("one_hand.sigml"), a / "x.sigml");
+  fs::copy_file(data("one_hand.sigml"), b / "x.sigml");
+  auto r = run_zebc({"import-sigml", a / "x.sigml", b / "x.sigml", "-o", out.path().string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out.path() / "x.zbd"));
+  EXPECT_TRUE(fs::exists(out.path() / "x-2.zbd"));
+}
+
 TEST(ImportSigml, TruncatedXmlIsAnErrorAtWhereItStops) {
   TempDir out;
   auto r = run_zebc({"import-sigml", data("truncated.sigml"), "-o", out.path().string()});

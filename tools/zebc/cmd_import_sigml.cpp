@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -62,16 +63,22 @@ std::unique_ptr<diag::DiagnosticConsumer> renderer(const std::string& format) {
   return std::make_unique<diag::TextRenderer>(std::cerr);
 }
 
-// The .zbd files of one SiGML file's signs.
+// The .zbd files of one SiGML file's signs; a name already taken (two
+// inputs with one stem) gets `-2`, `-3`... after it.
 void add_outputs(const std::string& path, const sigml::ImportedFile& imported, const std::string& out_dir,
-                 std::vector<emit::OutputFile>& outputs) {
+                 std::set<std::string>& taken, std::vector<emit::OutputFile>& outputs) {
+  if (out_dir.empty()) {
+    std::cout << sigml::joined_text(imported);
+    return;
+  }
   const std::string stem = fs::path(path).stem().string();
   for (std::size_t k = 0; k < imported.signs.size(); ++k) {
     const sigml::ImportedSign& s = imported.signs[k];
     if (s.coverage == sigml::Coverage::None) continue;
-    const std::string name = imported.signs.size() == 1 ? stem : fmt::format("{}_{}", stem, k + 1);
-    if (out_dir.empty()) std::cout << s.zebedee;
-    else outputs.push_back({fs::path(out_dir) / (name + ".zbd"), s.zebedee});
+    const std::string base = imported.signs.size() == 1 ? stem : fmt::format("{}_{}", stem, k + 1);
+    std::string name = base;
+    for (int n = 2; !taken.insert(name).second; ++n) name = fmt::format("{}-{}", base, n);
+    outputs.push_back({fs::path(out_dir) / (name + ".zbd"), s.zebedee});
   }
 }
 
@@ -101,6 +108,7 @@ int run_import_sigml(std::span<const std::string> args) {
   bool io_failure = false;
   Tally tally;
   std::vector<emit::OutputFile> outputs;
+  std::set<std::string> taken;
   for (const std::string& path : collect_files(paths, {".sigml"}, diags, io_failure)) {
     LoadResult loaded = sources.load_file(path);
     if (!loaded.file) {
@@ -112,7 +120,7 @@ int run_import_sigml(std::span<const std::string> args) {
     const sigml::ImportedFile imported = sigml::import_file(sources, *loaded.file, diags);
     ++tally.files;
     for (const auto& s : imported.signs) tally.add(s);
-    add_outputs(path, imported, out_dir, outputs);
+    add_outputs(path, imported, out_dir, taken, outputs);
   }
   diags.finish();
   if (auto failed = emit::write_outputs(outputs)) {

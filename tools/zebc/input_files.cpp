@@ -1,6 +1,7 @@
 #include "tools/zebc/input_files.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -8,6 +9,17 @@
 namespace zebc::driver {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Whatever the case of its letters (`.SiGML` as `.sigml`).
+bool has_extension(const fs::path& p, const std::vector<std::string>& extensions) {
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
+}
+
+}  // namespace
 
 std::vector<std::string> collect_files(const std::vector<std::string>& paths,
                                        const std::vector<std::string>& extensions, diag::DiagnosticEngine& diags,
@@ -28,8 +40,7 @@ std::vector<std::string> collect_files(const std::vector<std::string>& paths,
     std::vector<std::string> found;
     fs::recursive_directory_iterator it(path, fs::directory_options::skip_permission_denied, ec), end;
     for (; !ec && it != end; it.increment(ec))
-      if (std::find(extensions.begin(), extensions.end(), it->path().extension().string()) != extensions.end() &&
-          it->is_regular_file(ec)) found.push_back(it->path().generic_string());
+      if (has_extension(it->path(), extensions) && it->is_regular_file(ec)) found.push_back(it->path().generic_string());
     if (ec) {
       diags.report(diag::Diagnostic::make(diag::Code::FileUnreadable, fmt::format("cannot list `{}`: {}", path, ec.message())));
       io_failure = true;
