@@ -63,6 +63,11 @@ struct Point {
 struct Placement {
   HandSite part;
   Point target;
+  // Near a body location (not touching): the way out of its surface. The
+  // palm is then moved out further by the hand's own extent along it, so
+  // that the part of the hand nearest the body, not its centre, is at the
+  // distance HamNoSys implies (docs/sigml.md, "Distances").
+  std::optional<Vec> body_out;
 };
 
 // A HamNoSys handshape with its modifiers, as written in the SiGML.

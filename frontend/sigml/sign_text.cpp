@@ -32,6 +32,20 @@ std::string quoted(const std::string& gloss) {
   return out;
 }
 
+// The palm centre to the wrist is about 0.7 units, to the fingertips 1.4.
+constexpr double kPalmToWrist = 0.7, kPalmToTips = 1.4;
+
+// ` + <OUT | k>`: how far the hand reaches towards the body from its palm
+// centre, given the way its fingers point (nothing for a hand flat to it).
+std::string extent_text(const HandState& state) {
+  if (!state.place || !state.place->body_out || !state.finger_dir || state.place->part.name != "PA") return "";
+  const Vec out = state.place->body_out->unit();
+  const double along = state.finger_dir->unit().dot(out);  // > 0: the wrist is towards the body
+  const double k = along > 0 ? kPalmToWrist * along : -kPalmToTips * along;
+  if (k < 0.1) return "";
+  return fmt::format(" + <{} | {}>", direction_text(*state.place->body_out), number_text(k));
+}
+
 void write_hand(std::string& out, const HandState& state, Hand h) {
   if (!state.shape.base.empty()) {
     out += fmt::format("    // {}\n", handshape_comment(state.shape));
@@ -42,7 +56,8 @@ void write_hand(std::string& out, const HandState& state, Hand h) {
   if (auto n = palm_normal(state))
     out += fmt::format("    Orient NRM!palm({}) along {}\n", hand_arg(h), direction_text(*n));
   if (state.place)
-    out += fmt::format("    Place {} at {}\n", state.place->part.text(h), state.place->target.text(h));
+    out += fmt::format("    Place {} at {}{}\n", state.place->part.text(h), state.place->target.text(h),
+                       extent_text(state));
 }
 
 void write_transition(std::string& out, const Step& step) {

@@ -25,11 +25,13 @@ std::string_view contact_dep(std::string_view contact, Region region) {
 }
 
 // The site of the hand a contact with the body is made with, when the SiGML
-// does not say: the index tip of a pointing hand, else the palm.
-HandSite default_part(const HandState& s, std::string_view contact) {
+// does not say: the index tip of a pointing hand whose finger does not point
+// away from the place (`out`), else the palm.
+HandSite default_part(const HandState& s, std::string_view contact, std::optional<Vec> out = std::nullopt) {
   const std::string& b = s.shape.base;
   const bool pointing = b == "finger2" || b == "finger23" || b == "finger23spread" || b.starts_with("pinch");
-  if (!contact.empty() && contact != "armextended" && pointing) return HandSite{"I_TIP"};
+  const bool away = out && s.finger_dir && s.finger_dir->unit().dot(out->unit()) > 0.3;
+  if (!contact.empty() && contact != "armextended" && pointing && !away) return HandSite{"I_TIP"};
   return HandSite{"PA"};
 }
 
@@ -57,7 +59,10 @@ void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional
   // Two hands at one place on the midline stand side by side.
   const bool centred = !p->side && p->anchor.empty() && (!p->between || (!p->between->side && p->between->anchor.empty()));
   if (hands.size() == 2 && centred) p->offsets.push_back(along(toward(Hand::Strong), dep("apart")));
-  const Vec out = p->side == 'l' ? loc->out.mirrored() : loc->out;
+  // Without contact HamNoSys places the hand in front of the location, in
+  // the signing space; a contact comes at it out of its surface.
+  const bool contact_made = contact == "touch" || contact == "close";
+  const Vec out = !contact_made ? Vec{0, 0, 1} : p->side == 'l' ? loc->out.mirrored() : loc->out;
   p->offsets.push_back(along(out, dep(contact_dep(contact, loc->region))));
   for (std::size_t k = 0; k < hands.size(); ++k) {
     const Hand h = hands[k];
@@ -65,7 +70,9 @@ void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional
     std::optional<HandSite> part;
     if (!parts.empty()) part = hand_part(parts[std::min(k, parts.size() - 1)]);
     const Point at = k == 0 ? *p : p->mirrored();  // the other hand of a symmetric sign
-    state.place = Placement{part.value_or(default_part(state, contact)), at};
+    std::optional<Vec> body_out;
+    if (contact != "touch") body_out = k == 0 ? out : out.mirrored();
+    state.place = Placement{part.value_or(default_part(state, contact, k == 0 ? out : out.mirrored())), at, body_out};
     into.active[static_cast<int>(h)] = true;
   }
 }
@@ -150,7 +157,7 @@ void Translator::location_hand(pugi::xml_node e, Posture& into, Hand placed) {
   p.offsets.push_back({{}, dep(contact == "touch" ? "touch" : "close"), back ? "-NRM!palm($o)" : "NRM!palm($o)"});
   if (side.ends_with("beside")) p.offsets.push_back(along(side == "right_beside" ? kRightward : kRightward.mirrored(), dep("close")));
   HandState& state = into.hand(placed);
-  state.place = Placement{part.value_or(default_part(state, "touch")), p};
+  state.place = Placement{part.value_or(default_part(state, "touch")), p, std::nullopt};
   into.active[static_cast<int>(placed)] = true;
   if (!into.is_active(other(placed)) || !into.hand(other(placed)).place) place_default(into, other(placed));
 }
@@ -176,13 +183,13 @@ void Translator::handconstellation(pugi::xml_node e, Posture& into) {
   if (!contact.empty() && contact != "touch" && contact != "close") invalid_value(e, "contact", "touch or close");
   HandState& strong = into.hand(Hand::Strong);
   if (where) location_bodyarm(*where, into, Hand::Strong);
-  if (!strong.place) strong.place = Placement{constellation_[0], neutral_space(Hand::Strong)};
+  if (!strong.place) strong.place = Placement{constellation_[0], neutral_space(Hand::Strong), std::nullopt};
   strong.place->part = constellation_[0];
   Point p;
   p.on_hand = constellation_[0];
   // Apart along the strong palm's normal: the way it faces the weak hand.
   if (contact != "touch") p.offsets.push_back({{}, dep(contact == "close" ? "close" : "apart"), "NRM!palm($o)"});
-  into.hand(Hand::Weak).place = Placement{constellation_[1], p};
+  into.hand(Hand::Weak).place = Placement{constellation_[1], p, std::nullopt};
   into.active = {true, true};
 }
 
@@ -213,7 +220,7 @@ Point Translator::neutral_space(Hand h) {
 
 void Translator::place_default(Posture& p, Hand h) {
   HandState& state = p.hand(h);
-  if (!state.place) state.place = Placement{HandSite{"PA"}, neutral_space(h)};
+  if (!state.place) state.place = Placement{HandSite{"PA"}, neutral_space(h), Vec{0, 0, 1}};
   p.active[static_cast<int>(h)] = true;
 }
 
