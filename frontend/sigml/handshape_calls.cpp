@@ -25,12 +25,25 @@ std::string thumb_call(const Handshape& s, std::string_view base_thumb) {
 }
 
 // A finger's state: its own bend, else the main bend when the base shape
-// selects it (extends it), else the base's state.
-std::string_view finger_state(const Handshape& s, std::string_view base_state, int finger) {
+// selects it (extends it; on a pinch or a C, the fingers on the thumb),
+// else the base's state.
+std::string_view finger_state(const Handshape& s, std::string_view base_state, int finger, bool contact) {
   if (!s.bend[finger].empty()) return s.bend[finger];
-  const bool selected = base_state == "straight" || base_state == "spread";
+  const bool selected = contact ? base_state == "round" : base_state == "straight" || base_state == "spread";
   if (selected && !s.main_bend.empty()) return s.main_bend;
   return base_state;
+}
+
+// `specialfingers`: the base's selected states given, in order, to the digits
+// named (finger2 with `5`: the little finger out, the index closed).
+std::array<std::string_view, 4> selected_by(const std::string& digits, const HandshapeDefinition& def) {
+  std::vector<std::string_view> selected;
+  for (std::string_view st : def.fingers)
+    if (st != "closed") selected.push_back(st);
+  std::array<std::string_view, 4> out = {"closed", "closed", "closed", "closed"};
+  for (std::size_t k = 0; k < digits.size(); ++k)
+    out[digits[k] - '2'] = selected.empty() ? "straight" : selected[std::min(k, selected.size() - 1)];
+  return out;
 }
 
 // A finger halfway between two states: between extended and folded it is
@@ -42,12 +55,22 @@ std::string_view halfway(std::string_view a, std::string_view b) {
 }
 
 std::array<std::string_view, 4> finger_states(const Handshape& s, const HandshapeDefinition& def) {
+  const std::array<std::string_view, 4> base = s.special_fingers.empty() ? def.fingers : selected_by(s.special_fingers, def);
   std::array<std::string_view, 4> states;
-  for (int f = 0; f < 4; ++f) states[f] = finger_state(s, def.fingers[f], f);
+  for (int f = 0; f < 4; ++f) states[f] = finger_state(s, base[f], f, thumb_in_contact(def.thumb));
   return states;
 }
 
 }  // namespace
+
+std::array<std::string, 4> finger_states_of(const Handshape& s) {
+  std::array<std::string, 4> out;
+  const auto def = handshape_definition(s.base);
+  if (!def) return out;
+  const auto states = finger_states(s, *def);
+  for (int f = 0; f < 4; ++f) out[f] = std::string(states[f]);
+  return out;
+}
 
 std::vector<std::string> handshape_calls(const Handshape& s) {
   const auto def = handshape_definition(s.base);
@@ -74,6 +97,7 @@ std::string handshape_comment(const Handshape& s) {
   for (int f = 0; f < 4; ++f)
     if (!s.bend[f].empty()) out += fmt::format(", finger {} {}", f + 2, s.bend[f]);
   if (!s.cee_opening.empty()) out += fmt::format(", opening {}", s.cee_opening);
+  if (!s.special_fingers.empty()) out += fmt::format(", fingers {} selected", s.special_fingers);
   if (s.between) out += fmt::format("; between it and {}", handshape_comment(*s.between));
   return out;
 }

@@ -77,6 +77,7 @@ struct Handshape {
   std::string main_bend;           // mainbend, for the selected fingers
   std::array<std::string, 4> bend;  // bend2..bend5 (index .. little)
   std::string cee_opening;         // slack, tight
+  std::string special_fingers;     // specialfingers: the digits (2-5) selected instead of the base's
   // `second_handshape`...: the shape is between this one and `between`.
   std::shared_ptr<const Handshape> between;
   bool modified() const;
@@ -104,6 +105,8 @@ std::optional<Vec> palm_normal(const HandState& state);
 // for the hand, and a comment that says it in HamNoSys words.
 std::vector<std::string> handshape_calls(const Handshape& shape);
 std::string handshape_comment(const Handshape& shape);
+// The state of each finger (index .. little) `shape` gives, "" when it has no base.
+std::array<std::string, 4> finger_states_of(const Handshape& shape);
 
 struct Posture {
   std::array<HandState, 2> hands;

@@ -30,7 +30,8 @@ constexpr Vec kFwd{0, 0, 1}, kUp{0, 1, 0}, kRight{-1, 0, 0}, kDown{0, -1, 0};
 
 const std::map<std::string_view, BodyLocation>& body_locations() {
   static const std::map<std::string_view, BodyLocation> all = {
-      {"head", {"HEAD", true, true, Region::Head}},
+      // HEAD is the skull's centre: the head as a place is its front, the forehead.
+      {"head", {"FH", true, true, Region::Head}},
       {"headtop", {"CH", false, true, Region::Head, kUp}},
       {"forehead", {"FH", true, true, Region::Head}},
       {"eyebrows", {"FH", true, true, Region::Head, kFwd, {0, -0.3, 0}}},
@@ -122,7 +123,8 @@ const Distance& distance(std::string_view dep) {
   static const Distance all[] = {
       {"near_head", 1.5, "the hand in front of a place on the head, no contact (10 cm)"},
       {"near_body", 3.5, "the hand in front of a place on the body, no contact (25 cm)"},
-      {"close", 0.7, "contact `close`: the hand near the place (5 cm)"},
+      {"close", 1.3, "contact `close`: the hand near the place, not touching it (9 cm)"},
+      {"near_hand", 0.7, "a hand near a place on the other hand, `close` or no contact (5 cm)"},
       {"touch", 0.2, "contact `touch`: half a hand's thickness (1.4 cm)"},
       {"extended", 5, "contact `armextended`: the arm stretched out (35 cm)"},
       {"beside", 1.5, "side `beside`: further out than `at` (10 cm)"},

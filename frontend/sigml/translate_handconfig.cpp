@@ -16,8 +16,8 @@ constexpr std::string_view kShapeList =
 // direction between two (docs/sigml.md, "Between two values").
 constexpr std::string_view kHandAttributes[] = {"handshape", "thumbpos", "mainbend", "bend1",   "bend2",
                                                 "bend3",     "bend4",    "bend5",    "ceeopening", "extfidir",
-                                                "palmor",    "rel_palmor", "abs_palmor"};
-constexpr std::string_view kNotTranslated[] = {"specialfingers", "exempteddigits", "contactpair",
+                                                "palmor",    "rel_palmor", "abs_palmor", "specialfingers"};
+constexpr std::string_view kNotTranslated[] = {"exempteddigits", "contactpair",
                                                "contactkind",    "thumbenclosed",  "thumbcontact"};
 
 // The names and their `second_` forms (kept alive for the string_views).
@@ -44,7 +44,7 @@ std::optional<Vec> between(std::optional<Vec> a, std::optional<Vec> b) {
 }  // namespace
 
 bool Handshape::modified() const {
-  if (!thumb.empty() || !main_bend.empty() || !cee_opening.empty() || between) return true;
+  if (!thumb.empty() || !main_bend.empty() || !cee_opening.empty() || !special_fingers.empty() || between) return true;
   for (const std::string& b : bend)
     if (!b.empty()) return true;
   return false;
@@ -66,7 +66,7 @@ struct HandconfigReader {
     if (has(hs)) {
       any = true;
       if (!handshape_definition(value(hs))) t.invalid_value(e, hs, kShapeList);
-      else s = Handshape{value(hs), "", "", {}, "", nullptr};
+      else s = Handshape{value(hs), "", "", {}, "", "", nullptr};
     }
     any |= word(s.thumb, name(prefix, "thumbpos"), is_thumb_position, "out, across or opposed");
     any |= word(s.main_bend, name(prefix, "mainbend"), is_finger_bend, "bent, round, hooked, dblbent or dblhooked");
@@ -79,8 +79,8 @@ struct HandconfigReader {
     return any;
   }
 
-  // A pinch's or a C's thumb and index are the shape: `thumbpos` and
-  // `mainbend` do not change them; `ceeopening` is only a C's.
+  // A pinch's or a C's thumb is part of the shape: `thumbpos` does not move
+  // it; `ceeopening` is only a C's; `specialfingers` selects other fingers.
   void modifiers_that_apply(Handshape& s, std::string_view prefix) const {
     const auto def = handshape_definition(s.base);
     if (!def) return;
@@ -89,9 +89,13 @@ struct HandconfigReader {
       t.unsupported(e, name(prefix, "thumbpos"), fmt::format("`thumbpos` of the `{}` handshape (its thumb is part of it)", s.base));
       s.thumb.clear();
     }
-    if (contact && !s.main_bend.empty() && has(name(prefix, "mainbend"))) {
-      t.unsupported(e, name(prefix, "mainbend"), fmt::format("`mainbend` of the `{}` handshape", s.base));
-      s.main_bend.clear();
+    const std::string special = name(prefix, "specialfingers");
+    if (has(special)) {
+      const std::string_view digits = value(special);
+      const bool valid = !digits.empty() && digits.find_first_not_of("2345") == std::string_view::npos;
+      if (!valid) t.invalid_value(e, special, "the fingers 2 (index) to 5 (little) that the handshape selects, e.g. `5`");
+      else if (contact) t.unsupported(e, special, fmt::format("`specialfingers` of the `{}` handshape", s.base));
+      else s.special_fingers = std::string(digits);
     }
     if (def->thumb != "cee" && !s.cee_opening.empty() && has(name(prefix, "ceeopening"))) {
       t.unsupported(e, name(prefix, "ceeopening"), fmt::format("`ceeopening` of the `{}` handshape (not a C)", s.base));

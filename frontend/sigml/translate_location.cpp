@@ -25,13 +25,13 @@ std::string_view contact_dep(std::string_view contact, Region region) {
 }
 
 // The site of the hand a contact with the body is made with, when the SiGML
-// does not say: the index tip of a pointing hand whose finger does not point
-// away from the place (`out`), else the palm.
+// does not say: the index tip of a pointing hand that touches the place and
+// whose finger does not point away from it (`out`), else the palm.
 HandSite default_part(const HandState& s, std::string_view contact, std::optional<Vec> out = std::nullopt) {
   const std::string& b = s.shape.base;
   const bool pointing = b == "finger2" || b == "finger23" || b == "finger23spread" || b.starts_with("pinch");
   const bool away = out && s.finger_dir && s.finger_dir->unit().dot(out->unit()) > 0.3;
-  if (!contact.empty() && contact != "armextended" && pointing && !away) return HandSite{"I_TIP"};
+  if (contact == "touch" && pointing && !away) return HandSite{"I_TIP"};
   return HandSite{"PA"};
 }
 
@@ -51,7 +51,8 @@ void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional
   if (!p) return;
   if (e.attribute("second_location")) {
     std::optional<BodyLocation> second;
-    if (auto q = place_of(e, "second_location", "second_side", second)) p->between = std::make_shared<const Point>(*q);
+    auto q = place_of(e, "second_location", "second_side", second);
+    if (q && q->anchor_text(Hand::Strong) != p->anchor_text(Hand::Strong)) p->between = std::make_shared<const Point>(*q);
   }
   const std::string contact = e.attribute("contact").value();
   if (!contact.empty() && contact != "touch" && contact != "close" && contact != "armextended")
@@ -110,33 +111,62 @@ std::optional<Point> Translator::place_of(pugi::xml_node e, const char* location
   return p;
 }
 
-std::optional<HandSite> Translator::hand_part(pugi::xml_node e) {
-  check_attributes(e, {"location", "digits", "side", "contact"}, {"second_location", "second_digits", "second_side"});
-  const std::string_view location = e.attribute("location").value();
-  const std::string_view digits = e.attribute("digits").value();
-  const std::string_view side = e.attribute("side").value();
+// One site of a hand from `location`, `digits` (its first) and `side`, or
+// their `second_` forms; nullopt after a diagnostic.
+std::optional<HandSite> Translator::hand_site(pugi::xml_node e, std::string_view prefix, std::size_t digit_index) {
+  const std::string loc_attr = fmt::format("{}location", prefix), digits_attr = fmt::format("{}digits", prefix),
+                    side_attr = fmt::format("{}side", prefix);
+  const std::string_view location = e.attribute(loc_attr.c_str()).value();
+  const std::string_view digits = e.attribute(digits_attr.c_str()).value();
+  const std::string_view side = e.attribute(side_attr.c_str()).value();
   if (!side.empty() && side != "palmar" && side != "dorsal" && side != "right_beside" && side != "left_beside") {
-    invalid_value(e, "side", "palmar, dorsal, right_beside or left_beside");
+    invalid_value(e, side_attr, "palmar, dorsal, right_beside or left_beside");
     return std::nullopt;
   }
-  const int digit = digits.empty() ? 0 : digits.front() - '0';
-  if (digits.size() > 1) unsupported(e, "digits", fmt::format("the digits after the first of `digits=\"{}\"`", digits));
-  if (!digits.empty() && (digit < 1 || digit > 5 || digits.find_first_not_of("12345") != std::string_view::npos)) {
-    invalid_value(e, "digits", "the digits 1 (thumb) to 5 (little finger), e.g. `2` or `23`");
+  if (!digits.empty() && digits.find_first_not_of("12345") != std::string_view::npos) {
+    invalid_value(e, digits_attr, "the digits 1 (thumb) to 5 (little finger), e.g. `2` or `23`");
     return std::nullopt;
   }
+  const int digit = digit_index < digits.size() ? digits[digit_index] - '0' : digits.empty() ? 0 : digits.front() - '0';
   if (location.empty()) return digit ? hand_location("tip", digit, side) : HandSite{"PA"};
   // A location of the whole hand (the palm) with digits is that location.
   auto site = hand_location(location, digit, side);
   if (!site && digit) site = hand_location(location, 0, side);
-  if (!site) invalid_value(e, "location", kHandLocations);
+  if (!site) invalid_value(e, loc_attr, kHandLocations);
   return site;
 }
 
-// The strong hand at a place on the weak hand (or the reverse): the strong
-// hand's own site is a nested `location_hand`, else its default part.
+// The site of a hand that is placed (a contact's own part): one site, the
+// first of several digits.
+std::optional<HandSite> Translator::hand_part(pugi::xml_node e) {
+  check_attributes(e, {"location", "digits", "side", "contact"}, {"second_location", "second_digits", "second_side"});
+  const std::string_view digits = e.attribute("digits").value();
+  if (digits.size() > 1)
+    unsupported(e, "digits", fmt::format("the digits after the first of `digits=\"{}\"` (a site of the hand placed)", digits));
+  return hand_site(e, "", 0);
+}
+
+// A place on the other hand: its site, or the point between two sites (two
+// digits, `digits="23"`, or a `second_location`).
+std::optional<Point> Translator::hand_target(pugi::xml_node e) {
+  check_attributes(e, {"location", "digits", "side", "contact", "second_location", "second_digits", "second_side"});
+  auto first = hand_site(e, "", 0);
+  if (!first) return std::nullopt;
+  Point p;
+  p.on_hand = *first;
+  std::optional<HandSite> second;
+  if (e.attribute("second_location") || e.attribute("second_digits")) second = hand_site(e, "second_", 0);
+  else if (std::string_view(e.attribute("digits").value()).size() > 1) second = hand_site(e, "", 1);
+  if (second && (second->name != first->name || second->phalanx != first->phalanx)) {
+    Point q;
+    q.on_hand = *second;
+    p.between = std::make_shared<const Point>(q);
+  }
+  return p;
+}
+
 void Translator::location_hand(pugi::xml_node e, Posture& into, Hand placed) {
-  auto target = hand_part(e);
+  auto target = hand_target(e);
   if (!target) return;
   std::optional<HandSite> part;
   for (pugi::xml_node c : e.children())
@@ -146,16 +176,15 @@ void Translator::location_hand(pugi::xml_node e, Posture& into, Hand placed) {
     }
   const std::string contact = e.attribute("contact").value();
   if (!contact.empty() && contact != "touch" && contact != "close") invalid_value(e, "contact", "touch or close");
-  Point p;
-  p.on_hand = *target;
+  Point p = *target;
   // Off the other hand's surface: out of its palm, or out of its back for a
   // site on the back (a knuckle, a nail, the back of the hand or wrist).
   const std::string_view side = e.attribute("side").value();
-  const std::string& n = target->name;
+  const std::string& n = p.on_hand->name;
   const bool back = side == "dorsal" || n.ends_with("_NA") || n.ends_with("_KN") || n == "H_BACK" || n == "WRt";
-  // No contact written: near the place, as on the body.
-  p.offsets.push_back({{}, dep(contact == "touch" ? "touch" : "close"), back ? "-NRM!palm($o)" : "NRM!palm($o)"});
-  if (side.ends_with("beside")) p.offsets.push_back(along(side == "right_beside" ? kRightward : kRightward.mirrored(), dep("close")));
+  // No contact written: near the place.
+  p.offsets.push_back({{}, dep(contact == "touch" ? "touch" : "near_hand"), back ? "-NRM!palm($o)" : "NRM!palm($o)"});
+  if (side.ends_with("beside")) p.offsets.push_back(along(side == "right_beside" ? kRightward : kRightward.mirrored(), dep("near_hand")));
   HandState& state = into.hand(placed);
   state.place = Placement{part.value_or(default_part(state, "touch")), p, std::nullopt};
   into.active[static_cast<int>(placed)] = true;
@@ -187,8 +216,14 @@ void Translator::handconstellation(pugi::xml_node e, Posture& into) {
   strong.place->part = constellation_[0];
   Point p;
   p.on_hand = constellation_[0];
-  // Apart along the strong palm's normal: the way it faces the weak hand.
-  if (contact != "touch") p.offsets.push_back({{}, dep(contact == "close" ? "close" : "apart"), "NRM!palm($o)"});
+  // Apart: across the body's midline when the hands mirror each other (the
+  // weak on the signer's left), else along the strong palm's normal, the
+  // way it faces the weak hand.
+  if (contact != "touch") {
+    const Length gap = dep(contact == "close" ? "near_hand" : "apart");
+    if (symmetry.mirrored) p.offsets.push_back(along(kRightward.mirrored(), gap));
+    else p.offsets.push_back({{}, gap, "NRM!palm($o)"});
+  }
   into.hand(Hand::Weak).place = Placement{constellation_[1], p, std::nullopt};
   into.active = {true, true};
 }

@@ -93,7 +93,8 @@ void Translator::motion_item(pugi::xml_node e) {
 }
 
 void Translator::manual(pugi::xml_node m) {
-  check_attributes(m, {"both_hands", "lr_symm"}, {"nondominant", "oi_symm", "ud_symm", "outofphase", "holdover"});
+  check_attributes(m, {"both_hands", "lr_symm", "outofphase"}, {"nondominant", "oi_symm", "ud_symm", "holdover"});
+  const std::size_t first_step = draft.steps.size();
   const Symmetry saved = symmetry;
   symmetry.both_hands = m.attribute("both_hands").as_bool() || m.attribute("lr_symm").as_bool();
   symmetry.mirrored = m.attribute("lr_symm").as_bool();
@@ -113,7 +114,24 @@ void Translator::manual(pugi::xml_node m) {
       motion_item(c);
     }
   }
+  if (m.attribute("outofphase").as_bool() && symmetry.both_hands) out_of_phase(first_step);
   symmetry = saved;
+}
+
+// `outofphase`: the hands alternate. The weak hand reaches each key posture
+// one step after the strong one (its first motion starts as the strong
+// hand's second does), an approximation of moving half a cycle apart.
+void Translator::out_of_phase(std::size_t first_step) {
+  const std::size_t from = std::max<std::size_t>(first_step, 1);
+  for (std::size_t i = draft.steps.size(); i-- > from + 1;) {
+    draft.steps[i].posture.hands[1] = draft.steps[i - 1].posture.hands[1];
+    draft.steps[i].transition.arc[1] = draft.steps[i - 1].transition.arc[1];
+  }
+  if (from < draft.steps.size()) {
+    draft.steps[from].posture.hands[1] = draft.steps[from - 1].posture.hands[1];
+    draft.steps[from].transition.arc[1].reset();
+  }
+  current = draft.steps.back().posture;
 }
 
 ImportedSign Translator::translate(pugi::xml_node sign) {

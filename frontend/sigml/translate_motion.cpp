@@ -29,6 +29,8 @@ Transition timed(pugi::xml_node e, double time) {
   if (e.attribute("fast").as_bool()) t.duration = time * 0.6;
   if (e.attribute("slow").as_bool()) t.duration = time * 1.5;
   if (e.attribute("halt").as_bool()) t.accel = 1;
+  const double speed = e.attribute("speed").as_double(0);
+  if (speed > 0) t.duration /= speed;  // `speed`: a multiple of the normal speed
   return t;
 }
 
@@ -107,8 +109,8 @@ std::optional<Vec> Translator::between_directions(pugi::xml_node e, const char* 
 
 // A directed motion: the hand's site moves by a straight (or curved) stroke.
 std::vector<Step> Translator::directed(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"direction", "size", "curve", "curve_size", "second_direction", "fast", "slow", "halt"},
-                   {"ellipse_direction", "zigzag_size", "zigzag_style", "alternating", "rest", "tense", "speed"});
+  check_attributes(e, {"direction", "size", "curve", "curve_size", "second_direction", "fast", "slow", "halt", "speed"},
+                   {"ellipse_direction", "zigzag_size", "zigzag_style", "alternating", "rest", "tense"});
   auto dir = between_directions(e, "direction");
   if (!dir) return {};
   auto curve = direction_attribute(e, "curve");
@@ -138,8 +140,8 @@ std::vector<Step> Translator::directed(pugi::xml_node e, const Posture& from, st
 // A circle about `axis`, from the direction `start` (from the centre to the
 // hand) by quarter turns, counterclockwise seen from where the axis points.
 std::vector<Step> Translator::circular(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"axis", "size", "start", "end", "fast", "slow", "halt", "second_axis"},
-                   {"clockplus", "alternating", "rest", "tense", "speed", "ellipse_direction", "zigzag_size",
+  check_attributes(e, {"axis", "size", "start", "end", "fast", "slow", "halt", "second_axis", "speed"},
+                   {"clockplus", "alternating", "rest", "tense", "ellipse_direction", "zigzag_size",
                     "zigzag_style"});
   auto axis = between_directions(e, "axis");
   if (!axis) return {};
@@ -189,7 +191,7 @@ std::vector<Step> Translator::circular(pugi::xml_node e, const Posture& from, st
 // A wrist motion: the hand turns about the wrist and back, its finger
 // direction and palm normal turned together so that they stay square.
 std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"motion", "size", "fast", "slow", "halt"}, {"alternating", "speed", "rest", "tense"});
+  check_attributes(e, {"motion", "size", "fast", "slow", "halt", "speed"}, {"alternating", "rest", "tense"});
   const std::string_view motion = e.attribute("motion").value();
   const std::string_view size = e.attribute("size").value();
   if (!size.empty() && size != "small" && size != "big") invalid_value(e, "size", "small or big");
@@ -227,6 +229,25 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
       s.palm_absolute = true;
     }
     p = step.posture;
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+// Finger play: the extended fingers wiggle, bent at the knuckle two by two
+// (index and ring, then middle and little), then back: an approximation of
+// HamNoSys' free finger movement (docs/sigml.md, "Motions").
+std::vector<Step> Translator::finger_play(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
+  check_attributes(e, {"fast", "slow"}, {"digits"});
+  std::vector<Step> steps;
+  for (int phase = 0; phase < 3; ++phase) {
+    Step step{timed(e, kWristTime), from, 0, "fingerplay"};
+    for (Hand h : hands_of(symmetry, only)) {
+      Handshape& shape = step.posture.hand(h).shape;
+      const std::array<std::string, 4> states = finger_states_of(shape);
+      for (int f = 0; f < 4 && phase < 2; ++f)
+        if (f % 2 == phase && (states[f] == "straight" || states[f] == "spread")) shape.bend[f] = "bent";
+    }
     steps.push_back(std::move(step));
   }
   return steps;
@@ -314,7 +335,7 @@ std::vector<Step> Translator::parallel(pugi::xml_node e, const Posture& from, st
 // A repeated motion: `fromstart` comes back to the start and does it again
 // (`fromstart_several`: three times in all); `reverse` goes back the way it came.
 std::vector<Step> Translator::repeated(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"repetition"}, {"second_repetition", "repetition_baseshift", "speed", "alternating"});
+  check_attributes(e, {"repetition", "speed"}, {"second_repetition", "repetition_baseshift", "alternating"});
   std::string_view kind = e.attribute("repetition").value();
   if (kind != "fromstart" && kind != "fromstart_several" && kind != "reverse") {
     if (!e.attribute("repetition")) missing_attribute(e, "repetition");
@@ -324,6 +345,9 @@ std::vector<Step> Translator::repeated(pugi::xml_node e, const Posture& from, st
   std::vector<Step> body;
   for (pugi::xml_node c : children(e)) body = combine(std::move(body), motion(c, from, only), from);
   if (body.empty()) return body;
+  const double speed = e.attribute("speed").as_double(0);
+  if (speed > 0)
+    for (Step& b : body) b.transition.duration /= speed;
   std::vector<Step> steps = body;
   if (kind == "once") return steps;
   const bool back_at_start = posture_text(body.back().posture) == posture_text(from);
@@ -377,10 +401,7 @@ std::vector<Step> Translator::motion(pugi::xml_node e, const Posture& from, std:
   if (n == "seq_motion") return sequence(e, from, only);
   if (n == "rpt_motion") return repeated(e, from, only);
   if (n == "split_motion") return split(e, from);
-  if (n == "fingerplay") {
-    unsupported(e, "", "element `fingerplay` (the fingers wiggling)");
-    return {};
-  }
+  if (n == "fingerplay") return finger_play(e, from, only);
   unknown_element(e, "a sign's manual part (a hand configuration, a location or a motion)");
   return {};
 }

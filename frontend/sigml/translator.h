@@ -53,6 +53,7 @@ class Translator {
   bool is_posture_item(pugi::xml_node e) const;
   void motion_item(pugi::xml_node e);
   void start();
+  void out_of_phase(std::size_t first_step);
   void nonmanual(pugi::xml_node n);
   std::vector<std::string> header(const ImportedSign& sign) const;
 
@@ -69,6 +70,8 @@ class Translator {
   std::optional<Point> place_of(pugi::xml_node e, const char* location, const char* side_attr,
                                 std::optional<BodyLocation>& loc);
   std::optional<HandSite> hand_part(pugi::xml_node e);
+  std::optional<HandSite> hand_site(pugi::xml_node e, std::string_view prefix, std::size_t digit_index);
+  std::optional<Point> hand_target(pugi::xml_node e);
   void place_default(Posture& p, Hand h);
 
   // ---- motions (translate_motion.cpp): each returns the steps it adds after `from`
@@ -78,6 +81,7 @@ class Translator {
   std::vector<Step> circular(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> wrist(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> hold(pugi::xml_node e, const Posture& from);
+  std::vector<Step> finger_play(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> targeted(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> sequence(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> parallel(pugi::xml_node e, const Posture& from, std::optional<Hand> only);

@@ -98,6 +98,20 @@ TEST(ImportSigml, AHandOnTheOtherIsCarriedNotMovedTwice) {
   EXPECT_NE(r.out.find("<FWD | [move]>"), std::string::npos) << r.out;
 }
 
+// specialfingers selects other fingers (finger2 with the little finger: the
+// I of fingerspelling); fingerplay bends the extended fingers two by two.
+TEST(ImportSigml, SpecialFingersAndFingerPlay) {
+  TempDir dir;
+  const std::string path = dir / "fingers.sigml";
+  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"F\"><sign_manual>"
+                         "<handconfig handshape=\"finger2\" specialfingers=\"5\" extfidir=\"u\" palmor=\"l\"/>"
+                         "<location_bodyarm location=\"chest\"/><fingerplay/></sign_manual></hamgestural_sign></sigml>";
+  auto r = run_zebc({"import-sigml", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"#HN_I_closed(s)", "#HN_L_straight(s)", "#HN_L_bent(s)", "// fingerplay"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+}
+
 TEST(ImportSigml, TwoInputsWithOneStemGetTwoNames) {
   TempDir a, b, out;
   fs::copy_file(data("one_hand.sigml"), a / "x.sigml");
@@ -122,7 +136,7 @@ TEST(ImportSigml, UnknownValuesAttributesAndElementsArePlaced) {
   for (const char* at : {"unknown_values.sigml:5:19: error[Z0805]", "unknown_values.sigml:5:37: error[Z0805]",
                          "unknown_values.sigml:6:19: error[Z0805]", "unknown_values.sigml:6:30: error[Z0804]",
                          "unknown_values.sigml:7:25: error[Z0805]", "unknown_values.sigml:8:7: error[Z0803]",
-                         "unknown_values.sigml:9:7: warning[Z0806]"})
+                         "unknown_values.sigml:9:37: warning[Z0806]"})
     EXPECT_NE(r.err.find(at), std::string::npos) << at << "\n" << r.err;
 }
 
@@ -154,7 +168,7 @@ TEST(ImportSigml, SummaryCountsFullPartlyAndLeftOut) {
   EXPECT_NE(r.out.find("2 signs in 2 files"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("translated fully       1 (50.0 %)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("translated partly      1 (50.0 %)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("element `fingerplay`"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("attribute `zigzag_style` of `directedmotion`"), std::string::npos) << r.out;
 }
 
 TEST(ImportSigml, CheckReadsSigmlDirectlyInEveryFormat) {
