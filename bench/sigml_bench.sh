@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# bench/sigml_bench.sh [CORPUS] [EVERY]: the SiGML importer on a corpus
-# (default ../shared/data/sigml-ngt/signs), reported in docs/sigml.md.
+# bench/sigml_bench.sh [CORPUS]: the SiGML importer on a corpus (default
+# ../shared/data/sigml-ngt/signs), reported in docs/sigml.md.
 #
-#   1. import every sign (`zebc import-sigml --summary`): shares translated
-#      fully, partly, not, and the time;
+#   1. import every sign (`zebc import-sigml --summary`): the shares
+#      translated fully, partly, not, and the time;
 #   2. the same shares on two halves of the corpus split by a checksum of the
 #      file name (no rule may be written for one gloss: both halves must
 #      agree);
-#   3. `zebc check --no-solve` of the translations with 1 and 2 jobs;
-#   4. every EVERY-th translated sign (default 10) solved (`zebc check`, 2
-#      jobs): the share with every constraint met (no Z0601, Z0602, Z0604 or
-#      Z0605), the solving time per key posture, and the realism rates of
-#      `zebc eval --realism` on them.
+#   3. `zebc check` of the SiGML files themselves (translated in memory and
+#      solved), with 1 and 2 jobs: the time, and the share of signs with every
+#      constraint met (no Z0601, Z0602, Z0604 or Z0605), on the whole corpus
+#      and on each half;
+#   4. the realism rates of `zebc eval --realism` on the translations.
 # Uses build/tools/zebc (scripts/build.sh builds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,26 +35,31 @@ for f in "$corpus"/*.sigml; do
 done
 for half in a b; do
   echo "-- half $half"
-  xargs "$zebc" import-sigml --summary < "$work/$half.txt" 2>/dev/null | sed -n 1,4p || true
+  xargs "$zebc" import-sigml --summary -o "$work/$half" < "$work/$half.txt" 2>/dev/null | sed -n 1,4p || true
 done
 
-echo "== check --no-solve"
-for jobs in 1 2; do
+# Signs with a solving error or warning that a constraint is not met.
+unmet() { grep -oE '^[^:]+\.sigml(\.zbd)?:[0-9]+:[0-9]+: (error|warning)\[Z060(1|2|4|5)\]' "$1" | cut -d: -f1 | sort -u | wc -l; }
+met_share() {
+  local out=$1 count=$2
+  local bad; bad=$(unmet "$out")
+  echo "every constraint met: $((count - bad)) of $count ($(awk -v m=$((count - bad)) -v c="$count" 'BEGIN{printf "%.1f", 100*m/c}') %)"
+}
+
+echo "== zebc check of the SiGML files (translated and solved)"
+total=$(ls "$corpus"/*.sigml | wc -l)
+for jobs in 2 1; do
   t0=$(date +%s%N)
-  "$zebc" check --no-solve --jobs "$jobs" "$work/all" > /dev/null 2>&1 || true
-  echo "check --no-solve, $jobs job(s): $(seconds "$t0") s"
+  "$zebc" check --jobs "$jobs" "$corpus" > "$work/check$jobs.txt" 2>&1 || true
+  echo "check, $jobs job(s): $(seconds "$t0") s; $(grep -oE '[0-9]+ key postures' "$work/check$jobs.txt" | tail -1)"
+done
+met_share "$work/check2.txt" "$total"
+grep -oE '(error|warning)\[Z0(6|8)..\]' "$work/check2.txt" | sort | uniq -c || true
+for half in a b; do
+  n=$(wc -l < "$work/$half.txt")
+  grep -F -f <(sed 's|$|.zbd:|' "$work/$half.txt") "$work/check2.txt" > "$work/check_$half.txt" || true
+  echo "-- half $half: $(met_share "$work/check_$half.txt" "$n")"
 done
 
-echo "== solved: every ${every}th sign"
-ls "$work/all"/*.zbd | awk -v n="$every" 'NR % n == 0' | xargs -I{} cp {} "$work/sample/"
-count=$(ls "$work/sample" | wc -l)
-t0=$(date +%s%N)
-"$zebc" check --jobs 2 "$work/sample" > "$work/check.txt" 2>&1 || true
-elapsed=$(seconds "$t0")
-unmet=$(grep -oE '^[^:]+\.zbd:[0-9]+:[0-9]+: (error|warning)\[Z060(1|2|4|5)\]' "$work/check.txt" | cut -d: -f1 | sort -u | wc -l)
-postures=$(grep -oE '[0-9]+ key postures' "$work/check.txt" | tail -1 | cut -d' ' -f1)
-echo "signs solved: $count, every constraint met: $((count - unmet)) ($(awk -v m=$((count - unmet)) -v c="$count" 'BEGIN{printf "%.1f", 100*m/c}') %)"
-echo "solving: $elapsed s for $postures key postures with 2 jobs"
-grep -oE '(error|warning)\[Z06..\]' "$work/check.txt" | sort | uniq -c || true
-echo "== realism (zebc eval --realism on the solved sample)"
-"$zebc" eval --realism "$work/sample" --worst 0 2>/dev/null | sed -n 1,12p || true
+echo "== realism (zebc eval --realism on the translations)"
+"$zebc" eval --realism "$work/all" 2>/dev/null | sed -n 1,8p || true

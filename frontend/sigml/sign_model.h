@@ -52,6 +52,7 @@ struct Point {
   char side = 0;          // 0 none, 'l' or 'r': the site's side argument
   std::optional<HandSite> on_hand;  // a site of the other hand
   std::vector<Offset> anchor;   // offsets that belong to the place itself (below the chin)
+  bool midline = false;         // a body place on the body's midline (no side)
   std::vector<Offset> offsets;  // distances, sides, movements
   // `second_location`: the place is halfway between this one and `between`.
   std::shared_ptr<const Point> between;

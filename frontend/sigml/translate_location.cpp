@@ -47,18 +47,20 @@ void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional
     }
   const std::vector<Hand> hands = hands_of(symmetry, only);
   std::optional<BodyLocation> loc;
-  std::optional<Point> p = place_of(e, "location", "side", loc);
+  std::optional<Point> p = place_of(e, "location", "side", loc, hands.front());
   if (!p) return;
+  if (e.attribute("second_side") && !e.attribute("second_location"))
+    missing_attribute(e, "second_location");
   if (e.attribute("second_location")) {
     std::optional<BodyLocation> second;
-    auto q = place_of(e, "second_location", "second_side", second);
+    auto q = place_of(e, "second_location", "second_side", second, hands.front());
     if (q && q->anchor_text(Hand::Strong) != p->anchor_text(Hand::Strong)) p->between = std::make_shared<const Point>(*q);
   }
   const std::string contact = e.attribute("contact").value();
   if (!contact.empty() && contact != "touch" && contact != "close" && contact != "armextended")
     invalid_value(e, "contact", "touch, close or armextended");
   // Two hands at one place on the midline stand side by side.
-  const bool centred = !p->side && p->anchor.empty() && (!p->between || (!p->between->side && p->between->anchor.empty()));
+  const bool centred = p->midline && (!p->between || p->between->midline);
   if (hands.size() == 2 && centred) p->offsets.push_back(along(toward(Hand::Strong), dep("apart")));
   // Without contact HamNoSys places the hand in front of the location, in
   // the signing space; a contact comes at it out of its surface.
@@ -82,7 +84,7 @@ void Translator::location_bodyarm(pugi::xml_node e, Posture& into, std::optional
 // forms): the site, its side and its anchor offsets; nullopt after a
 // diagnostic.
 std::optional<Point> Translator::place_of(pugi::xml_node e, const char* location, const char* side_attr,
-                                          std::optional<BodyLocation>& loc) {
+                                          std::optional<BodyLocation>& loc, Hand h) {
   loc = body_location(e.attribute(location).value());
   if (!loc) {
     if (!e.attribute(location)) missing_attribute(e, location);
@@ -100,9 +102,12 @@ std::optional<Point> Translator::place_of(pugi::xml_node e, const char* location
     return std::nullopt;
   }
   char s = side.starts_with("right") ? 'r' : side.starts_with("left") ? 'l' : 0;
-  if (!s && !loc->centred) s = loc->default_side;
+  // A place with two sides and no middle, unnamed: the hand's own side (the
+  // other arm's, for a place on the arm).
+  if (!s && !loc->centred) s = h == Hand::Strong ? loc->default_side : (loc->default_side == 'r' ? 'l' : 'r');
   Point p;
   p.site = std::string(loc->site);
+  p.midline = !s;
   const Vec side_dir = s == 'l' ? kRightward.mirrored() : kRightward;
   if (s && loc->sided) p.side = s;
   else if (s) p.anchor.push_back(along(side_dir, Length{"", 0.6}));

@@ -123,14 +123,19 @@ void Translator::manual(pugi::xml_node m) {
 // hand's second does), an approximation of moving half a cycle apart.
 void Translator::out_of_phase(std::size_t first_step) {
   const std::size_t from = std::max<std::size_t>(first_step, 1);
+  if (from >= draft.steps.size()) return;
+  // The weak hand's last key posture, reached one step late.
+  Step last = draft.steps.back();
+  last.posture.hands[0] = draft.steps.back().posture.hands[0];
+  last.transition.arc[0].reset();
+  last.comment = "outofphase: the weak hand's last";
   for (std::size_t i = draft.steps.size(); i-- > from + 1;) {
     draft.steps[i].posture.hands[1] = draft.steps[i - 1].posture.hands[1];
     draft.steps[i].transition.arc[1] = draft.steps[i - 1].transition.arc[1];
   }
-  if (from < draft.steps.size()) {
-    draft.steps[from].posture.hands[1] = draft.steps[from - 1].posture.hands[1];
-    draft.steps[from].transition.arc[1].reset();
-  }
+  draft.steps[from].posture.hands[1] = draft.steps[from - 1].posture.hands[1];
+  draft.steps[from].transition.arc[1].reset();
+  draft.steps.push_back(std::move(last));
   current = draft.steps.back().posture;
 }
 

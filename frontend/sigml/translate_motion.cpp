@@ -205,7 +205,8 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
   else if (motion == "stircw") turns = {{k, 0, 0}, {0, k, 0}, {-k, 0, 0}, {0, -k, 0}, {0, 0, 0}};
   else if (motion == "stirccw") turns = {{0, -k, 0}, {-k, 0, 0}, {0, k, 0}, {k, 0, 0}, {0, 0, 0}};
   else {
-    invalid_value(e, "motion", "nodding, swinging, twisting, stircw or stirccw");
+    if (!e.attribute("motion")) missing_attribute(e, "motion");
+    else invalid_value(e, "motion", "nodding, swinging, twisting, stircw or stirccw");
     return {};
   }
   std::vector<Step> steps;
@@ -238,7 +239,7 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
 // (index and ring, then middle and little), then back: an approximation of
 // HamNoSys' free finger movement (docs/sigml.md, "Motions").
 std::vector<Step> Translator::finger_play(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"fast", "slow"}, {"digits"});
+  check_attributes(e, {"fast", "slow", "halt", "speed"}, {"digits"});
   std::vector<Step> steps;
   for (int phase = 0; phase < 3; ++phase) {
     Step step{timed(e, kWristTime), from, 0, "fingerplay"};
@@ -261,7 +262,7 @@ std::vector<Step> Translator::hold(pugi::xml_node e, const Posture& from) {
 // A motion to a target: the motions inside it, then the target's hand
 // configuration and location in their last key posture.
 std::vector<Step> Translator::targeted(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
-  check_attributes(e, {"fast", "slow", "halt"}, {"rest", "tense"});
+  check_attributes(e, {"fast", "slow", "halt", "speed"}, {"rest", "tense"});
   std::vector<Step> steps;
   std::vector<pugi::xml_node> targets;
   for (pugi::xml_node c : children(e)) {

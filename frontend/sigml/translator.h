@@ -68,7 +68,7 @@ class Translator {
   void split_location(pugi::xml_node e, Posture& into);
   Point neutral_space(Hand h);
   std::optional<Point> place_of(pugi::xml_node e, const char* location, const char* side_attr,
-                                std::optional<BodyLocation>& loc);
+                                std::optional<BodyLocation>& loc, Hand h);
   std::optional<HandSite> hand_part(pugi::xml_node e);
   std::optional<HandSite> hand_site(pugi::xml_node e, std::string_view prefix, std::size_t digit_index);
   std::optional<Point> hand_target(pugi::xml_node e);
