@@ -30,6 +30,7 @@
 #include "backend/compile/evaluation.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
+#include "backend/emit/svg_view.h"
 #include "frontend/diagnostics/engine.h"
 #include "ir/passes/lower_and_check.h"
 #include "tools/zebc/cmd_eval_realism.h"
@@ -87,7 +88,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
       left + width + 90, height);
   int y = 40;
   for (const Row& r : rows) {
-    svg += fmt::format("<text x=\"10\" y=\"{}\">{}</text>\n", y + bar, r.what);
+    svg += fmt::format("<text x=\"10\" y=\"{}\">{}</text>\n", y + bar, emit::xml_escape(r.what));  // "< 0.5"
     const double ours = std::clamp(std::abs(r.ours), 0.0, 1.0);
     svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"#3465a4\"/>", left, y,
                        ours * width, bar);
