@@ -98,7 +98,7 @@ void Translator::check_attributes(pugi::xml_node e, const std::vector<std::strin
       unsupported(e, name, fmt::format("attribute `{}` of `{}`", name, e.name()));
       continue;
     }
-    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    if (std::find(known.begin(), known.end(), name) != known.end() || !first_report(e, name)) continue;
     auto d = diag::Diagnostic::make(diag::Code::SigmlUnknownAttribute,
                                     fmt::format("`{}` is not an attribute of `{}`; it is ignored", name, e.name()),
                                     attribute_range(e, name));

@@ -169,9 +169,9 @@ void Translator::handconfig(pugi::xml_node e, Posture& into, std::optional<Hand>
     } else {
       // The other hand of a symmetric sign: the same, mirrored under lr_symm.
       state.shape = read.shape;
-      if (read.finger_dir && e.attribute("extfidir"))
+      if (read.finger_dir && (e.attribute("extfidir") || e.attribute("second_extfidir")))
         state.finger_dir = symmetry.mirrored ? read.finger_dir->mirrored() : *read.finger_dir;
-      if (read.palm_dir && e.attribute("palmor")) {
+      if (read.palm_dir && (e.attribute("palmor") || e.attribute("second_palmor"))) {
         state.palm_dir = symmetry.mirrored ? read.palm_dir->mirrored() : *read.palm_dir;
         state.palm_absolute = read.palm_absolute;
       }

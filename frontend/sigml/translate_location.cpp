@@ -162,6 +162,9 @@ std::optional<Point> Translator::hand_target(pugi::xml_node e) {
   std::optional<HandSite> second;
   if (e.attribute("second_location") || e.attribute("second_digits")) second = hand_site(e, "second_", 0);
   else if (std::string_view(e.attribute("digits").value()).size() > 1) second = hand_site(e, "", 1);
+  if (std::string_view(e.attribute("digits").value()).size() > 2)
+    unsupported(e, "digits", fmt::format("the digits after the second of `digits=\"{}\"` (the place is between the first two)",
+                                         e.attribute("digits").value()));
   if (second && (second->name != first->name || second->phalanx != first->phalanx)) {
     Point q;
     q.on_hand = *second;

@@ -64,12 +64,13 @@ bool Translator::is_posture_item(pugi::xml_node e) const {
   return false;
 }
 
-void Translator::posture_item(pugi::xml_node e) {
+// `only`: the one hand a split motion's target is for.
+void Translator::posture_item(pugi::xml_node e, std::optional<Hand> only) {
   const std::string_view n = e.name();
-  if (n == "handconfig") handconfig(e, current);
+  if (n == "handconfig") handconfig(e, current, only);
   else if (n == "split_handconfig") split_handconfig(e, current);
-  else if (n == "location_bodyarm") location_bodyarm(e, current);
-  else if (n == "location_hand") location_hand(e, current, Hand::Strong);
+  else if (n == "location_bodyarm") location_bodyarm(e, current, only);
+  else if (n == "location_hand") location_hand(e, current, only.value_or(Hand::Strong));
   else if (n == "handconstellation") handconstellation(e, current);
   else if (n == "split_location") split_location(e, current);
 }

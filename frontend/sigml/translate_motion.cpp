@@ -275,7 +275,7 @@ std::vector<Step> Translator::targeted(pugi::xml_node e, const Posture& from, st
   Posture end = steps.back().posture;
   const Posture saved = current;
   current = end;
-  for (pugi::xml_node t : targets) posture_item(t);
+  for (pugi::xml_node t : targets) posture_item(t, only);
   steps.back().posture = current;
   current = saved;
   if (!moved) return steps;  // its speed is already the target's own

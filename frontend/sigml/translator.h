@@ -49,7 +49,7 @@ class Translator {
 
   // ---- the manual part (translate_manual.cpp)
   void manual(pugi::xml_node sign_manual);
-  void posture_item(pugi::xml_node e);
+  void posture_item(pugi::xml_node e, std::optional<Hand> only = {});
   bool is_posture_item(pugi::xml_node e) const;
   void motion_item(pugi::xml_node e);
   void start();
