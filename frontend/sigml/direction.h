@@ -35,8 +35,9 @@ struct ParsedDirection {
 
 ParsedDirection parse_direction(std::string_view letters);
 
-// The direction as Zebedee writes it: "UP + LEFT", "<UP | 2> + FWD", or a
-// literal `<x, y, z>` when it is no sum of whole axis words.
+// The direction as Zebedee writes it: "UP + LEFT" (scaled first so that its
+// largest component is 1), or a literal `<x, y, z>` when it is then no sum
+// of whole axis words.
 std::string direction_text(Vec v);
 
 // A length as Zebedee writes it: at most 2 decimals, no trailing zeros.

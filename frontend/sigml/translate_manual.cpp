@@ -171,6 +171,7 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
                                          fmt::format("sign `{}` has no manual part; no Zebedee sign is written", out.gloss),
                                          out.range));
     out.coverage = Coverage::None;
+    sign_ = nullptr;
     return out;
   }
   start();

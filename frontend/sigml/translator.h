@@ -99,9 +99,9 @@ class Translator {
   diag::DiagnosticEngine& diags_;
   ImportedSign* sign_ = nullptr;
   bool started_ = false;  // the first key posture has been written
-  std::array<HandSite, 2> constellation_;
-  std::vector<std::string> non_manual_;
-  std::set<std::pair<std::ptrdiff_t, std::string>> reported_;  // the sites of the last handconstellation
+  std::array<HandSite, 2> constellation_;  // the sites of the last handconstellation
+  std::vector<std::string> non_manual_;   // the sign's non-manual features, for its header
+  std::set<std::pair<std::ptrdiff_t, std::string>> reported_;  // (element offset, attribute) already reported
 };
 
 // The hands a statement concerns: the strong one, and the weak one when both

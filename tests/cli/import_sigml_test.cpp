@@ -22,6 +22,17 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(ZEBC_SOURCE_DIR) + "/tests/data/sigml/" + name; }
 
+// A SiGML file in `dir` holding one sign whose manual part (with the
+// attributes `manual_attributes`) is `body`; its path.
+std::string one_sign(const TempDir& dir, const std::string& manual_attributes, const std::string& body) {
+  const std::string path = dir / "sign.sigml";
+  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"S\"><sign_manual" << manual_attributes << ">" << body
+                      << "</sign_manual></hamgestural_sign></sigml>";
+  return path;
+}
+
+const std::string kSymmetric = " both_hands=\"true\" lr_symm=\"true\"";
+
 TEST(ImportSigml, WritesOneCanonicalSignPerFileThatChecksClean) {
   TempDir out;
   auto r = run_zebc({"import-sigml", data("one_hand.sigml"), data("two_hands.sigml"), "-o", out.path().string()});
@@ -50,10 +61,9 @@ TEST(ImportSigml, TranslatesHandshapeOrientationLocationAndMotion) {
 // fingers point the other way.
 TEST(ImportSigml, PalmOrientationIsRelativeToTheFingersAndMirrored) {
   TempDir dir;
-  const std::string path = dir / "palm.sigml";
-  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"P\"><sign_manual both_hands=\"true\" lr_symm=\"true\">"
-                         "<handconfig handshape=\"flat\" extfidir=\"ul\" palmor=\"d\"/>"
-                         "<location_bodyarm location=\"chest\"/></sign_manual></hamgestural_sign></sigml>";
+  const std::string path = one_sign(dir, kSymmetric,
+                                      "<handconfig handshape=\"flat\" extfidir=\"ul\" palmor=\"d\"/>"
+                                      "<location_bodyarm location=\"chest\"/>");
   auto r = run_zebc({"import-sigml", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Orient DIR!palm(s) along UP + LEFT"), std::string::npos) << r.out;
@@ -68,11 +78,10 @@ TEST(ImportSigml, PalmOrientationIsRelativeToTheFingersAndMirrored) {
 // hand appears in a one-handed sign.
 TEST(ImportSigml, SecondValuesAreBetweenTwoOnTheSameHand) {
   TempDir dir;
-  const std::string path = dir / "between.sigml";
-  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"B\"><sign_manual>"
-                         "<handconfig handshape=\"flat\" extfidir=\"u\" second_extfidir=\"o\" palmor=\"l\"/>"
-                         "<location_bodyarm location=\"chin\" second_location=\"chest\"/>"
-                         "<directedmotion direction=\"u\" second_direction=\"l\"/></sign_manual></hamgestural_sign></sigml>";
+  const std::string path = one_sign(dir, "",
+                                      "<handconfig handshape=\"flat\" extfidir=\"u\" second_extfidir=\"o\" palmor=\"l\"/>"
+                                      "<location_bodyarm location=\"chin\" second_location=\"chest\"/>"
+                                      "<directedmotion direction=\"u\" second_direction=\"l\"/>");
   auto r = run_zebc({"import-sigml", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("(w)"), std::string::npos) << r.out;
@@ -85,12 +94,11 @@ TEST(ImportSigml, SecondValuesAreBetweenTwoOnTheSameHand) {
 // does not move it a second time.
 TEST(ImportSigml, AHandOnTheOtherIsCarriedNotMovedTwice) {
   TempDir dir;
-  const std::string path = dir / "carried.sigml";
-  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"C\"><sign_manual both_hands=\"true\" lr_symm=\"true\">"
-                         "<handconfig handshape=\"flat\" extfidir=\"o\" palmor=\"l\"/>"
-                         "<handconstellation contact=\"touch\"><location_hand location=\"palm\"/>"
-                         "<location_hand location=\"palm\"/></handconstellation>"
-                         "<directedmotion direction=\"o\"/></sign_manual></hamgestural_sign></sigml>";
+  const std::string path = one_sign(dir, kSymmetric,
+                                      "<handconfig handshape=\"flat\" extfidir=\"o\" palmor=\"l\"/>"
+                                      "<handconstellation contact=\"touch\"><location_hand location=\"palm\"/>"
+                                      "<location_hand location=\"palm\"/></handconstellation>"
+                                      "<directedmotion direction=\"o\"/>");
   auto r = run_zebc({"import-sigml", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Place @PA(w) at @PA(s)\n"), std::string::npos) << r.out;
@@ -102,10 +110,9 @@ TEST(ImportSigml, AHandOnTheOtherIsCarriedNotMovedTwice) {
 // I of fingerspelling); fingerplay bends the extended fingers two by two.
 TEST(ImportSigml, SpecialFingersAndFingerPlay) {
   TempDir dir;
-  const std::string path = dir / "fingers.sigml";
-  std::ofstream(path) << "<sigml><hamgestural_sign gloss=\"F\"><sign_manual>"
-                         "<handconfig handshape=\"finger2\" specialfingers=\"5\" extfidir=\"u\" palmor=\"l\"/>"
-                         "<location_bodyarm location=\"chest\"/><fingerplay/></sign_manual></hamgestural_sign></sigml>";
+  const std::string path = one_sign(dir, "",
+                                      "<handconfig handshape=\"finger2\" specialfingers=\"5\" extfidir=\"u\" palmor=\"l\"/>"
+                                      "<location_bodyarm location=\"chest\"/><fingerplay/>");
   auto r = run_zebc({"import-sigml", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* line : {"#HN_I_closed(s)", "#HN_L_straight(s)", "#HN_L_bent(s)", "// fingerplay"})
@@ -193,7 +200,7 @@ TEST(ImportSigml, CorpusImportsWithoutAnErrorOfItsOwnAndChecksClean) {
   const std::size_t at = r.out.find("translated fully");
   ASSERT_NE(at, std::string::npos) << r.out;
   const double full = std::stod(r.out.substr(r.out.find('(', at) + 1));
-  EXPECT_GE(full, 85.0) << r.out;
+  EXPECT_GE(full, 90.0) << r.out;  // the goal
   auto check = run_zebc({"check", "--no-solve", out.path().string()}, 600);
   EXPECT_EQ(check.exit_code, 0) << check.err.substr(0, 2000);
 }
