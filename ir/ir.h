@@ -25,6 +25,7 @@
 #include <variant>
 #include <vector>
 
+#include "frontend/sigml/non_manual.h"
 #include "frontend/source/source_range.h"
 
 namespace zebc::ir {
@@ -161,6 +162,15 @@ struct DepBinding {
 
 enum class Handedness : std::uint8_t { Right, Left };  // which side the strong hand is
 
+// A sign translated from SiGML (docs/sigml.md): where it came from, and what
+// the original carries that the Zebedee sign does not animate or translate.
+struct ImportedFrom {
+  SourceRange range;  // the `hamgestural_sign` element in the original file
+  std::string gloss;
+  std::vector<sigml::NonManualFeature> non_manual;
+  std::vector<std::string> not_translated;  // "element `fingerplay`", ... (one per occurrence)
+};
+
 struct Sign {
   std::string name;
   SourceRange range;
@@ -170,6 +180,7 @@ struct Sign {
   std::vector<Transition> transitions;   // transitions[i] joins key_postures[i] and [i+1]
   std::vector<Constraint> constraints;
   std::vector<Expr> exprs;
+  std::optional<ImportedFrom> imported;  // a sign read from a `.sigml` file
 
   const Expr& expr(ExprId id) const { return exprs[id.index]; }
   const Constraint& constraint(ConstraintId id) const { return constraints[id.index]; }

@@ -198,7 +198,24 @@ class Writer {
     const std::vector<KeyPostureTime> times = key_posture_times(s);
     j["key_postures"] = json::array();
     for (const compile::SolvedKeyPosture& k : solved.key_postures) j["key_postures"].push_back(key_posture(s, k, times));
+    if (s.imported) j["imported"] = imported(*s.imported);
     return j;
+  }
+
+  // A sign read from SiGML: its origin, its non-manual features (carried,
+  // not animated) and what the translation left out (docs/sigml.md).
+  json imported(const ir::ImportedFrom& from) const {
+    json features = json::array();
+    for (const sigml::NonManualFeature& f : from.non_manual) {
+      json attributes = json::object();
+      for (const auto& [name, value] : f.attributes) attributes[name] = value;
+      features.push_back({{"tier", f.tier}, {"feature", f.feature}, {"attributes", std::move(attributes)}, {"animated", false}});
+    }
+    return {{"notation", "sigml"},
+            {"gloss", from.gloss},
+            {"range", text_or_null(range(from.range))},
+            {"non_manual", std::move(features)},
+            {"not_translated", from.not_translated}};
   }
 
   json key_posture(const ir::Sign& s, const compile::SolvedKeyPosture& k,

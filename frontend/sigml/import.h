@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frontend/diagnostics/engine.h"
+#include "frontend/sigml/non_manual.h"
 #include "frontend/source/source_manager.h"
 
 namespace zebc::sigml {
@@ -29,6 +30,7 @@ struct ImportedSign {
   // What was left out, one entry per occurrence: "element `fingerplay`",
   // "attribute `specialfingers`", "value `mainbend=\"410\"`".
   std::vector<std::string> missing;
+  std::vector<NonManualFeature> non_manual;
 };
 
 struct ImportedFile {

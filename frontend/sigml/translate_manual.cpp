@@ -23,23 +23,34 @@ bool non_manual_element(std::string_view name) {
   return std::find(std::begin(kNonManual), std::end(kNonManual), name) != std::end(kNonManual);
 }
 
+// The tier a non-manual element belongs to: its nearest `*_tier` ancestor
+// (or itself).
+std::string tier_of(pugi::xml_node e) {
+  for (pugi::xml_node t = e; t; t = t.parent()) {
+    const std::string_view name = t.name();
+    if (name.ends_with("_tier")) return std::string(name);
+  }
+  return e.name();
+}
+
 }  // namespace
 
-// Non-manual features: kept in the header comment, reported once (a note).
+// Non-manual features: kept with the sign (its header comment and the
+// outputs' `imported` object), reported once (a note).
 void Translator::nonmanual(pugi::xml_node n) {
-  std::vector<std::string> features;
+  std::vector<NonManualFeature> features;
   for (const pugi::xpath_node& found : n.select_nodes(".//*")) {
     const pugi::xml_node e = found.node();
     if (!non_manual_element(e.name())) {
       unknown_element(e, "`sign_nonmanual`");
       continue;
     }
-    std::vector<std::string> values;
-    for (pugi::xml_attribute a : e.attributes()) values.push_back(fmt::format("{}={}", a.name(), a.value()));
-    if (!values.empty()) features.push_back(fmt::format("{} {}", e.name(), fmt::join(values, " ")));
+    NonManualFeature f{tier_of(e), e.name(), {}};
+    for (pugi::xml_attribute a : e.attributes()) f.attributes.emplace_back(a.name(), a.value());
+    if (!f.attributes.empty()) features.push_back(std::move(f));
   }
   if (features.empty()) return;
-  non_manual_ = features;
+  sign_->non_manual = std::move(features);
   auto d = diag::Diagnostic::make(diag::Code::SigmlNonManual,
                                   fmt::format("the non-manual features of `{}` are kept as a comment, not animated",
                                               sign_->gloss),
@@ -51,8 +62,15 @@ std::vector<std::string> Translator::header(const ImportedSign& sign) const {
   std::vector<std::string> lines = {
       fmt::format("[{}] imported from {} by `zebc import-sigml`", sign.gloss, sources_.display_name(file_)),
       "(gestural SiGML, HamNoSys 4; docs/sigml.md says how each element is read)."};
-  if (!non_manual_.empty())
-    lines.push_back(fmt::format("Non-manual, not animated: {}.", fmt::join(non_manual_, "; ")));
+  if (!sign.non_manual.empty()) {
+    std::vector<std::string> features;
+    for (const NonManualFeature& f : sign.non_manual) {
+      std::string text = f.feature;
+      for (const auto& [name, value] : f.attributes) text += fmt::format(" {}={}", name, value);
+      features.push_back(std::move(text));
+    }
+    lines.push_back(fmt::format("Non-manual, not animated: {}.", fmt::join(features, "; ")));
+  }
   if (!sign.missing.empty()) lines.push_back(fmt::format("Not translated: {}.", fmt::join(sign.missing, "; ")));
   return lines;
 }
@@ -150,7 +168,6 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
   draft.gloss = out.gloss;
   current = Posture{};
   started_ = false;
-  non_manual_.clear();
   constellation_ = {};
   check_attributes(sign, {"gloss"});
   bool any_manual = false;

@@ -100,7 +100,6 @@ class Translator {
   ImportedSign* sign_ = nullptr;
   bool started_ = false;  // the first key posture has been written
   std::array<HandSite, 2> constellation_;  // the sites of the last handconstellation
-  std::vector<std::string> non_manual_;   // the sign's non-manual features, for its header
   std::set<std::pair<std::ptrdiff_t, std::string>> reported_;  // (element offset, attribute) already reported
 };
 

@@ -1,6 +1,7 @@
 // lower_file: the vocabulary, the loader, the overrides, then each sequence.
 #include "ir/sema/lower.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -125,8 +126,34 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
 // Zebedee text, one file registered beside the XML as `PATH.zbd`, so that
 // every command takes `.sigml` as it takes `.zbd`. The importer's own
 // diagnostics point into the XML.
-static FileId translate_sigml(FileId xml, SourceManager& sources, diag::DiagnosticEngine& diags) {
-  return sources.add_file(sources.name(xml) + ".zbd", sigml::joined_text(sigml::import_file(sources, xml, diags)));
+struct TranslatedSigml {
+  FileId file;
+  sigml::ImportedFile imported;
+};
+static TranslatedSigml translate_sigml(FileId xml, SourceManager& sources, diag::DiagnosticEngine& diags) {
+  sigml::ImportedFile imported = sigml::import_file(sources, xml, diags);
+  const FileId file = sources.add_file(sources.name(xml) + ".zbd", sigml::joined_text(imported));
+  return {file, std::move(imported)};
+}
+
+// Each lowered sign learns the SiGML sign it was translated from: the one
+// whose text (in joined_text's order) holds the sign's range.
+static void attach_origins(ir::Module& module, const sigml::ImportedFile& imported) {
+  std::vector<std::pair<std::uint32_t, const sigml::ImportedSign*>> starts;
+  std::uint32_t offset = 0;
+  for (const sigml::ImportedSign& sign : imported.signs) {
+    if (sign.coverage == sigml::Coverage::None) continue;
+    if (!starts.empty()) offset += 1;  // the blank line between two
+    starts.emplace_back(offset, &sign);
+    offset += static_cast<std::uint32_t>(sign.zebedee.size());
+  }
+  for (ir::Sign& sign : module.signs) {
+    auto after = std::upper_bound(starts.begin(), starts.end(), sign.range.begin,
+                                  [](std::uint32_t at, const auto& start) { return at < start.first; });
+    if (after == starts.begin()) continue;
+    const sigml::ImportedSign& from = *std::prev(after)->second;
+    sign.imported = ir::ImportedFrom{from.range, from.gloss, from.non_manual, from.missing};
+  }
 }
 
 std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions& options, SourceManager& sources,
@@ -140,7 +167,12 @@ std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions
     diags.report(diag::Diagnostic::make(code, fmt::format("cannot read `{}`: {}", e.path, e.reason)));
     return std::nullopt;
   }
-  if (sigml::is_sigml_path(path)) return lower_loaded(translate_sigml(*r.file, sources, diags), options, sources, diags);
+  if (sigml::is_sigml_path(path)) {
+    const TranslatedSigml translated = translate_sigml(*r.file, sources, diags);
+    std::optional<ir::Module> module = lower_loaded(translated.file, options, sources, diags);
+    if (module) attach_origins(*module, translated.imported);
+    return module;
+  }
   return lower_loaded(*r.file, options, sources, diags);
 }
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/json_schema.h"
 #include "tests/support/process.h"
 #include "tests/support/temp_dir.h"
 
@@ -17,6 +18,7 @@ namespace fs = std::filesystem;
 using zebc::testing::read_file;
 using zebc::testing::run_zebc;
 using zebc::testing::TempDir;
+using zebc::testing::validate_json;
 
 namespace {
 
@@ -188,6 +190,38 @@ TEST(ImportSigml, CheckReadsSigmlDirectlyInEveryFormat) {
   auto junit = run_zebc({"check", "--no-solve", "--format", "junit", data("one_hand.sigml")});
   EXPECT_EQ(junit.exit_code, 0) << junit.err;
   EXPECT_NE(junit.out.find("TEST_POINT"), std::string::npos) << junit.out;
+}
+
+// The non-manual tiers are not animated but carried: the JSON output of a
+// `.sigml` names each feature with its tier and attributes, the sign's XML
+// range, and what the translation left out; the output still validates.
+TEST(ImportSigml, CompiledJsonCarriesTheNonManualFeaturesAndTheOrigin) {
+  TempDir dir;
+  const std::string path = dir / "nm.sigml";
+  std::ofstream(path) << "<sigml>\n<hamgestural_sign gloss=\"NM\">\n<sign_nonmanual>\n"
+                      << "<mouthing_tier><mouth_picture picture=\"nm\"/></mouthing_tier>\n"
+                      << "<head_tier><head_movement movement=\"NO\" size=\"big\"/></head_tier>\n</sign_nonmanual>\n"
+                      << "<sign_manual><handconfig handshape=\"flat\"/><handconfig extfidir=\"u\"/>"
+                      << "<handconfig palmor=\"l\"/><location_bodyarm location=\"chest\"/>"
+                      << "<directedmotion direction=\"o\" zigzag_style=\"wavy\"/></sign_manual>\n"
+                      << "</hamgestural_sign>\n</sigml>\n";
+  const std::string out = dir / "nm.json";
+  auto r = run_zebc({"compile", path, "--format", "json", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string document = read_file(out);
+  auto [status, messages] = validate_json(std::string(ZEBC_SOURCE_DIR) + "/docs/output.schema.json", document);
+  EXPECT_EQ(status, 0) << messages;
+  const nlohmann::json imported = nlohmann::json::parse(document)["signs"][0]["imported"];
+  EXPECT_EQ(imported["gloss"], "NM");
+  EXPECT_EQ(imported["range"].get<std::string>().rfind(path + ":2:1", 0), 0u) << imported.dump();
+  ASSERT_EQ(imported["non_manual"].size(), 2u) << imported.dump();
+  EXPECT_EQ(imported["non_manual"][0]["tier"], "mouthing_tier");
+  EXPECT_EQ(imported["non_manual"][0]["attributes"]["picture"], "nm");
+  EXPECT_EQ(imported["non_manual"][1]["feature"], "head_movement");
+  EXPECT_EQ(imported["non_manual"][1]["attributes"]["movement"], "NO");
+  EXPECT_EQ(imported["non_manual"][1]["animated"], false);
+  ASSERT_EQ(imported["not_translated"].size(), 1u) << imported.dump();
+  EXPECT_NE(imported["not_translated"][0].get<std::string>().find("zigzag_style"), std::string::npos);
 }
 
 TEST(ImportSigml, CorpusImportsWithoutAnErrorOfItsOwnAndChecksClean) {
