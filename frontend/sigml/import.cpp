@@ -5,6 +5,7 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cctype>
 
 #include <fmt/format.h>
@@ -37,11 +38,42 @@ void not_gestural(const SourceManager& sources, FileId file, pugi::xml_node at, 
                                       point_at(file, offset, sources.contents(file).size())));
 }
 
+std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    lines.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  return lines;
+}
+
+bool blank(std::string_view line) { return line.find_first_not_of(" \t\r") == std::string_view::npos; }
+
+// The origins of `before`'s lines carried to the same lines laid out in
+// `after`: the layout changes spaces and blank lines, not the order of the
+// others. When the counts differ (a layout that split or joined lines), the
+// whole sign is from its element.
+std::vector<SourceRange> laid_out_origins(const ImportedSign& sign, std::string_view before, std::string_view after) {
+  std::vector<SourceRange> kept;
+  const std::vector<std::string_view> was = lines_of(before), now = lines_of(after);
+  for (std::size_t i = 0; i < was.size() && i < sign.line_origins.size(); ++i)
+    if (!blank(was[i])) kept.push_back(sign.line_origins[i]);
+  std::vector<SourceRange> out;
+  std::size_t next = 0;
+  for (std::string_view line : now) out.push_back(blank(line) || next >= kept.size() ? SourceRange{} : kept[next++]);
+  const auto non_blank = static_cast<std::size_t>(std::count_if(now.begin(), now.end(), [](auto l) { return !blank(l); }));
+  if (non_blank != kept.size()) out.assign(now.size(), SourceRange{});
+  if (!out.empty()) out.front() = sign.range;
+  return out;
+}
+
 // The sign's text in the canonical layout; an internal error if it does not
 // parse (the importer wrote something that is not Zebedee).
 void lay_out(ImportedSign& sign, diag::DiagnosticEngine& diags) {
   const format::Result r = format::format_text(sign.gloss, sign.zebedee);
   if (r.status == format::Result::Status::Ok) {
+    sign.line_origins = laid_out_origins(sign, sign.zebedee, r.text);
     sign.zebedee = r.text;
     return;
   }
@@ -68,6 +100,34 @@ std::string joined_text(const ImportedFile& file) {
   for (const ImportedSign& sign : file.signs)
     if (sign.coverage != Coverage::None) text += (text.empty() ? "" : "\n") + sign.zebedee;
   return text;
+}
+
+std::vector<std::uint32_t> sign_offsets(const ImportedFile& file) {
+  std::vector<std::uint32_t> offsets;
+  std::uint32_t at = 0;
+  for (const ImportedSign& sign : file.signs) {
+    if (sign.coverage == Coverage::None) continue;
+    if (!offsets.empty()) at += 1;  // the blank line between two (joined_text)
+    offsets.push_back(at);
+    at += static_cast<std::uint32_t>(sign.zebedee.size());
+  }
+  return offsets;
+}
+
+std::vector<TextOrigin> joined_origins(const ImportedFile& file) {
+  std::vector<TextOrigin> origins;
+  const std::vector<std::uint32_t> offsets = sign_offsets(file);
+  std::size_t written = 0;
+  for (const ImportedSign& sign : file.signs) {
+    if (sign.coverage == Coverage::None) continue;
+    std::uint32_t at = offsets[written++];
+    const std::vector<std::string_view> lines = lines_of(sign.zebedee);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (i < sign.line_origins.size() && sign.line_origins[i].valid()) origins.push_back({at, sign.line_origins[i]});
+      at += static_cast<std::uint32_t>(lines[i].size() + 1);
+    }
+  }
+  return origins;
 }
 
 ImportedFile import_file(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags) {

@@ -31,6 +31,9 @@ struct ImportedSign {
   // "attribute `specialfingers`", "value `mainbend=\"410\"`".
   std::vector<std::string> missing;
   std::vector<NonManualFeature> non_manual;
+  // Per line of `zebedee`, the element it came from (invalid: from what
+  // came before it).
+  std::vector<SourceRange> line_origins;
 };
 
 struct ImportedFile {
@@ -48,5 +51,15 @@ bool is_sigml_path(std::string_view path);
 // The file's signs as one Zebedee text, a blank line between two: what
 // `zebc check FILE.sigml` reads as `FILE.sigml.zbd` and `import-sigml` prints.
 std::string joined_text(const ImportedFile& file);
+
+// Where each sign written in joined_text starts in it (the signs whose
+// coverage is not None, in order).
+std::vector<std::uint32_t> sign_offsets(const ImportedFile& file);
+
+// Where the parts of joined_text came from in the XML, ascending: each
+// statement from the element that set it, each key posture and the
+// transition into it from the element that made it, the rest of a sign
+// from its `hamgestural_sign`.
+std::vector<TextOrigin> joined_origins(const ImportedFile& file);
 
 }  // namespace zebc::sigml

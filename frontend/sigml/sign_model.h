@@ -84,6 +84,11 @@ struct Handshape {
   bool modified() const;
 };
 
+// A hand's kinds of statement, HandState's fields in the order they are
+// written.
+enum class Field : std::uint8_t { Shape, FingerDir, PalmDir, Place };
+constexpr std::size_t kFieldCount = 4;
+
 struct HandState {
   Handshape shape;
   std::optional<Vec> finger_dir;   // extfidir (DIR!palm)
@@ -92,6 +97,10 @@ struct HandState {
   std::optional<Vec> palm_dir;
   bool palm_absolute = false;
   std::optional<Placement> place;
+  // Per Field, the element that last changed its statement (where that
+  // statement's diagnostics go); invalid for what no element gave (the
+  // signing space of a hand never placed).
+  std::array<SourceRange, kFieldCount> origin;
 };
 
 // The way the palm faces (NRM!palm). HamNoSys writes the palm orientation as
@@ -128,6 +137,7 @@ struct Step {
   Posture posture;
   double hold = 0;  // the key posture's duration
   std::string comment;  // what made it: "directedmotion d"
+  SourceRange origin;   // the element that made it (its diagnostics go there)
 };
 
 struct SignDraft {
@@ -140,7 +150,23 @@ struct SignDraft {
 // A key posture's statements (to tell two postures apart).
 std::string posture_text(const Posture& p);
 
-// The sign as Zebedee source (not yet in the canonical layout).
-std::string zebedee_text(const SignDraft& sign);
+// The lines of one hand's statements, per Field (the handshape's comment and
+// macro calls, `Orient DIR!palm`, `Orient NRM!palm`, `Place`), each empty
+// when the hand has no such statement.
+std::array<std::vector<std::string>, kFieldCount> hand_statements(const HandState& state, Hand h);
+
+// A Zebedee text with, per line, where it came from (invalid: from what
+// came before it).
+struct OriginText {
+  std::string text;
+  std::vector<SourceRange> line_origins;
+  void line(std::string s, SourceRange from);  // s without its newline
+};
+
+// The sign as Zebedee source (not yet in the canonical layout), each line
+// with the element it came from: a statement from the element that set it
+// (from the motion, when the motion changed it), a key posture and the
+// transition into it from the element that made it, the rest from `sign`.
+OriginText zebedee_text(const SignDraft& draft, SourceRange sign);
 
 }  // namespace zebc::sigml

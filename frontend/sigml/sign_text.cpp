@@ -46,31 +46,45 @@ std::string extent_text(const HandState& state) {
   return fmt::format(" + <{} | {}>", direction_text(*state.place->body_out), number_text(k));
 }
 
-void write_hand(std::string& out, const HandState& state, Hand h) {
-  if (!state.shape.base.empty()) {
-    out += fmt::format("    // {}\n", handshape_comment(state.shape));
-    for (const std::string& call : handshape_calls(state.shape)) out += fmt::format("    {}\n", with_hand(call, h));
-  }
-  if (state.finger_dir)
-    out += fmt::format("    Orient DIR!palm({}) along {}\n", hand_arg(h), direction_text(*state.finger_dir));
-  if (auto n = palm_normal(state))
-    out += fmt::format("    Orient NRM!palm({}) along {}\n", hand_arg(h), direction_text(*n));
-  if (state.place)
-    out += fmt::format("    Place {} at {}{}\n", state.place->part.text(h), state.place->target.text(h),
-                       extent_text(state));
-}
-
-void write_transition(std::string& out, const Step& step) {
-  out += fmt::format("  TRANSITION({}) {{\n", number_text(step.transition.duration));
-  if (step.transition.accel != 0) out += fmt::format("    Accel {}\n", number_text(step.transition.accel));
+void write_transition(OriginText& out, const Step& step) {
+  out.line(fmt::format("  TRANSITION({}) {{", number_text(step.transition.duration)), step.origin);
+  if (step.transition.accel != 0) out.line(fmt::format("    Accel {}", number_text(step.transition.accel)), {});
   for (Hand h : {Hand::Strong, Hand::Weak}) {
     const auto& arc = step.transition.arc[static_cast<int>(h)];
     const HandState& state = step.posture.hand(h);
     if (!arc || arc->zero() || !state.place || !step.posture.is_active(h)) continue;
-    out += fmt::format("    Arc {} : <{} | {}>\n", state.place->part.text(h), direction_text(arc->unit()),
-                       number_text(arc->norm()));
+    out.line(fmt::format("    Arc {} : <{} | {}>", state.place->part.text(h), direction_text(arc->unit()),
+                         number_text(arc->norm())),
+             {});
   }
-  out += "  }\n";
+  out.line("  }", {});
+}
+
+// Where a hand's statement in `step` goes: the element that set it, unless
+// the step's motion changed it since `before` (then the motion).
+SourceRange statement_origin(const Step& step, const Step* before, Hand h, std::size_t field,
+                             const std::vector<std::string>& lines) {
+  const SourceRange set = step.posture.hand(h).origin[field];
+  if (before != nullptr && before->posture.is_active(h)) {
+    const HandState& was = before->posture.hand(h);
+    const bool changed = hand_statements(was, h)[field] != lines;
+    if (changed && was.origin[field] == set && step.origin.valid()) return step.origin;
+  }
+  return set.valid() ? set : step.origin;
+}
+
+void write_key_posture(OriginText& out, const Step& step, const Step* before) {
+  out.line("", {});
+  out.line(fmt::format("  KEY_POSTURE({}) {{  // {}", number_text(step.hold), step.comment), step.origin);
+  for (Hand h : {Hand::Strong, Hand::Weak}) {
+    if (!step.posture.is_active(h)) continue;
+    const auto statements = hand_statements(step.posture.hand(h), h);
+    for (std::size_t f = 0; f < kFieldCount; ++f) {
+      const SourceRange from = statement_origin(step, before, h, f, statements[f]);
+      for (const std::string& line : statements[f]) out.line("    " + line, from);
+    }
+  }
+  out.line("  }", {});
 }
 
 // ` + <DIR | LENGTH>`, or nothing for a zero offset.
@@ -142,33 +156,60 @@ std::string Point::text(Hand placed) const {
   return out;
 }
 
-std::string posture_text(const Posture& p) {
-  std::string out;
-  for (Hand h : {Hand::Strong, Hand::Weak})
-    if (p.is_active(h)) write_hand(out, p.hand(h), h);
+std::array<std::vector<std::string>, kFieldCount> hand_statements(const HandState& state, Hand h) {
+  std::array<std::vector<std::string>, kFieldCount> out;
+  if (!state.shape.base.empty()) {
+    auto& shape = out[static_cast<std::size_t>(Field::Shape)];
+    shape.push_back(fmt::format("// {}", handshape_comment(state.shape)));
+    for (const std::string& call : handshape_calls(state.shape)) shape.push_back(with_hand(call, h));
+  }
+  if (state.finger_dir)
+    out[static_cast<std::size_t>(Field::FingerDir)].push_back(
+        fmt::format("Orient DIR!palm({}) along {}", hand_arg(h), direction_text(*state.finger_dir)));
+  if (auto n = palm_normal(state))
+    out[static_cast<std::size_t>(Field::PalmDir)].push_back(
+        fmt::format("Orient NRM!palm({}) along {}", hand_arg(h), direction_text(*n)));
+  if (state.place)
+    out[static_cast<std::size_t>(Field::Place)].push_back(fmt::format(
+        "Place {} at {}{}", state.place->part.text(h), state.place->target.text(h), extent_text(state)));
   return out;
 }
 
-std::string zebedee_text(const SignDraft& sign) {
+std::string posture_text(const Posture& p) {
   std::string out;
-  for (const std::string& line : sign.header) out += line.empty() ? "//\n" : fmt::format("// {}\n", line);
-  out += fmt::format("\nSEQUENCE \"{}\"\n", quoted(sign.gloss));
-  std::string body;
-  for (std::size_t i = 0; i < sign.steps.size(); ++i) {
-    const Step& step = sign.steps[i];
+  for (Hand h : {Hand::Strong, Hand::Weak}) {
+    if (!p.is_active(h)) continue;
+    for (const std::vector<std::string>& lines : hand_statements(p.hand(h), h))
+      for (const std::string& line : lines) out += line + "\n";
+  }
+  return out;
+}
+
+void OriginText::line(std::string s, SourceRange from) {
+  text += s;
+  text += '\n';
+  line_origins.push_back(from);
+}
+
+OriginText zebedee_text(const SignDraft& draft, SourceRange sign) {
+  OriginText out;
+  for (const std::string& line : draft.header) out.line(line.empty() ? "//" : "// " + line, sign);
+  out.line("", {});
+  out.line(fmt::format("SEQUENCE \"{}\"", quoted(draft.gloss)), {});
+  OriginText body;
+  for (std::size_t i = 0; i < draft.steps.size(); ++i) {
+    const Step& step = draft.steps[i];
     if (i > 0) write_transition(body, step);
-    body += fmt::format("\n  KEY_POSTURE({}) {{  // {}\n", number_text(step.hold), step.comment);
-    for (Hand h : {Hand::Strong, Hand::Weak})
-      if (step.posture.is_active(h)) write_hand(body, step.posture.hand(h), h);
-    body += "  }\n";
+    write_key_posture(body, step, i > 0 ? &draft.steps[i - 1] : nullptr);
   }
   // Only the dependencies the sign reads (an offset a later motion took back
   // is no longer there).
-  for (const auto& [name, dep] : sign.deps)
-    if (body.find(fmt::format("[{}]", name)) != std::string::npos)
-      out += fmt::format("  DEP {} = {}  // {}\n", name, number_text(dep.first), dep.second);
-  out += body;
-  out += fmt::format("End \"{}\"\n", quoted(sign.gloss));
+  for (const auto& [name, dep] : draft.deps)
+    if (body.text.find(fmt::format("[{}]", name)) != std::string::npos)
+      out.line(fmt::format("  DEP {} = {}  // {}", name, number_text(dep.first), dep.second), {});
+  out.text += body.text;
+  out.line_origins.insert(out.line_origins.end(), body.line_origins.begin(), body.line_origins.end());
+  out.line(fmt::format("End \"{}\"", quoted(draft.gloss)), sign);
   return out;
 }
 

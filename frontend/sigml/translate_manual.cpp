@@ -82,8 +82,20 @@ bool Translator::is_posture_item(pugi::xml_node e) const {
   return false;
 }
 
-// `only`: the one hand a split motion's target is for.
+// `only`: the one hand a split motion's target is for. Each statement the
+// element changes is marked as its (HandState::origin).
 void Translator::posture_item(pugi::xml_node e, std::optional<Hand> only) {
+  const Posture before = current;
+  read_posture_item(e, only);
+  for (Hand h : {Hand::Strong, Hand::Weak}) {
+    const auto was = hand_statements(before.hand(h), h);
+    const auto now = hand_statements(current.hand(h), h);
+    for (std::size_t f = 0; f < kFieldCount; ++f)
+      if (was[f] != now[f]) current.hand(h).origin[f] = element_range(e);
+  }
+}
+
+void Translator::read_posture_item(pugi::xml_node e, std::optional<Hand> only) {
   const std::string_view n = e.name();
   if (n == "handconfig") handconfig(e, current, only);
   else if (n == "split_handconfig") split_handconfig(e, current);
@@ -95,16 +107,18 @@ void Translator::posture_item(pugi::xml_node e, std::optional<Hand> only) {
 
 // The first key posture: every hand in use placed (in the signing space when
 // the SiGML gives no location).
-void Translator::start() {
+// Its diagnostics go to its first hand configuration or location, or to
+// `fallback` (the first motion) when there is none.
+void Translator::start(SourceRange fallback) {
   if (started_) return;
   for (Hand h : {Hand::Strong, Hand::Weak})
     if (current.is_active(h)) place_default(current, h);
-  draft.steps.push_back(Step{{}, current, kFirstHold, "the initial posture"});
+  draft.steps.push_back(Step{{}, current, kFirstHold, "the initial posture", first_item_.valid() ? first_item_ : fallback});
   started_ = true;
 }
 
 void Translator::motion_item(pugi::xml_node e) {
-  start();
+  start(element_range(e));
   for (Step& s : motion(e, current)) {
     current = s.posture;
     draft.steps.push_back(std::move(s));
@@ -124,11 +138,12 @@ void Translator::manual(pugi::xml_node m) {
       manual(c);
     } else if (is_posture_item(c)) {
       if (!started_) {
+        if (!first_item_.valid()) first_item_ = element_range(c);
         posture_item(c);
         continue;
       }
       posture_item(c);
-      draft.steps.push_back(Step{{}, current, 0, fmt::format("`{}`", c.name())});
+      draft.steps.push_back(Step{{}, current, 0, fmt::format("`{}`", c.name()), element_range(c)});
     } else {
       motion_item(c);
     }
@@ -168,6 +183,7 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
   draft.gloss = out.gloss;
   current = Posture{};
   started_ = false;
+  first_item_ = {};
   constellation_ = {};
   check_attributes(sign, {"gloss"});
   bool any_manual = false;
@@ -191,10 +207,12 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
     sign_ = nullptr;
     return out;
   }
-  start();
+  start(out.range);
   draft.steps.back().hold = kLastHold;
   draft.header = header(out);
-  out.zebedee = zebedee_text(draft);
+  OriginText text = zebedee_text(draft, out.range);
+  out.zebedee = std::move(text.text);
+  out.line_origins = std::move(text.line_origins);
   sign_ = nullptr;
   return out;
 }

@@ -124,7 +124,7 @@ std::vector<Step> Translator::directed(pugi::xml_node e, const Posture& from, st
   const double units = distance(length.dep).units;
   const std::string_view curve_size = e.attribute("curve_size").value();
   const double bulge = units * (curve_size == "small" ? 0.15 : curve_size == "big" ? 0.45 : 0.3);
-  Step step{timed(e, kMoveTime), from, 0, fmt::format("directedmotion {}", e.attribute("direction").value())};
+  Step step{timed(e, kMoveTime), from, 0, fmt::format("directedmotion {}", e.attribute("direction").value()), {}};
   const std::vector<Hand> hands = hands_of(symmetry, only);
   for (Hand h : hands) {
     HandState& s = step.posture.hand(h);
@@ -171,7 +171,7 @@ std::vector<Step> Translator::circular(pugi::xml_node e, const Posture& from, st
     Vec from_start = s0 * (std::cos(th1) - 1) + t * std::sin(th1);
     if (from_start.norm() < 1e-9) from_start = {};
     const Vec outward = s0 * std::cos(mid) + t * std::sin(mid);
-    Step step{timed(e, kQuarterTime), p, 0, fmt::format("circularmotion {}, quarter {}", e.attribute("axis").value(), q)};
+    Step step{timed(e, kQuarterTime), p, 0, fmt::format("circularmotion {}, quarter {}", e.attribute("axis").value(), q), {}};
     const std::vector<Hand> hands = hands_of(symmetry, only);
     for (Hand h : hands) {
       HandState& s = step.posture.hand(h);
@@ -212,7 +212,7 @@ std::vector<Step> Translator::wrist(pugi::xml_node e, const Posture& from, std::
   std::vector<Step> steps;
   Posture p = from;
   for (const auto& w : turns) {
-    Step step{timed(e, kWristTime), p, 0, fmt::format("wristmotion {}", motion)};
+    Step step{timed(e, kWristTime), p, 0, fmt::format("wristmotion {}", motion), {}};
     for (Hand h : hands_of(symmetry, only)) {
       const HandState& start = from.hand(h);
       HandState& s = step.posture.hand(h);
@@ -242,7 +242,7 @@ std::vector<Step> Translator::finger_play(pugi::xml_node e, const Posture& from,
   check_attributes(e, {"fast", "slow", "halt", "speed"}, {"digits"});
   std::vector<Step> steps;
   for (int phase = 0; phase < 3; ++phase) {
-    Step step{timed(e, kWristTime), from, 0, "fingerplay"};
+    Step step{timed(e, kWristTime), from, 0, "fingerplay", {}};
     for (Hand h : hands_of(symmetry, only)) {
       Handshape& shape = step.posture.hand(h).shape;
       const std::array<std::string, 4> states = finger_states_of(shape);
@@ -256,7 +256,7 @@ std::vector<Step> Translator::finger_play(pugi::xml_node e, const Posture& from,
 
 std::vector<Step> Translator::hold(pugi::xml_node e, const Posture& from) {
   check_attributes(e, {});
-  return {Step{timed({}, kMoveTime), from, 0, "nomotion"}};
+  return {Step{timed({}, kMoveTime), from, 0, "nomotion", {}}};
 }
 
 // A motion to a target: the motions inside it, then the target's hand
@@ -271,7 +271,7 @@ std::vector<Step> Translator::targeted(pugi::xml_node e, const Posture& from, st
     else steps = combine(steps, motion(c, from, only), from);
   }
   const bool moved = !steps.empty();
-  if (!moved) steps.push_back(Step{timed(e, kMoveTime), from, 0, "tgt_motion"});
+  if (!moved) steps.push_back(Step{timed(e, kMoveTime), from, 0, "tgt_motion", {}});
   Posture end = steps.back().posture;
   const Posture saved = current;
   current = end;
@@ -352,10 +352,10 @@ std::vector<Step> Translator::repeated(pugi::xml_node e, const Posture& from, st
   std::vector<Step> steps = body;
   if (kind == "once") return steps;
   const bool back_at_start = posture_text(body.back().posture) == posture_text(from);
-  const Step back{timed({}, kReturnTime), from, 0, fmt::format("rpt_motion {}: back to the start", kind)};
+  const Step back{timed({}, kReturnTime), from, 0, fmt::format("rpt_motion {}: back to the start", kind), {}};
   if (kind == "reverse") {
     for (std::size_t i = body.size() - 1; i-- > 0;)
-      steps.push_back(Step{body[i + 1].transition, body[i].posture, 0, "rpt_motion reverse"});
+      steps.push_back(Step{body[i + 1].transition, body[i].posture, 0, "rpt_motion reverse", {}});
     steps.push_back(back);
     return steps;
   }
@@ -379,9 +379,9 @@ std::vector<Step> Translator::split(pugi::xml_node e, const Posture& from) {
   std::vector<Step> b = c.size() > 1 ? motion(c[1], from, Hand::Weak) : std::vector<Step>{};
   std::vector<Step> steps;
   for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-    const Step& sa = a.empty() ? Step{{}, from, 0, ""} : a[std::min(i, a.size() - 1)];
-    const Step& sb = b.empty() ? Step{{}, from, 0, ""} : b[std::min(i, b.size() - 1)];
-    Step s = i < a.size() ? sa : Step{sb.transition, sa.posture, 0, sa.comment};
+    const Step& sa = a.empty() ? Step{{}, from, 0, "", {}} : a[std::min(i, a.size() - 1)];
+    const Step& sb = b.empty() ? Step{{}, from, 0, "", {}} : b[std::min(i, b.size() - 1)];
+    Step s = i < a.size() ? sa : Step{sb.transition, sa.posture, 0, sa.comment, sa.origin};
     s.posture.hands[1] = sb.posture.hands[1];
     s.posture.active[1] = sb.posture.active[1] || sa.posture.active[1];
     s.transition.arc[1] = i < b.size() ? sb.transition.arc[1] : std::nullopt;
@@ -391,7 +391,16 @@ std::vector<Step> Translator::split(pugi::xml_node e, const Posture& from) {
   return steps;
 }
 
+// Each step of a motion comes from the innermost motion element that made
+// it (a repeat's or a sequence's steps from their own motions).
 std::vector<Step> Translator::motion(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
+  std::vector<Step> steps = motion_steps(e, from, only);
+  for (Step& s : steps)
+    if (!s.origin.valid()) s.origin = element_range(e);
+  return steps;
+}
+
+std::vector<Step> Translator::motion_steps(pugi::xml_node e, const Posture& from, std::optional<Hand> only) {
   const std::string_view n = e.name();
   if (n == "directedmotion") return directed(e, from, only);
   if (n == "circularmotion") return circular(e, from, only);

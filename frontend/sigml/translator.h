@@ -50,9 +50,10 @@ class Translator {
   // ---- the manual part (translate_manual.cpp)
   void manual(pugi::xml_node sign_manual);
   void posture_item(pugi::xml_node e, std::optional<Hand> only = {});
+  void read_posture_item(pugi::xml_node e, std::optional<Hand> only);
   bool is_posture_item(pugi::xml_node e) const;
   void motion_item(pugi::xml_node e);
-  void start();
+  void start(SourceRange fallback);
   void out_of_phase(std::size_t first_step);
   void nonmanual(pugi::xml_node n);
   std::vector<std::string> header(const ImportedSign& sign) const;
@@ -76,6 +77,7 @@ class Translator {
 
   // ---- motions (translate_motion.cpp): each returns the steps it adds after `from`
   std::vector<Step> motion(pugi::xml_node e, const Posture& from, std::optional<Hand> only = {});
+  std::vector<Step> motion_steps(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::optional<Vec> between_directions(pugi::xml_node e, const char* name);
   std::vector<Step> directed(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
   std::vector<Step> circular(pugi::xml_node e, const Posture& from, std::optional<Hand> only);
@@ -99,6 +101,7 @@ class Translator {
   diag::DiagnosticEngine& diags_;
   ImportedSign* sign_ = nullptr;
   bool started_ = false;  // the first key posture has been written
+  SourceRange first_item_;  // the initial posture's first element
   std::array<HandSite, 2> constellation_;  // the sites of the last handconstellation
   std::set<std::pair<std::ptrdiff_t, std::string>> reported_;  // (element offset, attribute) already reported
 };

@@ -18,6 +18,7 @@ struct SourceManager::File {
   std::string display_name;  // empty: `name`
   std::string contents;
   std::vector<std::uint32_t> line_starts;  // offset of the first byte of each line
+  std::vector<TextOrigin> origins;         // a translation's (add_translation)
 };
 
 SourceManager::SourceManager() = default;
@@ -35,6 +36,21 @@ FileId SourceManager::add_file(std::string name, std::string contents) {
     if (c[i] == '\n') f->line_starts.push_back(static_cast<std::uint32_t>(i + 1));
   files_.push_back(std::move(f));
   return FileId{static_cast<std::uint32_t>(files_.size() - 1)};
+}
+
+FileId SourceManager::add_translation(std::string name, std::string contents, std::vector<TextOrigin> origins) {
+  const FileId id = add_file(std::move(name), std::move(contents));
+  files_.back()->origins = std::move(origins);
+  return id;
+}
+
+std::optional<SourceRange> SourceManager::origin(SourceRange r) const {
+  if (!r.valid() || r.file.index >= files_.size()) return std::nullopt;
+  const std::vector<TextOrigin>& origins = files_[r.file.index]->origins;
+  auto after = std::upper_bound(origins.begin(), origins.end(), r.begin,
+                                [](std::uint32_t at, const TextOrigin& o) { return at < o.begin; });
+  if (after == origins.begin()) return std::nullopt;
+  return std::prev(after)->from;
 }
 
 LoadResult SourceManager::load_file(const std::string& path) {

@@ -38,6 +38,14 @@ struct LoadResult {
   std::optional<LoadError> error;
 };
 
+// Where a part of a translated file came from: from offset `begin` of the
+// translation on (up to the next origin's), the text was made from `from`,
+// a range of another file (a SiGML sign's Zebedee from its XML elements).
+struct TextOrigin {
+  std::uint32_t begin = 0;
+  SourceRange from;
+};
+
 class SourceManager {
  public:
   SourceManager();
@@ -48,6 +56,12 @@ class SourceManager {
   // Registers an in-memory buffer under `name` (the name printed in
   // diagnostics). Contents larger than 4 GiB - 1 are truncated.
   FileId add_file(std::string name, std::string contents);
+  // A file made from others by a translation (`origins` ascending by
+  // `begin`): diagnostics in it are reported where its text came from.
+  FileId add_translation(std::string name, std::string contents, std::vector<TextOrigin> origins);
+  // The range `r` came from, when r's file is a translation and an origin
+  // covers r's start.
+  std::optional<SourceRange> origin(SourceRange r) const;
 
   // Reads `path` from disk; `path` as given becomes the file's name.
   LoadResult load_file(const std::string& path);

@@ -132,26 +132,22 @@ struct TranslatedSigml {
 };
 static TranslatedSigml translate_sigml(FileId xml, SourceManager& sources, diag::DiagnosticEngine& diags) {
   sigml::ImportedFile imported = sigml::import_file(sources, xml, diags);
-  const FileId file = sources.add_file(sources.name(xml) + ".zbd", sigml::joined_text(imported));
+  const FileId file =
+      sources.add_translation(sources.name(xml) + ".zbd", sigml::joined_text(imported), sigml::joined_origins(imported));
   return {file, std::move(imported)};
 }
 
 // Each lowered sign learns the SiGML sign it was translated from: the one
 // whose text (in joined_text's order) holds the sign's range.
 static void attach_origins(ir::Module& module, const sigml::ImportedFile& imported) {
-  std::vector<std::pair<std::uint32_t, const sigml::ImportedSign*>> starts;
-  std::uint32_t offset = 0;
-  for (const sigml::ImportedSign& sign : imported.signs) {
-    if (sign.coverage == sigml::Coverage::None) continue;
-    if (!starts.empty()) offset += 1;  // the blank line between two
-    starts.emplace_back(offset, &sign);
-    offset += static_cast<std::uint32_t>(sign.zebedee.size());
-  }
+  std::vector<const sigml::ImportedSign*> written;
+  for (const sigml::ImportedSign& sign : imported.signs)
+    if (sign.coverage != sigml::Coverage::None) written.push_back(&sign);
+  const std::vector<std::uint32_t> starts = sigml::sign_offsets(imported);
   for (ir::Sign& sign : module.signs) {
-    auto after = std::upper_bound(starts.begin(), starts.end(), sign.range.begin,
-                                  [](std::uint32_t at, const auto& start) { return at < start.first; });
+    const auto after = std::upper_bound(starts.begin(), starts.end(), sign.range.begin);
     if (after == starts.begin()) continue;
-    const sigml::ImportedSign& from = *std::prev(after)->second;
+    const sigml::ImportedSign& from = *written[static_cast<std::size_t>(after - starts.begin() - 1)];
     sign.imported = ir::ImportedFrom{from.range, from.gloss, from.non_manual, from.missing};
   }
 }

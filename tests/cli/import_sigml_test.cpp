@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -222,6 +224,36 @@ TEST(ImportSigml, CompiledJsonCarriesTheNonManualFeaturesAndTheOrigin) {
   EXPECT_EQ(imported["non_manual"][1]["animated"], false);
   ASSERT_EQ(imported["not_translated"].size(), 1u) << imported.dump();
   EXPECT_NE(imported["not_translated"][0].get<std::string>().find("zigzag_style"), std::string::npos);
+}
+
+// The diagnostics of the Zebedee stages (here, solving) are placed in the
+// XML, at the element that made the statement (the location for the first
+// key posture, the motion for the second, which moved the hand), with the
+// translation's line as a note; none points into the unwritten
+// `.sigml.zbd`, in text or SARIF.
+TEST(ImportSigml, SolvingDiagnosticsPointIntoTheXml) {
+  auto text = run_zebc({"check", data("unreachable.sigml")});
+  std::istringstream lines(text.err);
+  int located = 0;
+  std::set<int> xml_lines;
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t colon = line.find(": warning[");
+    if (colon == std::string::npos || line.rfind("<stdlib>", 0) == 0) continue;
+    ++located;
+    EXPECT_EQ(line.find(".sigml.zbd:"), std::string::npos) << line;
+    const std::size_t at = line.find("unreachable.sigml:");
+    ASSERT_NE(at, std::string::npos) << line;
+    xml_lines.insert(std::stoi(line.substr(at + std::string("unreachable.sigml:").size())));
+  }
+  EXPECT_GT(located, 0) << text.err;
+  for (int l : xml_lines) EXPECT_TRUE(l >= 5 && l <= 9) << l << "\n" << text.err;  // the manual part's elements
+  EXPECT_TRUE(xml_lines.count(9)) << text.err;  // the directed motion's key posture
+  EXPECT_NE(text.err.find("note: in the Zebedee translation"), std::string::npos) << text.err;
+  auto sarif = run_zebc({"check", "--format", "sarif", data("unreachable.sigml")});
+  for (const nlohmann::json& r : nlohmann::json::parse(sarif.out)["runs"][0]["results"]) {
+    const std::string uri = r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"];
+    EXPECT_TRUE(uri.ends_with("unreachable.sigml") || uri.rfind("<stdlib>", 0) == 0) << uri;
+  }
 }
 
 TEST(ImportSigml, CorpusImportsWithoutAnErrorOfItsOwnAndChecksClean) {

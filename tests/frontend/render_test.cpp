@@ -122,3 +122,27 @@ TEST(Engine, CountsAndForwards) {
   }
   EXPECT_EQ(n, 2);
 }
+
+// A diagnostic in a translated file is reported where its text came from,
+// the translation's range kept as the first note; a fix-it of the
+// translation is dropped (it would edit a file the user does not have).
+TEST(Engine, PlacesADiagnosticOfATranslationAtItsOrigin) {
+  SourceManager sm;
+  const FileId xml = sm.add_file("s.sigml", "<a/>\n<b/>\n");
+  const SourceRange a{xml, 0, 2}, b{xml, 5, 7};
+  const FileId zbd = sm.add_translation("s.sigml.zbd", "one\ntwo\nthree\n", {{0, a}, {8, b}});
+  DiagnosticEngine e(sm);
+  Diagnostic d = Diagnostic::make(Code::UnexpectedToken, "m", SourceRange{zbd, 9, 11});
+  d.fixit({FixIt::Kind::Remove, SourceRange{zbd, 9, 11}, "", "remove it"});
+  e.report(std::move(d));
+  e.report(Diagnostic::make(Code::UnexpectedToken, "m", SourceRange{zbd, 4, 5}));
+  e.report(Diagnostic::make(Code::UnexpectedToken, "m", SourceRange{xml, 5, 6}));
+  const Diagnostic& first = e.diagnostics()[0];
+  EXPECT_EQ(*first.range, b);
+  ASSERT_FALSE(first.notes.empty());
+  EXPECT_EQ(*first.notes[0].range, (SourceRange{zbd, 9, 11}));
+  EXPECT_TRUE(first.fixits.empty());
+  EXPECT_EQ(*e.diagnostics()[1].range, a);  // "two" is still from the first origin
+  EXPECT_EQ(*e.diagnostics()[2].range, (SourceRange{xml, 5, 6}));  // not a translation: as it was
+  EXPECT_TRUE(e.diagnostics()[2].notes.empty());
+}

@@ -83,3 +83,20 @@ TEST(SourceManager, ReportsUnreadableFiles) {
   ASSERT_TRUE(r.error.has_value());
   EXPECT_EQ(r.error->kind, LoadErrorKind::Unreadable);
 }
+
+// A translation's ranges map to the origin whose start is the last at or
+// before theirs; a file that is no translation, or text before the first
+// origin, maps to nothing.
+TEST(SourceManager, ATranslationKnowsWhereItsTextCameFrom) {
+  SourceManager sm;
+  const FileId xml = sm.add_file("s.sigml", "<sigml/>");
+  const SourceRange first{xml, 0, 1}, second{xml, 2, 3};
+  const FileId zbd = sm.add_translation("s.sigml.zbd", "ab\ncd\nef\n", {{3, first}, {6, second}});
+  EXPECT_EQ(sm.contents(zbd), "ab\ncd\nef\n");
+  EXPECT_FALSE(sm.origin(SourceRange{zbd, 1, 2}).has_value());
+  EXPECT_EQ(*sm.origin(SourceRange{zbd, 3, 4}), first);
+  EXPECT_EQ(*sm.origin(SourceRange{zbd, 5, 6}), first);
+  EXPECT_EQ(*sm.origin(SourceRange{zbd, 7, 8}), second);
+  EXPECT_FALSE(sm.origin(SourceRange{xml, 0, 1}).has_value());
+  EXPECT_FALSE(sm.origin(SourceRange{}).has_value());
+}

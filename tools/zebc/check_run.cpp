@@ -19,8 +19,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Where a range came from, for a translated file (a `.sigml`'s Zebedee), as
+// its diagnostics say.
 std::string location(const SourceManager& sources, SourceRange r) {
   if (!r.valid()) return "";
+  if (const std::optional<SourceRange> from = sources.origin(r)) r = *from;
   LineColumn lc = sources.line_column(r.file, r.begin);
   return fmt::format("{}:{}:{}", sources.display_name(r.file), lc.line, lc.column);
 }
