@@ -80,13 +80,13 @@ std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, 
 
   const double total = sign_duration(sign);
   std::string out = fmt::format("<g class=\"sign\">\n");
-  out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"20\" font-weight=\"bold\" fill=\"#111\">[{}]</text>\n",
-                     kMargin, top + 22, xml_escape(sign.name));
+  // The line after the name flows from it (a tspan): no estimate of the
+  // bold name's width can hold for every font and gloss.
   out += fmt::format(
-      "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"#444\">{} key posture{}, {:.2f} s; {}-handed signer</text>\n",
-      kMargin + 24 + 13.5 * static_cast<double>(sign.name.size()), top + 22, solved.key_postures.size(),
-      solved.key_postures.size() == 1 ? "" : "s", total * o.time_unit_s,
-      sign.handedness == ir::Handedness::Right ? "right" : "left");
+      "<text x=\"{:.1f}\" y=\"{:.1f}\"><tspan font-size=\"20\" font-weight=\"bold\" fill=\"#111\">[{}]</tspan>"
+      "<tspan dx=\"12\" font-size=\"12\" fill=\"#444\">{} key posture{}, {:.2f} s; {}-handed signer</tspan></text>\n",
+      kMargin, top + 22, xml_escape(sign.name), solved.key_postures.size(), solved.key_postures.size() == 1 ? "" : "s",
+      total * o.time_unit_s, sign.handedness == ir::Handedness::Right ? "right" : "left");
   out += legend(kMargin, top + 46);
 
   const std::vector<KeyPostureTime> times = key_posture_times(sign);

@@ -77,7 +77,7 @@ TEST(ZebcCompile, EveryExampleCompilesToJsonAndSvgAndTheJsonValidates) {
     EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << f;
     EXPECT_NE(svg.find("</svg>\n"), std::string::npos) << f;
     for (const json& s : j["signs"])
-      EXPECT_NE(svg.find(">[" + s["name"].get<std::string>() + "]</text>"), std::string::npos) << f << s["name"];
+      EXPECT_NE(svg.find(">[" + s["name"].get<std::string>() + "]</tspan>"), std::string::npos) << f << s["name"];
   }
   // Nothing else was left in the folder (no temporary file).
   EXPECT_EQ(out.entries(), 5 * files.size());
@@ -250,7 +250,7 @@ TEST(ZebcCompile, SvgSheetShowsEveryKeyPostureWithFrontAndSideViewsAndTimes) {
   EXPECT_EQ(count("<g class=\"view front\">"), 4u);
   EXPECT_EQ(count("<g class=\"view side\">"), 4u);
   EXPECT_EQ(count(">hands, front</text>"), 2u);
-  EXPECT_NE(svg.find(">[immeuble]</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">[immeuble]</tspan>"), std::string::npos);
   EXPECT_NE(svg.find("t = 0.00 s"), std::string::npos);
   EXPECT_NE(svg.find("t = 0.40 s, holds 0.20 s"), std::string::npos);
   // Both sides drawn in their colours, and a head.
