@@ -16,22 +16,23 @@ using P = ZebedeeParser;
 // Which block a statement list belongs to; decides what is allowed in it.
 enum class Block { KeyPosture, Transition, Macro };
 
+}  // namespace
+
 class Builder {
  public:
-  Builder(Reporter& r, std::size_t max_depth) : r_(r), max_depth_(max_depth) {}
-
-  ast::File build(P::FileContext* tree) {
+  Builder(Reporter& r, std::size_t max_depth) : r_(r), max_depth_(max_depth) {
     file_.file = r_.file();
     file_.range = r_.range(0u, static_cast<std::uint32_t>(r_.text().size()));
-    if (tree == nullptr) return std::move(file_);
-    for (auto* item : tree->item()) {
-      if (item == nullptr) continue;
-      if (auto* u = item->useDecl()) file_.items.push_back(use(u));
-      else if (auto* s = item->sequence()) file_.items.push_back(sequence(s));
-      else if (auto* m = item->macro()) file_.items.push_back(macro(m));
-    }
-    return std::move(file_);
   }
+
+  void add(P::ItemContext* item) {
+    if (item == nullptr) return;
+    if (auto* u = item->useDecl()) file_.items.push_back(use(u));
+    else if (auto* s = item->sequence()) file_.items.push_back(sequence(s));
+    else if (auto* m = item->macro()) file_.items.push_back(macro(m));
+  }
+
+  ast::File finish() { return std::move(file_); }
 
  private:
   // ------------------------------------------------------------ alternatives
@@ -567,11 +568,17 @@ class Builder {
   bool reported_depth_ = false;
 };
 
-}  // namespace
+AstBuilder::AstBuilder(Reporter& reporter, std::size_t max_depth)
+    : builder_(std::make_unique<Builder>(reporter, max_depth)) {}
+AstBuilder::~AstBuilder() = default;
+void AstBuilder::add(ZebedeeParser::ItemContext* item) { builder_->add(item); }
+ast::File AstBuilder::finish() { return builder_->finish(); }
 
 ast::File build_ast(ZebedeeParser::FileContext* tree, Reporter& reporter, std::size_t max_depth) {
-  Builder b(reporter, max_depth);
-  return b.build(tree);
+  AstBuilder b(reporter, max_depth);
+  if (tree != nullptr)
+    for (auto* item : tree->item()) b.add(item);
+  return b.finish();
 }
 
 }  // namespace zebc::parse::detail

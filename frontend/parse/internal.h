@@ -3,11 +3,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "frontend/parse/antlr.h"
 #include "frontend/ast/ast.h"
@@ -43,6 +45,14 @@ class Reporter {
   void flush();
 
   std::size_t errors() const { return errors_; }
+  // What has been reported so far, to take back what a parse that is then
+  // redone reported (parse_file's fast path).
+  struct Mark {
+    std::size_t pending = 0, errors = 0;
+    bool too_many = false;
+  };
+  Mark mark() const { return {pending_.size(), errors_, too_many_}; }
+  void rollback(const Mark& m);
   FileId file() const { return file_; }
   std::string_view text() const { return sm_.contents(file_); }
   // The range of a token; conjured tokens (error recovery) get the point
@@ -115,7 +125,23 @@ std::vector<std::unique_ptr<antlr4::Token>> check_tokens(std::vector<std::unique
 bool check_depth(const std::vector<std::unique_ptr<antlr4::Token>>& tokens, std::size_t max_depth,
                  Reporter& reporter);
 
-// Parse tree -> AST, reporting the structural errors the grammar lets through.
+// Parse tree -> AST, reporting the structural errors the grammar lets
+// through, an item at a time (an item's parse tree may be freed once it is
+// added).
+class AstBuilder {
+ public:
+  AstBuilder(Reporter& reporter, std::size_t max_depth);
+  ~AstBuilder();
+  AstBuilder(const AstBuilder&) = delete;
+  AstBuilder& operator=(const AstBuilder&) = delete;
+  void add(ZebedeeParser::ItemContext* item);
+  ast::File finish();
+
+ private:
+  std::unique_ptr<class Builder> builder_;
+};
+
+// The whole tree at once.
 ast::File build_ast(ZebedeeParser::FileContext* tree, Reporter& reporter, std::size_t max_depth);
 
 }  // namespace zebc::parse::detail

@@ -37,6 +37,12 @@ void Reporter::flush() {
   }
 }
 
+void Reporter::rollback(const Mark& m) {
+  pending_.resize(m.pending);
+  errors_ = m.errors;
+  too_many_ = m.too_many;
+}
+
 SourceRange Reporter::range(std::uint32_t begin, std::uint32_t end) const {
   auto size = static_cast<std::uint32_t>(text().size());
   if (begin > size) begin = size;
@@ -56,88 +62,140 @@ SourceRange Reporter::range(const antlr4::Token* t, std::uint32_t fallback) cons
 
 }  // namespace detail
 
+namespace {
+
+using namespace detail;
+
+// The tokens the parser reads, ending with an explicit end-of-file token
+// (ListTokenSource refuses an empty list); nothing after a NestingTooDeep.
+struct Lexed {
+  std::vector<std::unique_ptr<antlr4::Token>> tokens;
+  // Where errors at the end of the file point: just after the last token,
+  // or at a comment still open at the end (where the file really ends).
+  std::uint32_t end_offset = 0;
+};
+
+std::optional<Lexed> lex(ByteStream& input, ZebedeeLexer& lexer, std::uint32_t size, Reporter& reporter,
+                         std::size_t max_depth) {
+  lexer.removeErrorListeners();
+  std::optional<std::uint32_t> unclosed_comment;
+  Lexed out;
+  out.tokens = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
+  if (!check_depth(out.tokens, max_depth, reporter)) return std::nullopt;
+  if (!out.tokens.empty()) out.end_offset = static_cast<std::uint32_t>(out.tokens.back()->getStopIndex() + 1);
+  if (unclosed_comment) out.end_offset = *unclosed_comment;
+  out.tokens.push_back(std::make_unique<antlr4::CommonToken>(
+      std::pair<antlr4::TokenSource*, antlr4::CharStream*>(&lexer, &input), antlr4::Token::EOF,
+      antlr4::Token::DEFAULT_CHANNEL, size, size == 0 ? 0 : size - 1));
+  return out;
+}
+
+void use_sll(ZebedeeParser& parser) {
+  parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+}
+
+// The fast path: SLL prediction (no full-context lookahead), an item at a
+// time, each item's parse tree freed once its AST is built (a large file's
+// whole tree was most of what it cost: measured, bench/parse_bench). SLL
+// predicts within a rule only, so an item is parsed as it would be inside
+// the file. Nothing, with what it reported taken back, at the first syntax
+// error or at the error limit: the file is then parsed whole.
+std::optional<ast::File> parse_items(antlr4::CommonTokenStream& stream, ZebedeeParser& parser, Reporter& reporter,
+                                     std::size_t max_depth) {
+  const Reporter::Mark before = reporter.mark();
+  try {
+    use_sll(parser);
+    AstBuilder builder(reporter, max_depth);
+    while (stream.LA(1) != antlr4::Token::EOF) {
+      builder.add(parser.item());
+      const std::size_t next = stream.index();
+      parser.reset();  // frees the item's tree, and rewinds the stream
+      stream.seek(next);
+    }
+    return builder.finish();
+  } catch (const antlr4::ParseCancellationException&) {
+  } catch (const StopParsing&) {
+  }
+  reporter.rollback(before);
+  stream.seek(0);
+  parser.reset();
+  return std::nullopt;
+}
+
+// The whole file: SLL, giving up at the first syntax error without
+// reporting anything; only a file that fails is parsed again, from the
+// start, with full LL and the recovering strategy. The grammar has no
+// ambiguity, so a successful SLL parse builds the same tree as LL, and a
+// failing file gets exactly the diagnostics of a single LL parse.
+ast::File parse_whole(antlr4::CommonTokenStream& stream, ZebedeeParser& parser, Reporter& reporter,
+                      std::uint32_t end_offset, std::size_t max_depth) {
+  use_sll(parser);
+  ZebedeeParser::FileContext* tree = nullptr;
+  try {
+    tree = parser.file();
+  } catch (const antlr4::ParseCancellationException&) {
+    tree = nullptr;
+  }
+  if (tree == nullptr) {
+    stream.seek(0);
+    parser.reset();
+    auto strategy = std::make_shared<ErrorStrategy>(reporter);
+    strategy->set_end_offset(end_offset);
+    parser.setErrorHandler(strategy);
+    parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::LL);
+    tree = parser.file();
+  }
+  return build_ast(tree, reporter, max_depth);
+}
+
+ast::File parse_tokens(const SourceManager& sources, FileId file, Reporter& reporter, const ParseOptions& options,
+                       const ast::File& empty) {
+  ByteStream input(sources.contents(file));
+  ZebedeeLexer lexer(&input);
+  std::optional<Lexed> lexed = lex(input, lexer, empty.range.end, reporter, options.max_depth);
+  if (!lexed) return empty;
+  antlr4::ListTokenSource source(std::move(lexed->tokens));
+  antlr4::CommonTokenStream stream(&source);
+  ZebedeeParser parser(&stream);
+  parser.removeErrorListeners();
+  if (std::optional<ast::File> ast = parse_items(stream, parser, reporter, options.max_depth)) return std::move(*ast);
+  return parse_whole(stream, parser, reporter, lexed->end_offset, options.max_depth);
+}
+
+}  // namespace
+
+// Every failure is a diagnostic: the input's (syntax, the error limit), or
+// the parser's own (out of memory, an ANTLR failure), Z0005.
 ast::File parse_file(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags,
                      const ParseOptions& options) {
-  using namespace detail;
   Reporter reporter(sources, file, diags, options.max_errors == 0 ? 1 : options.max_errors);
   auto size = static_cast<std::uint32_t>(sources.contents(file).size());
   ast::File empty;
   empty.file = file;
   empty.range = {file, 0, size};
+  auto internal = [&](std::string message) {
+    reporter.flush();
+    diags.report(diag::Diagnostic::make(diag::Code::InternalError, std::move(message), SourceRange{file, 0, 0}));
+    return empty;
+  };
   // One ANTLR parse at a time (internal.h). Parsing is a small part of a
   // compile, and callers may still parse from several threads.
   std::lock_guard<std::mutex> lock(antlr_mutex());
   try {
-    ByteStream input(sources.contents(file));
-    ZebedeeLexer lexer(&input);
-    lexer.removeErrorListeners();
-    std::optional<std::uint32_t> unclosed_comment;
-    auto tokens = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
-    if (!check_depth(tokens, options.max_depth, reporter)) {
-      reporter.flush();
-      return empty;
-    }
-
-    std::uint32_t end_offset = 0;
-    if (!tokens.empty()) end_offset = static_cast<std::uint32_t>(tokens.back()->getStopIndex() + 1);
-    // Errors at the end of a file whose end is inside a comment point at the
-    // comment: that is where the file really ends.
-    if (unclosed_comment) end_offset = *unclosed_comment;
-    // An explicit end-of-file token: ListTokenSource refuses an empty list.
-    auto eof = std::make_unique<antlr4::CommonToken>(
-        std::pair<antlr4::TokenSource*, antlr4::CharStream*>(&lexer, &input), antlr4::Token::EOF,
-        antlr4::Token::DEFAULT_CHANNEL, size, size == 0 ? 0 : size - 1);
-    tokens.push_back(std::move(eof));
-    antlr4::ListTokenSource source(std::move(tokens));
-    antlr4::CommonTokenStream stream(&source);
-    ZebedeeParser parser(&stream);
-    parser.removeErrorListeners();
-    // Two stages: SLL prediction (no full-context lookahead), giving up at the
-    // first syntax error without reporting anything; only a file that fails
-    // is parsed again, from the start, with full LL and the recovering
-    // strategy. The grammar has no ambiguity, so a successful SLL parse builds
-    // the same tree as LL, and a failing file gets exactly the diagnostics of
-    // a single LL parse.
-    parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
-    parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
-    ZebedeeParser::FileContext* tree = nullptr;
-    try {
-      tree = parser.file();
-    } catch (const antlr4::ParseCancellationException&) {
-      tree = nullptr;
-    }
-    if (tree == nullptr) {
-      stream.seek(0);
-      parser.reset();
-      auto strategy = std::make_shared<ErrorStrategy>(reporter);
-      strategy->set_end_offset(end_offset);
-      parser.setErrorHandler(strategy);
-      parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::LL);
-      tree = parser.file();
-    }
-    ast::File ast = build_ast(tree, reporter, options.max_depth);
+    ast::File ast = parse_tokens(sources, file, reporter, options, empty);
     reporter.flush();
     return ast;
   } catch (const StopParsing&) {
     reporter.flush();
     return empty;
   } catch (const std::bad_alloc&) {
-    reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::InternalError,
-                                        "out of memory while parsing this file", SourceRange{file, 0, 0}));
-    return empty;
+    return internal("out of memory while parsing this file");
   } catch (const std::exception& e) {
     // An ANTLR failure we did not foresee: still a diagnostic, not a crash.
-    reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::InternalError,
-                                        fmt::format("the parser gave up: {}", e.what()),
-                                        SourceRange{file, 0, 0}));
-    return empty;
+    return internal(fmt::format("the parser gave up: {}", e.what()));
   } catch (...) {
-    reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::InternalError, "the parser gave up on this file",
-                                        SourceRange{file, 0, 0}));
-    return empty;
+    return internal("the parser gave up on this file");
   }
 }
 
