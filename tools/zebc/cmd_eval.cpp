@@ -21,7 +21,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -114,60 +116,90 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
   std::filesystem::rename(tmp, path);
 }
 
-int run_eval(std::span<const std::string> args) {
-  if (std::find(args.begin(), args.end(), "--realism") != args.end()) return run_eval_realism(args);
-  std::string examples = "examples", handshapes = "tests/eval/handshapes.zbd", seeds_text, hs_text, svg;
+// What the command was asked for, parsed and checked.
+struct EvalRun {
+  std::string examples = "examples", handshapes = "tests/eval/handshapes.zbd", svg;
+  int seeds = 100, hs_solves = 10;
+  sema::LowerOptions options;
+  solver::SolverParams params;
+  std::optional<SolverModels> models;
+};
+
+std::optional<int> positive(const std::string& text, int fallback) {
+  if (text.empty()) return fallback;
+  try {
+    const int v = std::stoi(text);
+    if (v >= 1) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// The run, or the exit code when the arguments are not usable.
+std::variant<EvalRun, int> parse_eval_args(std::span<const std::string> args) {
+  EvalRun run;
+  std::string seeds_text, hs_text;
   SemaArgs sema_args;
   SolverArgs solver_args;
   ArgParser ap("eval", "eval [--examples DIR] [--handshapes FILE] [--seeds S] [--hs-solves K] [--svg FILE]\n"
                        "       zebc eval --realism [PATH...] [--worst K] [--svg FILE] [--json]");
-  ap.option("--examples", &examples, "DIR", "where the seven signs' files are (default examples)");
-  ap.option("--handshapes", &handshapes, "FILE", "one sign per handshape (default tests/eval/handshapes.zbd)");
+  ap.option("--examples", &run.examples, "DIR", "where the seven signs' files are (default examples)");
+  ap.option("--handshapes", &run.handshapes, "FILE", "one sign per handshape (default tests/eval/handshapes.zbd)");
   ap.option("--seeds", &seeds_text, "S", "solves per sign, seeds 1..S (default 100)");
   ap.option("--hs-solves", &hs_text, "K", "solves per handshape (default 10)");
-  ap.option("--svg", &svg, "FILE", "draw the comparison as an SVG chart");
+  ap.option("--svg", &run.svg, "FILE", "draw the comparison as an SVG chart");
   add_solver_options(ap, solver_args);
   add_sema_options(ap, sema_args);
   if (auto code = ap.parse(args)) return *code;
-  int seeds = 100, hs_solves = 10;
-  try {
-    if (!seeds_text.empty()) seeds = std::stoi(seeds_text);
-    if (!hs_text.empty()) hs_solves = std::stoi(hs_text);
-  } catch (const std::exception&) {
+  const std::optional<int> seeds = positive(seeds_text, 100), hs_solves = positive(hs_text, 10);
+  if (!seeds || !hs_solves) {
     std::cerr << "zebc eval: error: --seeds and --hs-solves take a positive integer\n";
     return kExitUsage;
   }
-  if (seeds < 1 || hs_solves < 1) {
-    std::cerr << "zebc eval: error: --seeds and --hs-solves take a positive integer\n";
-    return kExitUsage;
-  }
+  run.seeds = *seeds;
+  run.hs_solves = *hs_solves;
   auto options = lower_options("eval", sema_args);
-  if (!options) return kExitUsage;
-  auto params = solver_params("eval", solver_args);
-  if (!params) return kExitUsage;
-  const std::optional<SolverModels> models = load_solver_models("eval", options->stdlib_dir, solver_args);
-  if (!models) return kExitUsage;
-  const skeleton::Model& model = models->model();
-  const solver::Comfort& comfort = models->comfort;
+  auto params = options ? solver_params("eval", solver_args) : std::nullopt;
+  if (!options || !params) return kExitUsage;
+  run.options = *options;
+  run.params = *params;
+  run.models = load_solver_models("eval", options->stdlib_dir, solver_args);
+  if (!run.models) return kExitUsage;
+  return run;
+}
 
-  // The seven signs.
+// A file lowered quietly (`zebc check` is where to read its diagnostics);
+// nothing, after saying why, when it cannot be read.
+std::optional<ir::Module> lower_quietly(const std::string& path, const EvalRun& run, bool& errors) {
+  SourceManager sources;
+  diag::DiagnosticEngine quiet(sources);
+  auto module = ir::lower_and_check(path, run.options, sources, quiet);
+  errors = quiet.has_errors();
+  if (!module) {
+    const std::string why = quiet.diagnostics().empty() ? "it cannot be read" : quiet.diagnostics().front().message;
+    std::cerr << fmt::format("zebc eval: error: {}\n", why);
+  }
+  return module;
+}
+
+// The seven signs x run.seeds solves: the comparison's first rows, or the
+// exit code when a sign does not compile.
+std::variant<std::vector<Row>, int> evaluate_signs(const EvalRun& run, std::size_t& solutions) {
   std::vector<double> ik, comforts, constraint_scores;
-  std::size_t accepted_explore = 0, accepted_descent = 0, solutions = 0;
+  std::size_t accepted_explore = 0, accepted_descent = 0;
   for (const std::string& name : compile::thesis_evaluation_signs()) {
-    const std::string path = (std::filesystem::path(examples) / (name + ".zbd")).string();
-    SourceManager sources;
-    diag::DiagnosticEngine quiet(sources);  // no consumer: `zebc check` is where to read them
-    auto module = ir::lower_and_check(path, *options, sources, quiet);
+    const std::string path = (std::filesystem::path(run.examples) / (name + ".zbd")).string();
+    bool errors = false;
+    auto module = lower_quietly(path, run, errors);
     if (!module) return kExitUsage;
-    if (quiet.has_errors() || module->signs.empty()) {
+    if (errors || module->signs.empty()) {
       std::cerr << fmt::format("zebc eval: error: {} does not compile (run zebc check {})\n", path, path);
       return kExitInputErrors;
     }
-    for (int seed = 1; seed <= seeds; ++seed) {
-      solver::SolverParams p = *params;
+    for (int seed = 1; seed <= run.seeds; ++seed) {
+      solver::SolverParams p = run.params;
       p.seed = static_cast<std::uint64_t>(seed);
-      const compile::SolvedModule solved = compile::solve_module(model, *module, p, comfort);
-      for (const auto& s : solved.signs) {
+      for (const auto& s : compile::solve_module(run.models->model(), *module, p, run.models->comfort).signs) {
         for (const auto& k : s.key_postures) {
           ik.push_back(k.solution.ik_score);
           comforts.push_back(k.solution.comfort);
@@ -179,7 +211,7 @@ int run_eval(std::span<const std::string> args) {
     }
   }
   const auto n = static_cast<double>(std::max<std::size_t>(1, solutions));
-  std::vector<Row> rows = {
+  return std::vector<Row>{
       {"signs: key postures, IK score >= 0.99", share_at_least(ik, 0.99), 0.70},
       {"signs: key postures, IK score >= 0.95", share_at_least(ik, 0.95), 0.75},
       {"signs: key postures, IK score < 0.5", 1 - share_at_least(ik, 0.5), 0.10},
@@ -193,67 +225,101 @@ int run_eval(std::span<const std::string> args) {
       {"signs: IK score, median", quantile(ik, 0.5), -1, false},
       {"signs: constraint score, minimum", quantile(constraint_scores, 0), -1, false},
   };
+}
 
-  // The handshapes.
+// The handshapes part: its rows, a line per handshape, and a note on what
+// was left out.
+struct HandshapeFigures {
+  std::vector<Row> rows;
   std::vector<std::string> per_handshape;
-  std::vector<double> thumb;
-  std::string hs_note;
-  if (!std::filesystem::exists(handshapes)) {
-    hs_note = fmt::format("handshapes: {} not found: part left out", handshapes);
-  } else {
-    SourceManager sources;
-    diag::DiagnosticEngine quiet(sources);
-    auto module = ir::lower_and_check(handshapes, *options, sources, quiet);
-    if (!module) return kExitUsage;
-    // A sign that did not lower (a macro missing from the stdlib) is not in the module.
-    std::ifstream in(handshapes);
-    std::size_t declared = 0;
-    for (std::string line; std::getline(in, line);) declared += line.rfind("SEQUENCE", 0) == 0;
-    if (module->signs.size() < declared) {
-      hs_note = fmt::format("handshapes: {} of {} signs of {} do not compile (missing macros?): left out",
-                            declared - module->signs.size(), declared, handshapes);
-    }
-    for (std::uint32_t si = 0; si < module->signs.size(); ++si) {
-      std::vector<double> mine;
-      for (int seed = 1; seed <= hs_solves; ++seed) {
-        solver::SolverParams p = *params;
-        p.seed = static_cast<std::uint64_t>(seed);
-        const compile::SolvedSign s = compile::solve_sign(model, module->signs[si], si, p, comfort);
-        for (const auto& k : s.key_postures) {
-          for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
-            if (is_thumb(module->signs[si].constraint(k.problem.ids[c]))) mine.push_back(k.solution.constraints[c].score);
-          }
-        }
-      }
-      thumb.insert(thumb.end(), mine.begin(), mine.end());
-      per_handshape.push_back(fmt::format("  {:<10} thumb constraints {:>4}  median {:.4f}  min {:.4f}",
-                                          module->signs[si].name, mine.size(), quantile(mine, 0.5), quantile(mine, 0)));
-    }
-    if (!thumb.empty()) {
-      rows.push_back({"handshapes: thumb score, minimum", quantile(thumb, 0), 0.694, false});
-      rows.push_back({"handshapes: thumb scores > 0.92", share_at_least(thumb, 0.92 + 1e-12), 0.90});
-      rows.push_back({"handshapes: thumb scores > 0.98", share_at_least(thumb, 0.98 + 1e-12), 0.70});
-      rows.push_back({"handshapes: thumb scores >= 0.98 (goal 100 %)", share_at_least(thumb, 0.98), -1});
-      rows.push_back({"handshapes: thumb score, median", quantile(thumb, 0.5), -1, false});
-    }
-  }
+  std::string note;
+};
 
+// One handshape's thumb constraint scores over run.hs_solves solves.
+std::vector<double> thumb_scores(const EvalRun& run, const ir::Sign& sign, std::uint32_t index) {
+  std::vector<double> mine;
+  for (int seed = 1; seed <= run.hs_solves; ++seed) {
+    solver::SolverParams p = run.params;
+    p.seed = static_cast<std::uint64_t>(seed);
+    const compile::SolvedSign s = compile::solve_sign(run.models->model(), sign, index, p, run.models->comfort);
+    for (const auto& k : s.key_postures)
+      for (std::size_t c = 0; c < k.solution.constraints.size(); ++c)
+        if (is_thumb(sign.constraint(k.problem.ids[c]))) mine.push_back(k.solution.constraints[c].score);
+  }
+  return mine;
+}
+
+// The count of `SEQUENCE`s the file declares (a sign that does not lower,
+// a macro missing from the stdlib, is not in the module).
+std::size_t declared_signs(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t declared = 0;
+  for (std::string line; std::getline(in, line);) declared += line.rfind("SEQUENCE", 0) == 0;
+  return declared;
+}
+
+std::optional<HandshapeFigures> evaluate_handshapes(const EvalRun& run) {
+  HandshapeFigures f;
+  if (!std::filesystem::exists(run.handshapes)) {
+    f.note = fmt::format("handshapes: {} not found: part left out", run.handshapes);
+    return f;
+  }
+  bool errors = false;
+  auto module = lower_quietly(run.handshapes, run, errors);
+  if (!module) return std::nullopt;
+  const std::size_t declared = declared_signs(run.handshapes);
+  if (module->signs.size() < declared)
+    f.note = fmt::format("handshapes: {} of {} signs of {} do not compile (missing macros?): left out",
+                         declared - module->signs.size(), declared, run.handshapes);
+  std::vector<double> thumb;
+  for (std::uint32_t si = 0; si < module->signs.size(); ++si) {
+    const std::vector<double> mine = thumb_scores(run, module->signs[si], si);
+    thumb.insert(thumb.end(), mine.begin(), mine.end());
+    f.per_handshape.push_back(fmt::format("  {:<10} thumb constraints {:>4}  median {:.4f}  min {:.4f}",
+                                          module->signs[si].name, mine.size(), quantile(mine, 0.5), quantile(mine, 0)));
+  }
+  if (thumb.empty()) return f;
+  f.rows = {{"handshapes: thumb score, minimum", quantile(thumb, 0), 0.694, false},
+            {"handshapes: thumb scores > 0.92", share_at_least(thumb, 0.92 + 1e-12), 0.90},
+            {"handshapes: thumb scores > 0.98", share_at_least(thumb, 0.98 + 1e-12), 0.70},
+            {"handshapes: thumb scores >= 0.98 (goal 100 %)", share_at_least(thumb, 0.98), -1},
+            {"handshapes: thumb score, median", quantile(thumb, 0.5), -1, false}};
+  return f;
+}
+
+void print_report(const EvalRun& run, std::size_t solutions, const std::vector<Row>& rows,
+                  const HandshapeFigures& hands) {
   std::cout << fmt::format("zebc eval: the seven signs x {} solves ({} key postures), handshapes x {} solves\n",
-                           seeds, solutions, hs_solves);
+                           run.seeds, solutions, run.hs_solves);
   std::cout << fmt::format("| {:<48} | {:>10} | {:>10} |\n|{:-<50}|{:-<12}|{:-<12}|\n", "figure", "zebc", "thesis", "",
                            "", "");
   for (const Row& r : rows) {
     std::cout << fmt::format("| {:<48} | {:>10} | {:>10} |\n", r.what, cell(r.ours, r.percent, true),
                              cell(r.thesis, r.percent));
   }
-  if (!per_handshape.empty()) {
+  if (!hands.per_handshape.empty()) {
     std::cout << "per handshape:\n";
-    for (const std::string& line : per_handshape) std::cout << line << "\n";
+    for (const std::string& line : hands.per_handshape) std::cout << line << "\n";
   }
-  if (!hs_note.empty()) std::cout << hs_note << "\n";
-  if (!svg.empty()) {
+  if (!hands.note.empty()) std::cout << hands.note << "\n";
+}
+
+int run_eval(std::span<const std::string> args) {
+  if (std::find(args.begin(), args.end(), "--realism") != args.end()) return run_eval_realism(args);
+  auto parsed = parse_eval_args(args);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const EvalRun& run = std::get<EvalRun>(parsed);
+  std::size_t solutions = 0;
+  auto signs = evaluate_signs(run, solutions);
+  if (const int* code = std::get_if<int>(&signs)) return *code;
+  std::vector<Row> rows = std::get<std::vector<Row>>(std::move(signs));
+  const std::optional<HandshapeFigures> hands = evaluate_handshapes(run);
+  if (!hands) return kExitUsage;
+  rows.insert(rows.end(), hands->rows.begin(), hands->rows.end());
+  print_report(run, solutions, rows, *hands);
+  if (!run.svg.empty()) {
     try {
-      write_svg(svg, rows);
+      write_svg(run.svg, rows);
     } catch (const std::exception& e) {
       std::cerr << "zebc eval: error: " << e.what() << "\n";
       return kExitUsage;
