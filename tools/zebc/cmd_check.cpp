@@ -35,6 +35,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -130,74 +131,104 @@ bool check_files(const std::vector<std::string>& files, const CheckSettings& set
   return ok;
 }
 
-int run_check(std::span<const std::string> args) {
-  const auto t0 = std::chrono::steady_clock::now();
+struct CheckArgs {
   std::vector<std::string> paths;
   std::string format = "text";
   bool no_solve = false, werror = false, no_time = false;
-  SemaArgs sema_args;
-  SolverArgs solver_args;
+  SemaArgs sema;
+  SolverArgs solver;
+};
+
+// The arguments, or the exit code when they are not usable.
+std::variant<CheckArgs, int> parse_check_args(std::span<const std::string> args) {
+  CheckArgs a;
   ArgParser ap("check",
                "check PATH... [--jobs N] [--format text|json|sarif|junit] [--werror] [--no-solve] [--no-time] "
                "[solver options] [--dep NAME=EXPR]...");
-  ap.positionals(&paths, "PATH", 1, "Zebedee or SiGML files, or directories searched recursively for *.zbd and *.sigml");
-  ap.flag("--no-solve", &no_solve, "stop before solving: report everything semantic analysis and the IR passes find");
-  ap.option("--format", &format, "text|json|sarif|junit",
+  ap.positionals(&a.paths, "PATH", 1, "Zebedee or SiGML files, or directories searched recursively for *.zbd and *.sigml");
+  ap.flag("--no-solve", &a.no_solve, "stop before solving: report everything semantic analysis and the IR passes find");
+  ap.option("--format", &a.format, "text|json|sarif|junit",
             "report format (text on stderr; json, sarif, junit on stdout)");
-  ap.flag("--werror", &werror, "treat warnings as errors for the exit code (and JUnit failures)");
-  ap.flag("--no-time", &no_time, "leave the time out of the summary and the reports (reproducible output)");
-  add_solver_options(ap, solver_args);
-  add_sema_options(ap, sema_args);
+  ap.flag("--werror", &a.werror, "treat warnings as errors for the exit code (and JUnit failures)");
+  ap.flag("--no-time", &a.no_time, "leave the time out of the summary and the reports (reproducible output)");
+  add_solver_options(ap, a.solver);
+  add_sema_options(ap, a.sema);
   if (auto code = ap.parse(args)) return *code;
-  if (format != "text" && format != "json" && format != "sarif" && format != "junit") {
-    std::cerr << fmt::format("zebc check: error: unknown format `{}` (expected text, json, sarif or junit)\n", format);
+  if (a.format != "text" && a.format != "json" && a.format != "sarif" && a.format != "junit") {
+    std::cerr << fmt::format("zebc check: error: unknown format `{}` (expected text, json, sarif or junit)\n", a.format);
     return kExitUsage;
   }
-  auto options = lower_options("check", sema_args);
-  if (!options) return kExitUsage;
-  auto params = solver_params("check", solver_args);
-  if (!params) return kExitUsage;
+  return a;
+}
 
-  CheckSettings settings;
+// What every file is checked with; `models` holds the skeleton and comfort
+// model it points to. False after reporting an unusable option or stdlib.
+bool check_settings(const CheckArgs& a, CheckSettings& settings, compile::StdlibModels& models) {
+  auto options = lower_options("check", a.sema);
+  auto params = options ? solver_params("check", a.solver) : std::nullopt;
+  if (!options || !params) return false;
   settings.lower = *options;
-  settings.solve = !no_solve;
-  settings.attribute_signs = format == "junit";
-  compile::StdlibModels models;
-  if (settings.solve) {
-    models = compile::load_stdlib_models(options->stdlib_dir);
-    if (!models.error.empty()) {
-      std::cerr << "zebc check: error: " << models.error << "\n";
-      return kExitUsage;
-    }
-    settings.model = &*models.skeleton;
-    settings.comfort = solver_args.no_comfort ? solver::Comfort(solver::neutral_comfort)
-                                              : compile::comfort_hook(*models.skeleton, *models.comfort);
+  settings.params = *params;
+  settings.solve = !a.no_solve;
+  settings.attribute_signs = a.format == "junit";
+  if (!settings.solve) return true;
+  models = compile::load_stdlib_models(options->stdlib_dir);
+  if (!models.error.empty()) {
+    std::cerr << "zebc check: error: " << models.error << "\n";
+    return false;
   }
+  settings.model = &*models.skeleton;
+  settings.comfort = a.solver.no_comfort ? solver::Comfort(solver::neutral_comfort)
+                                         : compile::comfort_hook(*models.skeleton, *models.comfort);
+  return true;
+}
+
+// The report in the asked format on stdout, the summary on stderr; the exit
+// code.
+int finish_check(const CheckArgs& a, const CheckRun& run, bool ok, bool io_failure) {
+  const CheckTotals t = totals(run);
+  if (a.format == "json") std::cout << json_report(run, t).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (a.format == "sarif") std::cout << sarif_report(run) << "\n";
+  if (a.format == "junit") std::cout << junit_report(run, t);
+  std::cout.flush();
+  std::cerr << summary_text(run, t);
+  if (!ok || io_failure || t.io_failure || !std::cout) return kExitUsage;
+  if (t.errors > 0 || (a.werror && t.warnings > 0)) return kExitInputErrors;
+  return kExitOk;
+}
+
+int run_check(std::span<const std::string> args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto parsed = parse_check_args(args);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const CheckArgs& a = std::get<CheckArgs>(parsed);
+  CheckSettings settings;
+  compile::StdlibModels models;
+  if (!check_settings(a, settings, models)) return kExitUsage;
 
   SourceManager global_sources;
   diag::DiagnosticEngine global(global_sources);
   bool io_failure = false;
-  const std::vector<std::string> files = collect_files(paths, {".zbd", ".sigml"}, global, io_failure);
+  const std::vector<std::string> files = collect_files(a.paths, {".zbd", ".sigml"}, global, io_failure);
   Progress progress(files.size());
-  if (format == "text")
+  if (a.format == "text")
     for (const auto& d : global.diagnostics()) std::cerr << diag::render_text(d, global_sources);
 
   // Files in parallel; whatever is left of the jobs goes to each file's solver.
-  const int jobs = std::max(1, params->jobs);
+  const int jobs = std::max(1, settings.params.jobs);
   const int file_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, files.size())));
-  settings.params = *params;
   settings.params.jobs = std::max(1, jobs / file_threads);
 
   CheckRun run;
   run.files = files;
   run.global = &global;
   run.solve = settings.solve;
-  run.werror = werror;
-  run.show_time = !no_time;
+  run.werror = a.werror;
+  run.show_time = !a.no_time;
   run.jobs = jobs;
-  run.acceptance = params->acceptance;
+  run.acceptance = settings.params.acceptance;
   const bool ok = check_files(files, settings, file_threads, run.reports, [&](const FileReport& r, std::size_t finished) {
-    if (format == "text" && !r.diagnostics().empty()) {
+    if (a.format == "text" && !r.diagnostics().empty()) {
       progress.clear();
       for (const auto& d : r.diagnostics()) std::cerr << diag::render_text(d, *r.sources);
     }
@@ -205,16 +236,7 @@ int run_check(std::span<const std::string> args) {
   });
   progress.clear();
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const CheckTotals t = totals(run);
-
-  if (format == "json") std::cout << json_report(run, t).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  if (format == "sarif") std::cout << sarif_report(run) << "\n";
-  if (format == "junit") std::cout << junit_report(run, t);
-  std::cout.flush();
-  std::cerr << summary_text(run, t);
-  if (!ok || io_failure || t.io_failure || !std::cout) return kExitUsage;
-  if (t.errors > 0 || (werror && t.warnings > 0)) return kExitInputErrors;
-  return kExitOk;
+  return finish_check(a, run, ok, io_failure);
 }
 
 const CommandRegistration kRegistration("check", "lint and solve files and directories of signs", run_check);
