@@ -65,6 +65,68 @@ std::string legend(double x, double y) {
   return out;
 }
 
+// The panel's heading: its number, its time, its scores.
+std::string panel_heading(const compile::SolvedKeyPosture& k, const KeyPostureTime& t, const SvgOptions& o, double px,
+                          double py) {
+  std::size_t met = 0;
+  for (const auto& r : k.solution.constraints) met += r.met;
+  std::string out = fmt::format(
+      "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"14\" font-weight=\"bold\" fill=\"#111\">key posture {}</text>\n",
+      px + kPanelPad, py + 18, k.key_posture + 1);
+  out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#444\">t = {:.2f} s, holds {:.2f} s ({} + {} units)</text>\n",
+                     px + kPanelPad + 125, py + 18, t.start * o.time_unit_s, t.duration * o.time_unit_s,
+                     fmt::format("{:g}", t.start), fmt::format("{:g}", t.duration));
+  out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"{}\">IK score {:.3f}, comfort {:.3f}, {}/{} constraints met</text>\n",
+                     px + kPanelPad, py + 31, k.solution.accepted ? "#2e7d32" : "#d62728", k.solution.ik_score,
+                     k.solution.comfort, met, k.solution.constraints.size());
+  return out;
+}
+
+// The four views: the body front and side on the sign's frames, the hands
+// close up, framed on this key posture's hands.
+std::string panel_views(const Compilation& c, const compile::SolvedKeyPosture& k, const PostureGeometry& g,
+                        const ViewWindow& front, const ViewWindow& side, double px, double vy) {
+  const double right = px + kPanelPad + kViewW + kViewGap;
+  std::string out = svg_view(View::front, c.model, k, g, front, px + kPanelPad, vy, kViewW, kViewH, {"front", false});
+  out += svg_view(View::side, c.model, k, g, side, right, vy, kViewW, kViewH,
+                  {"side (from the signer's right, forward \u2192)", false});
+  ViewWindow hands_front, hands_side;
+  include_hands(View::front, c.model, g, hands_front);
+  include_hands(View::side, c.model, g, hands_side);
+  hands_front.pad(0.08);
+  hands_side.pad(0.08);
+  const double hy = vy + kViewH + kViewGap;
+  out += svg_view(View::front, c.model, k, g, hands_front, px + kPanelPad, hy, kViewW, kHandsH, {"hands, front", true});
+  out += svg_view(View::side, c.model, k, g, hands_side, right, hy, kViewW, kHandsH, {"hands, side", true});
+  return out;
+}
+
+// The unmet constraints under the views (at most kUnmetLines, then a
+// count), or "every constraint met".
+std::string panel_unmet(const ir::Sign& sign, const compile::SolvedKeyPosture& k, double x, double ly) {
+  std::size_t unmet = 0;
+  for (const auto& r : k.solution.constraints) unmet += !r.met;
+  if (unmet == 0)
+    return fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#2e7d32\">every constraint met</text>\n", x, ly);
+  std::string out;
+  int lines = 0;
+  for (std::size_t ci = 0; ci < k.solution.constraints.size(); ++ci) {
+    const solver::ConstraintResult& r = k.solution.constraints[ci];
+    if (r.met) continue;
+    if (lines == kUnmetLines) {
+      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">\u2026 and {} more unmet</text>\n", x,
+                         ly, unmet - static_cast<std::size_t>(lines));
+      break;
+    }
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">unmet: {} \u2014 score {:.3f}, off by {:.2f} {}{}</text>\n",
+                       x, ly, xml_escape(shorten(constraint_text(sign, k, ci), 64)), r.score, r.residual,
+                       r.kind == solver::ConstraintKind::place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
+    ly += kLine;
+    ++lines;
+  }
+  return out;
+}
+
 std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, const SvgOptions& o, double top,
                        int columns) {
   const ir::Sign& sign = c.module.signs[solved.sign];
@@ -94,55 +156,11 @@ std::string sign_sheet(const Compilation& c, const compile::SolvedSign& solved, 
     const compile::SolvedKeyPosture& k = solved.key_postures[i];
     const double px = kMargin + static_cast<double>(i % static_cast<std::size_t>(columns)) * (kPanelW + kMargin);
     const double py = top + kSignHeader + static_cast<double>(i / static_cast<std::size_t>(columns)) * (kPanelH + kMargin);
-    const KeyPostureTime t = times[k.key_posture];
-    std::size_t met = 0;
-    for (const auto& r : k.solution.constraints) met += r.met;
     out += fmt::format("<g class=\"key-posture\">\n<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" rx=\"6\" fill=\"#fff\" stroke=\"#bbb\"/>\n",
                        px, py, kPanelW, kPanelH);
-    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"14\" font-weight=\"bold\" fill=\"#111\">key posture {}</text>\n",
-                       px + kPanelPad, py + 18, k.key_posture + 1);
-    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#444\">t = {:.2f} s, holds {:.2f} s ({} + {} units)</text>\n",
-                       px + kPanelPad + 125, py + 18, t.start * o.time_unit_s, t.duration * o.time_unit_s,
-                       fmt::format("{:g}", t.start), fmt::format("{:g}", t.duration));
-    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"{}\">IK score {:.3f}, comfort {:.3f}, {}/{} constraints met</text>\n",
-                       px + kPanelPad, py + 31, k.solution.accepted ? "#2e7d32" : "#d62728", k.solution.ik_score,
-                       k.solution.comfort, met, k.solution.constraints.size());
-    const double vy = py + kPanelHeader;
-    const double right = px + kPanelPad + kViewW + kViewGap;
-    out += svg_view(View::front, c.model, k, geometry[i], front, px + kPanelPad, vy, kViewW, kViewH, {"front", false});
-    out += svg_view(View::side, c.model, k, geometry[i], side, right, vy, kViewW, kViewH,
-                    {"side (from the signer's right, forward \u2192)", false});
-    // Close-ups of the hands, framed on this key posture's hands.
-    ViewWindow hands_front, hands_side;
-    include_hands(View::front, c.model, geometry[i], hands_front);
-    include_hands(View::side, c.model, geometry[i], hands_side);
-    hands_front.pad(0.08);
-    hands_side.pad(0.08);
-    const double hy = vy + kViewH + kViewGap;
-    out += svg_view(View::front, c.model, k, geometry[i], hands_front, px + kPanelPad, hy, kViewW, kHandsH,
-                    {"hands, front", true});
-    out += svg_view(View::side, c.model, k, geometry[i], hands_side, right, hy, kViewW, kHandsH, {"hands, side", true});
-
-    double ly = hy + kHandsH + kPanelPad + kLine;
-    int lines = 0;
-    const std::size_t unmet = k.solution.constraints.size() - met;
-    for (std::size_t ci = 0; ci < k.solution.constraints.size(); ++ci) {
-      const solver::ConstraintResult& r = k.solution.constraints[ci];
-      if (r.met) continue;
-      if (lines == kUnmetLines) {
-        out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">\u2026 and {} more unmet</text>\n",
-                           px + kPanelPad, ly, unmet - static_cast<std::size_t>(lines));
-        break;
-      }
-      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">unmet: {} \u2014 score {:.3f}, off by {:.2f} {}{}</text>\n",
-                         px + kPanelPad, ly, xml_escape(shorten(constraint_text(sign, k, ci), 64)), r.score, r.residual,
-                         r.kind == solver::ConstraintKind::place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
-      ly += kLine;
-      ++lines;
-    }
-    if (unmet == 0)
-      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#2e7d32\">every constraint met</text>\n",
-                         px + kPanelPad, ly);
+    out += panel_heading(k, times[k.key_posture], o, px, py);
+    out += panel_views(c, k, geometry[i], front, side, px, py + kPanelHeader);
+    out += panel_unmet(sign, k, px + kPanelPad, py + kPanelHeader + kViewH + kViewGap + kHandsH + kPanelPad + kLine);
     out += "</g>\n";
   }
   out += "</g>\n";
