@@ -194,6 +194,111 @@ bool cholesky_in_place(Eigen::MatrixXd& a) {
   return true;
 }
 
+// J^T J column pair by column pair, each dot product over the rows where
+// both columns can be non-zero (a DOF moves only the constraints on its
+// chain: a hand's rows do not read the other arm). At 20-50 columns
+// Eigen's blocked rank update spent more on packing than on products.
+// J^T J and J^T r depend on the Jacobian and the residual only: after a
+// rejected trial (same posture, harder damping) they are those of the
+// last call, kept in w.jtj and w.jtr_kept.
+void build_normal_equations(Workspace& w, Eigen::Index n) {
+  if (w.normal_kept) return;
+  const Eigen::MatrixXd& j = w.jacobian;
+  const Eigen::Index rows = j.rows();
+  for (Eigen::Index a = 0; a < n; ++a) {
+    Eigen::Index first = 0, last = rows;
+    while (first < last && j(first, a) == 0) ++first;
+    while (last > first && j(last - 1, a) == 0) --last;
+    w.column_rows[static_cast<std::size_t>(a)] = {first, last};
+  }
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
+    for (Eigen::Index b = 0; b <= a; ++b) {
+      const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
+      const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
+      const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
+      w.jtj(a, b) = v;
+      w.jtj(b, a) = v;
+    }
+  }
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
+    w.jtr_kept[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
+  }
+  w.normal_kept = true;
+}
+
+// (normal + l^2 I) factored in w.factor: Cholesky, unblocked (at 20-60
+// DOFs Eigen's blocked LLT and its LDLT spent about ten times the n^3/6
+// multiply-adds); the damping makes the system positive definite, and LDLT
+// takes over where rounding says not.
+class DampedFactor {
+ public:
+  DampedFactor(Workspace& w, const Eigen::MatrixXd& normal, double lambda) : a_(w.factor) {
+    a_ = normal;
+    a_.diagonal().array() += lambda * lambda;
+    if (cholesky_in_place(a_)) return;
+    a_ = normal;
+    a_.diagonal().array() += lambda * lambda;
+    ldlt_.emplace(a_);
+  }
+  void solve_in_place(Eigen::VectorXd& b) const {
+    if (ldlt_) {
+      b = ldlt_->solve(b);
+      return;
+    }
+    a_.triangularView<Eigen::Lower>().solveInPlace(b);
+    a_.triangularView<Eigen::Lower>().transpose().solveInPlace(b);
+  }
+
+ private:
+  Eigen::MatrixXd& a_;
+  std::optional<Eigen::LDLT<Eigen::MatrixXd>> ldlt_;
+};
+
+// Pull towards the anchor in the null space of the constraints:
+// z - J^T (J J^T + l^2 I)^-1 J z = z - (J^T J + l^2 I)^-1 J^T J z.
+void add_continuity_pull(const Group& g, Workspace& w, const Posture& q, const Posture& anchor, double continuity,
+                         const Eigen::MatrixXd& normal, const DampedFactor& factor) {
+  const auto n = static_cast<Eigen::Index>(g.stepped.size());
+  Eigen::VectorXd& z = w.pull;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int dof = g.stepped[static_cast<std::size_t>(k)];
+    z[k] = w.locked[static_cast<std::size_t>(k)]
+               ? 0.0
+               : continuity * (anchor[dof] - q[dof]) * kRadPerDeg / column_scale(g, static_cast<std::size_t>(k));
+  }
+  Eigen::VectorXd& nz = w.pull_image;
+  nz.noalias() = normal * z;
+  factor.solve_in_place(nz);
+  w.dq += z - nz;
+}
+
+// Locks every DOF the step w.dq takes past a limit at the limit: its move
+// goes to the residual side and its row and column out of `normal`. True
+// when one was locked (the step is then solved again).
+bool lock_at_limits(const Group& g, Workspace& w, const Posture& q, Eigen::MatrixXd& normal) {
+  const auto n = static_cast<Eigen::Index>(g.stepped.size());
+  bool more = false;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (w.locked[static_cast<std::size_t>(k)]) continue;
+    const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
+    const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
+    const double s = column_scale(g, static_cast<std::size_t>(k));
+    const double target = q[dof.value] + w.dq[k] * s * kDegPerRad;
+    if (target > b.max || target < b.min) {
+      w.locked[static_cast<std::size_t>(k)] = 1;
+      w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg / s;
+      w.jtr -= w.jtj.col(k) * w.locked_move[k];
+      normal.row(k).setZero();
+      normal.col(k).setZero();
+      w.jtr[k] = 0;
+      more = true;
+    }
+  }
+  return more;
+}
+
 // Damped least squares with the DOFs that would leave their range locked on
 // the bound (their share of the residual moved to the others).
 //
@@ -209,105 +314,22 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
   // Every matrix lives in the workspace, sized once per group: an
   // iteration allocates nothing (the LDLT fallback aside).
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
-  const Eigen::MatrixXd& j = w.jacobian;
+  build_normal_equations(w, n);
   Eigen::MatrixXd& normal = w.normal;
-  // J^T J column pair by column pair, each dot product over the rows where
-  // both columns can be non-zero (a DOF moves only the constraints on its
-  // chain: a hand's rows do not read the other arm). At 20-50 columns
-  // Eigen's blocked rank update spent more on packing than on products.
-  // J^T J and J^T r depend on the Jacobian and the residual only: after a
-  // rejected trial (same posture, harder damping) they are those of the
-  // last call, kept in w.jtj and w.jtr_kept.
-  if (!w.normal_kept) {
-    const Eigen::Index rows = j.rows();
-    for (Eigen::Index a = 0; a < n; ++a) {
-      Eigen::Index first = 0, last = rows;
-      while (first < last && j(first, a) == 0) ++first;
-      while (last > first && j(last - 1, a) == 0) --last;
-      w.column_rows[static_cast<std::size_t>(a)] = {first, last};
-    }
-    for (Eigen::Index a = 0; a < n; ++a) {
-      const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
-      for (Eigen::Index b = 0; b <= a; ++b) {
-        const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
-        const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
-        const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
-        w.jtj(a, b) = v;
-        w.jtj(b, a) = v;
-      }
-    }
-    for (Eigen::Index a = 0; a < n; ++a) {
-      const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
-      w.jtr_kept[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
-    }
-    w.normal_kept = true;
-  }
   normal = w.jtj;  // w.jtj stays as before locking: the locked moves' effect on the others
   w.jtr = w.jtr_kept;
   w.locked_move.setZero();
   std::fill(w.locked.begin(), w.locked.end(), 0);
-  Eigen::VectorXd& dq = w.dq;
-  Eigen::MatrixXd& a = w.factor;
   for (int pass = 0; pass < 4; ++pass) {
-    a = normal;
-    a.diagonal().array() += lambda * lambda;
-    // Cholesky, unblocked (at 20-60 DOFs Eigen's blocked LLT and its LDLT
-    // spent about ten times the n^3/6 multiply-adds); the damping makes the
-    // system positive definite, and LDLT takes over where rounding says not.
-    const bool factored = cholesky_in_place(a);
-    std::optional<Eigen::LDLT<Eigen::MatrixXd>> ldlt;
-    if (!factored) {
-      a = normal;
-      a.diagonal().array() += lambda * lambda;
-      ldlt.emplace(a);
-    }
-    auto solve_in_place = [&](Eigen::VectorXd& b) {
-      if (ldlt) {
-        b = ldlt->solve(b);
-        return;
-      }
-      a.triangularView<Eigen::Lower>().solveInPlace(b);
-      a.triangularView<Eigen::Lower>().transpose().solveInPlace(b);
-    };
-    dq = w.jtr;
-    solve_in_place(dq);
-    if (continuity > 0) {
-      // Pull towards the anchor in the null space of the constraints:
-      // z - J^T (J J^T + l^2 I)^-1 J z = z - (J^T J + l^2 I)^-1 J^T J z.
-      Eigen::VectorXd& z = w.pull;
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const int dof = g.stepped[static_cast<std::size_t>(k)];
-        z[k] = w.locked[static_cast<std::size_t>(k)]
-                   ? 0.0
-                   : continuity * (anchor[dof] - q[dof]) * kRadPerDeg / column_scale(g, static_cast<std::size_t>(k));
-      }
-      Eigen::VectorXd& nz = w.pull_image;
-      nz.noalias() = normal * z;
-      solve_in_place(nz);
-      dq += z - nz;
-    }
-    dq *= p.step;
-    bool more = false;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      if (w.locked[static_cast<std::size_t>(k)]) continue;
-      const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
-      const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
-      const double s = column_scale(g, static_cast<std::size_t>(k));
-      const double target = q[dof.value] + dq[k] * s * kDegPerRad;
-      if (target > b.max || target < b.min) {
-        w.locked[static_cast<std::size_t>(k)] = 1;
-        w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg / s;
-        w.jtr -= w.jtj.col(k) * w.locked_move[k];
-        normal.row(k).setZero();
-        normal.col(k).setZero();
-        w.jtr[k] = 0;
-        more = true;
-      }
-    }
-    if (!more) break;
+    const DampedFactor factor(w, normal, lambda);
+    w.dq = w.jtr;
+    factor.solve_in_place(w.dq);
+    if (continuity > 0) add_continuity_pull(g, w, q, anchor, continuity, normal, factor);
+    w.dq *= p.step;
+    if (!lock_at_limits(g, w, q, normal)) break;
   }
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (w.locked[static_cast<std::size_t>(k)]) dq[k] = w.locked_move[k];
+    if (w.locked[static_cast<std::size_t>(k)]) w.dq[k] = w.locked_move[k];
   }
 }
 

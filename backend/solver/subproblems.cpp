@@ -86,108 +86,149 @@ std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& pr
   return groups;
 }
 
-std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                                       const std::vector<char>* owned) {
-  const std::vector<int> hand_of = finger_hand(model);
+namespace {
+
+// Per constraint of a group: the finger stage it goes to (a hand block, or
+// -1 for the arm), the DOFs it moves, and of those its own hand's fingers'.
+struct HandAssignment {
+  std::vector<int> hand;
+  std::vector<std::vector<int>> dofs, finger_dofs;
+};
+
+std::vector<int> dof_hands(const Model& model, const std::vector<int>& hand_of) {
   std::vector<int> dof_hand(static_cast<std::size_t>(model.dof_count()), -1);
   for (int b = 0; b < model.bone_count(); ++b) {
     for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
       dof_hand[static_cast<std::size_t>(k)] = hand_of[static_cast<std::size_t>(b)];
     }
   }
+  return dof_hand;
+}
+
+// A constraint on a finger goes to its hand's stage when its hand's finger
+// DOFs alone can meet it.
+HandAssignment assign_to_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
+                               const std::vector<char>* owned, const std::vector<int>& hand_of) {
+  const std::vector<int> dof_hand = dof_hands(model, hand_of);
   const std::size_t n = group.constraints.size();
-  std::vector<int> hand(n, -1);  // the finger stage a constraint goes to, or -1 (the arm)
-  std::vector<std::vector<int>> dofs(n), finger_dofs(n);
+  HandAssignment a{std::vector<int>(n, -1), std::vector<std::vector<int>>(n), std::vector<std::vector<int>>(n)};
   for (std::size_t i = 0; i < n; ++i) {
     const Constraint& c = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
-    dofs[i] = constraint_dofs(model, c, owned);
+    a.dofs[i] = constraint_dofs(model, c, owned);
     if (!c.subject.bone.valid()) continue;
     const int h = hand_of[c.subject.bone.index()];
     if (h < 0) continue;
     bool other_fingers = false;
-    for (int k : dofs[i]) {
+    for (int k : a.dofs[i]) {
       const int dh = dof_hand[static_cast<std::size_t>(k)];
-      if (dh == h) finger_dofs[i].push_back(k);
+      if (dh == h) a.finger_dofs[i].push_back(k);
       other_fingers = other_fingers || (dh >= 0 && dh != h);
     }
     // A Place that needs more than the fingers (a fingertip on the body, on
     // the other hand) is the arm's; so is anything reading the other hand's
     // fingers. An orientation is met by the fingers once the palm is placed.
-    if (other_fingers || finger_dofs[i].empty()) continue;
-    if (c.kind == ConstraintKind::place && finger_dofs[i].size() < dofs[i].size()) continue;
-    hand[i] = h;
+    if (other_fingers || a.finger_dofs[i].empty()) continue;
+    if (c.kind == ConstraintKind::place && a.finger_dofs[i].size() < a.dofs[i].size()) continue;
+    a.hand[i] = h;
   }
-  // Fingers aimed at world directions are met by the fingers alone only
-  // once the palm's whole frame is set: such a constraint is staged only if
-  // the group orients its palm by two vectors that are not parallel (DIR!
-  // and NRM!). Otherwise ([PLUIE]: fingers along DOWN + FWD, only the palm's
-  // normal given) the fingers themselves point the palm, and the group is
-  // one. A target that reads the hand (DIR!palm with the given NRM!palm's
-  // target substituted, [ARBRE]) follows the palm wherever the arm puts it.
-  auto palm_framed = [&](int hand_block) {
-    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand_block));
-    std::vector<Eigen::Vector3d> palm_vectors;
-    for (int ci : group.constraints) {
-      const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
-      if (c.kind != ConstraintKind::place && c.subject.bone.valid() &&
-          model.bone_block[c.subject.bone.index()] == palm_block) {
-        palm_vectors.push_back(c.subject.local);
-      }
+  return a;
+}
+
+// Whether the group orients the palm of `hand_block` by two vectors that
+// are not parallel (DIR! and NRM!): the palm's whole frame is then set.
+bool palm_framed(const Model& model, const Problem& problem, const ConstraintGroup& group, int hand_block) {
+  const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand_block));
+  std::vector<Eigen::Vector3d> palm_vectors;
+  for (int ci : group.constraints) {
+    const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
+    if (c.kind != ConstraintKind::place && c.subject.bone.valid() &&
+        model.bone_block[c.subject.bone.index()] == palm_block) {
+      palm_vectors.push_back(c.subject.local);
     }
-    for (std::size_t a = 0; a < palm_vectors.size(); ++a) {
-      for (std::size_t b = a + 1; b < palm_vectors.size(); ++b) {
-        if (palm_vectors[a].cross(palm_vectors[b]).norm() > 0.5) return true;
-      }
+  }
+  for (std::size_t a = 0; a < palm_vectors.size(); ++a) {
+    for (std::size_t b = a + 1; b < palm_vectors.size(); ++b) {
+      if (palm_vectors[a].cross(palm_vectors[b]).norm() > 0.5) return true;
     }
-    return false;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (hand[i] < 0) continue;
-    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand[i]));
+  }
+  return false;
+}
+
+// Fingers aimed at world directions are met by the fingers alone only once
+// the palm's whole frame is set: such a constraint is staged only if the
+// palm is framed. Otherwise ([PLUIE]: fingers along DOWN + FWD, only the
+// palm's normal given) the fingers themselves point the palm, and the group
+// is one. A target that reads the hand (DIR!palm with the given NRM!palm's
+// target substituted, [ARBRE]) follows the palm wherever the arm puts it.
+void keep_framed(const Model& model, const Problem& problem, const ConstraintGroup& group,
+                 const std::vector<int>& hand_of, HandAssignment& a) {
+  for (std::size_t i = 0; i < a.hand.size(); ++i) {
+    if (a.hand[i] < 0) continue;
+    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(a.hand[i]));
     const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
     const bool reads_hand =
         fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
-          return hand_of[b.index()] == hand[i] || model.bone_block[b.index()] == palm_block;
+          return hand_of[b.index()] == a.hand[i] || model.bone_block[b.index()] == palm_block;
         });
-    if (!reads_hand && !palm_framed(hand[i])) hand[i] = -1;
+    if (!reads_hand && !palm_framed(model, problem, group, a.hand[i])) a.hand[i] = -1;
   }
-  // A finger constraint whose finger DOFs an arm constraint moves joins the
-  // arm (its finger would otherwise be moved again after the arm's stage).
+}
+
+// A finger constraint whose finger DOFs an arm constraint moves joins the
+// arm (its finger would otherwise be moved again after the arm's stage).
+void join_arm_moved(const Model& model, HandAssignment& a) {
+  const std::size_t n = a.hand.size();
   for (bool changed = true; changed;) {
     changed = false;
     std::vector<char> arm_moves(static_cast<std::size_t>(model.dof_count()), 0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (hand[i] >= 0) continue;
-      for (int k : dofs[i]) arm_moves[static_cast<std::size_t>(k)] = 1;
+      if (a.hand[i] >= 0) continue;
+      for (int k : a.dofs[i]) arm_moves[static_cast<std::size_t>(k)] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (hand[i] < 0) continue;
-      if (std::any_of(finger_dofs[i].begin(), finger_dofs[i].end(),
+      if (a.hand[i] < 0) continue;
+      if (std::any_of(a.finger_dofs[i].begin(), a.finger_dofs[i].end(),
                       [&](int k) { return arm_moves[static_cast<std::size_t>(k)] != 0; })) {
-        hand[i] = -1;
+        a.hand[i] = -1;
         changed = true;
       }
     }
   }
+}
+
+// The stages, the hands in the order their first constraint comes.
+StagedGroup stages_of(const ConstraintGroup& group, const HandAssignment& a) {
   StagedGroup staged;
   std::vector<int> hand_stage;  // hand block index of each stage in staged.hands
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < a.hand.size(); ++i) {
     const int c = group.constraints[i];
-    if (hand[i] < 0) {
+    if (a.hand[i] < 0) {
       staged.arm.constraints.push_back(c);
-      staged.arm.dofs.insert(staged.arm.dofs.end(), dofs[i].begin(), dofs[i].end());
+      staged.arm.dofs.insert(staged.arm.dofs.end(), a.dofs[i].begin(), a.dofs[i].end());
       continue;
     }
-    const auto at = std::find(hand_stage.begin(), hand_stage.end(), hand[i]);
+    auto at = std::find(hand_stage.begin(), hand_stage.end(), a.hand[i]);
     if (at == hand_stage.end()) {
-      hand_stage.push_back(hand[i]);
+      hand_stage.push_back(a.hand[i]);
       staged.hands.emplace_back();
+      at = std::prev(hand_stage.end());
     }
-    ConstraintGroup& g = staged.hands[static_cast<std::size_t>(std::find(hand_stage.begin(), hand_stage.end(), hand[i]) -
-                                                               hand_stage.begin())];
+    ConstraintGroup& g = staged.hands[static_cast<std::size_t>(at - hand_stage.begin())];
     g.constraints.push_back(c);
-    g.dofs.insert(g.dofs.end(), finger_dofs[i].begin(), finger_dofs[i].end());
+    g.dofs.insert(g.dofs.end(), a.finger_dofs[i].begin(), a.finger_dofs[i].end());
   }
+  return staged;
+}
+
+}  // namespace
+
+std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
+                                       const std::vector<char>* owned) {
+  const std::vector<int> hand_of = finger_hand(model);
+  HandAssignment a = assign_to_hands(model, problem, group, owned, hand_of);
+  keep_framed(model, problem, group, hand_of, a);
+  join_arm_moved(model, a);
+  StagedGroup staged = stages_of(group, a);
   if (staged.arm.constraints.empty() || staged.hands.empty()) return std::nullopt;
   sort_unique(staged.arm.dofs);
   for (ConstraintGroup& g : staged.hands) sort_unique(g.dofs);
