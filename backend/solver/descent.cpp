@@ -465,76 +465,84 @@ void Refinement::end_phase() {
   accepted_ = score_ >= p_.acceptance || w_.all_met;
 }
 
+// A better posture kept: its Jacobian computed, the damping halved.
+void Refinement::keep(Posture next, double next_score, double next_error) {
+  assemble_jacobian(g_, w_, next);
+  if ((error_ - next_error) < 1e-3 * error_) {
+    // Barely better: the pull fights convergence; without it, a stall.
+    if (continuity_ > 0) {
+      continuity_ = 0;
+    } else if ((error_ - next_error) < 1e-12 * (1 + error_)) {
+      ++stalled_;
+    }
+  } else {
+    stalled_ = 0;
+  }
+  q_ = std::move(next);
+  score_ = next_score;
+  error_ = next_error;
+  lambda_ = std::max(lambda_ * 0.5, 1e-6);
+}
+
+// A worse posture (its trial already taken back): keep the old one, damp
+// harder (LM) or shorten (JT).
+void Refinement::reject() {
+  if (continuity_ > 0) {
+    continuity_ = 0;
+  } else {
+    lambda_ = std::max(lambda_ * 4, 1e-3);
+    ++stalled_;
+  }
+  if (p_.method != Method::jacobian_transpose) return;
+  const Eigen::VectorXd half = 0.25 * jt_step(w_, p_);
+  Posture shorter = apply_step(g_, q_, half, p_);
+  const Trial before = save_trial(w_);
+  const double s2 = assemble(g_, w_, shorter, false);
+  if (w_.residual.squaredNorm() < error_) {
+    assemble_jacobian(g_, w_, shorter);
+    q_ = std::move(shorter);
+    score_ = s2;
+    error_ = w_.residual.squaredNorm();
+    stalled_ = 0;
+  } else {
+    restore_trial(w_, before);
+  }
+}
+
+// A slow creep is a stall too: the IK score gained less than kCreep
+// (relative) over the last kCreepWindow iterations, or fell (the dead
+// band's phase trades score for its banded residual). Measured: the same
+// constraints met, fewer iterations spent on candidates that never converge.
+bool Refinement::creeping() {
+  if (it_ - checkpoint_it_ < kCreepWindow) return false;
+  const bool creeping = score_ > 0 && checkpoint_score_ > 0 && std::log(score_ / checkpoint_score_) < kCreep;
+  checkpoint_it_ = it_;
+  checkpoint_score_ = score_;
+  return creeping;
+}
+
 // One descent iteration; false when the phase must end (a stall).
 bool Refinement::iterate() {
-  const Group& g = g_;
-  Workspace& w = w_;
-  const SolverParams& p = p_;
-  if (p.method == Method::damped_least_squares) {
-    dls_step(g, w, q_, anchor_, lambda_, continuity_, p);
+  if (p_.method == Method::damped_least_squares) {
+    dls_step(g_, w_, q_, anchor_, lambda_, continuity_, p_);
   } else {
-    w.dq = jt_step(w, p);
+    w_.dq = jt_step(w_, p_);
   }
-  const Eigen::VectorXd& dq = w.dq;
-  Posture next = apply_step(g, q_, dq, p);
+  Posture next = apply_step(g_, q_, w_.dq, p_);
   // A trial is judged on its residual alone; its Jacobian is computed only
   // once it is kept, and a rejected trial restores q's residual (the
   // Jacobian in w is still q's).
-  const Trial kept = save_trial(w);
-  const double next_score = assemble(g, w, next, false);
-  const double next_error = w.residual.squaredNorm();
+  const Trial kept = save_trial(w_);
+  const double next_score = assemble(g_, w_, next, false);
+  const double next_error = w_.residual.squaredNorm();
   if (next_error < error_) {
-    assemble_jacobian(g, w, next);
-    if ((error_ - next_error) < 1e-3 * error_) {
-      // Barely better: the pull fights convergence; without it, a stall.
-      if (continuity_ > 0) {
-        continuity_ = 0;
-      } else if ((error_ - next_error) < 1e-12 * (1 + error_)) {
-        ++stalled_;
-      }
-    } else {
-      stalled_ = 0;
-    }
-    q_ = std::move(next);
-    score_ = next_score;
-    error_ = next_error;
-    lambda_ = std::max(lambda_ * 0.5, 1e-6);
+    keep(std::move(next), next_score, next_error);
   } else {
-    // A worse posture: keep the old one, damp harder (LM) or shorten (JT).
-    restore_trial(w, kept);
-    if (continuity_ > 0) {
-      continuity_ = 0;
-    } else {
-      lambda_ = std::max(lambda_ * 4, 1e-3);
-      ++stalled_;
-    }
-    if (p.method == Method::jacobian_transpose) {
-      const Eigen::VectorXd half = 0.25 * jt_step(w, p);
-      Posture shorter = apply_step(g, q_, half, p);
-      const Trial before = save_trial(w);
-      const double s2 = assemble(g, w, shorter, false);
-      if (w.residual.squaredNorm() < error_) {
-        assemble_jacobian(g, w, shorter);
-        q_ = std::move(shorter);
-        score_ = s2;
-        error_ = w.residual.squaredNorm();
-        stalled_ = 0;
-      } else {
-        restore_trial(w, before);
-      }
-    }
+    restore_trial(w_, kept);
+    reject();
   }
   ++it_;
-  // A slow creep is a stall too: the IK score gained less than kCreep
-  // (relative) over the last kCreepWindow iterations, or fell (the dead
-  // band's phase trades score for its banded residual). Measured: the same
-  // constraints met, fewer iterations spent on candidates that never converge.
-  if (it_ - checkpoint_it_ >= kCreepWindow) {
-    const bool creeping = score_ > 0 && checkpoint_score_ > 0 && std::log(score_ / checkpoint_score_) < kCreep;
-    checkpoint_it_ = it_;
-    checkpoint_score_ = score_;
-    if (creeping) return false;
-  }
+  if (creeping()) return false;
   return stalled_ < 4 && lambda_ <= 1e4;
 }
 

@@ -128,6 +128,9 @@ class Refinement {
   bool phase_goes_on() const;
   void end_phase();
   bool iterate();
+  void keep(Posture next, double next_score, double next_error);
+  void reject();
+  bool creeping();
 
   const Group& g_;
   Workspace& w_;
