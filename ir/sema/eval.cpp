@@ -210,57 +210,11 @@ std::optional<Value> Lowerer::eval(ast::ExprId id) {
         } else if constexpr (std::is_same_v<N, ast::BoneVectorExpr>) {
           return eval_bone(n, at);
         } else if constexpr (std::is_same_v<N, ast::VectorExpr>) {
-          std::optional<Value> parts[3] = {eval(n.x), eval(n.y), eval(n.z)};
-          const char* axis[3] = {"x", "y", "z"};
-          for (int i = 0; i < 3; ++i) {
-            if (!parts[i]) return std::nullopt;
-            if (!is_numeric(parts[i]->type)) {
-              report(diag::Diagnostic::make(
-                  diag::Code::TypeMismatch,
-                  fmt::format("the {} component of a vector must be a number, found {}", axis[i], an(parts[i]->type)),
-                  parts[i]->range));
-              return std::nullopt;
-            }
-          }
-          const auto *x = as_number(parts[0]->expr), *y = as_number(parts[1]->expr), *z = as_number(parts[2]->expr);
-          if (x && y && z)
-            return Value{Type::Vector, add(Type::Vector, ir::ConstVector{{x->value, y->value, z->value}}, at),
-                         ir::Side::None, at};
-          return Value{Type::Vector, add(Type::Vector, ir::VectorOf{parts[0]->expr, parts[1]->expr, parts[2]->expr}, at),
-                       ir::Side::None, at};
+          return eval_vector(n, at);
         } else if constexpr (std::is_same_v<N, ast::ScaledVectorExpr>) {
-          auto v = eval(n.vector);
-          auto l = eval(n.length);
-          if (!v || !l) return std::nullopt;
-          if (!is_vector(v->type)) {
-            report(diag::Diagnostic::make(
-                diag::Code::TypeMismatch,
-                fmt::format("the vector of `<V | L>` must be a vector or a direction, found {}", an(v->type)), v->range));
-            return std::nullopt;
-          }
-          v = coerce(*v, Type::Direction, "the vector of `<V | L>`");
-          l = l ? coerce(*l, Type::Length, "the length of `<V | L>`") : l;
-          if (!v || !l) return std::nullopt;
-          const auto* cv = as_vector(v->expr);
-          const auto* cl = as_number(l->expr);
-          if (cv && cl) {
-            auto d = cv->value;
-            for (double& x : d) x *= cl->value;
-            return Value{Type::Vector, add(Type::Vector, ir::ConstVector{d}, at), ir::Side::None, at};
-          }
-          return Value{Type::Vector, add(Type::Vector, ir::Scaled{v->expr, l->expr}, at), ir::Side::None, at};
+          return eval_scaled(n, at);
         } else if constexpr (std::is_same_v<N, ast::DepRefExpr>) {
-          auto it = dep_index_.find(n.name);
-          if (it == dep_index_.end() && poisoned_deps_.count(n.name)) return std::nullopt;
-          if (it == dep_index_.end()) {
-            std::vector<std::string> names;
-            for (const auto& [k, i] : dep_index_) names.push_back(k);
-            unknown(diag::Code::UnknownDep, "dependency", n.name, n.name_range, names, "");
-            return std::nullopt;
-          }
-          ir::DepBinding& dep = sign_.deps[it->second];
-          dep.used = true;
-          return Value{dep.type, copy(dep.value), ir::Side::None, at};
+          return eval_dep_ref(n, at);
         } else if constexpr (std::is_same_v<N, ast::VarRefExpr>) {
           if (const Value* v = lookup_variable(n.name)) return fresh(*v, at);
           unknown(diag::Code::UnknownVariable, "variable", n.name, at, names_in_scope(true), "$");
@@ -279,6 +233,68 @@ std::optional<Value> Lowerer::eval(ast::ExprId id) {
         }
       },
       e.node);
+}
+
+// `<x, y, z>`: each component a number; a constant vector when all three are.
+std::optional<Value> Lowerer::eval_vector(const ast::VectorExpr& n, SourceRange at) {
+  std::optional<Value> parts[3] = {eval(n.x), eval(n.y), eval(n.z)};
+  const char* axis[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    if (!parts[i]) return std::nullopt;
+    if (!is_numeric(parts[i]->type)) {
+      report(diag::Diagnostic::make(
+          diag::Code::TypeMismatch,
+          fmt::format("the {} component of a vector must be a number, found {}", axis[i], an(parts[i]->type)),
+          parts[i]->range));
+      return std::nullopt;
+    }
+  }
+  const auto *x = as_number(parts[0]->expr), *y = as_number(parts[1]->expr), *z = as_number(parts[2]->expr);
+  if (x && y && z)
+    return Value{Type::Vector, add(Type::Vector, ir::ConstVector{{x->value, y->value, z->value}}, at), ir::Side::None,
+                 at};
+  return Value{Type::Vector, add(Type::Vector, ir::VectorOf{parts[0]->expr, parts[1]->expr, parts[2]->expr}, at),
+               ir::Side::None, at};
+}
+
+// `<V | L>`: the direction of V scaled to the length L; folded when both are
+// constant.
+std::optional<Value> Lowerer::eval_scaled(const ast::ScaledVectorExpr& n, SourceRange at) {
+  auto v = eval(n.vector);
+  auto l = eval(n.length);
+  if (!v || !l) return std::nullopt;
+  if (!is_vector(v->type)) {
+    report(diag::Diagnostic::make(
+        diag::Code::TypeMismatch,
+        fmt::format("the vector of `<V | L>` must be a vector or a direction, found {}", an(v->type)), v->range));
+    return std::nullopt;
+  }
+  v = coerce(*v, Type::Direction, "the vector of `<V | L>`");
+  l = l ? coerce(*l, Type::Length, "the length of `<V | L>`") : l;
+  if (!v || !l) return std::nullopt;
+  const auto* cv = as_vector(v->expr);
+  const auto* cl = as_number(l->expr);
+  if (cv && cl) {
+    auto d = cv->value;
+    for (double& x : d) x *= cl->value;
+    return Value{Type::Vector, add(Type::Vector, ir::ConstVector{d}, at), ir::Side::None, at};
+  }
+  return Value{Type::Vector, add(Type::Vector, ir::Scaled{v->expr, l->expr}, at), ir::Side::None, at};
+}
+
+// `[name]`: the sign's dependency, marked used.
+std::optional<Value> Lowerer::eval_dep_ref(const ast::DepRefExpr& n, SourceRange at) {
+  auto it = dep_index_.find(n.name);
+  if (it == dep_index_.end() && poisoned_deps_.count(n.name)) return std::nullopt;
+  if (it == dep_index_.end()) {
+    std::vector<std::string> names;
+    for (const auto& [k, i] : dep_index_) names.push_back(k);
+    unknown(diag::Code::UnknownDep, "dependency", n.name, n.name_range, names, "");
+    return std::nullopt;
+  }
+  ir::DepBinding& dep = sign_.deps[it->second];
+  dep.used = true;
+  return Value{dep.type, copy(dep.value), ir::Side::None, at};
 }
 
 std::optional<Value> Lowerer::eval_ident(const ast::IdentExpr& e, SourceRange at) {

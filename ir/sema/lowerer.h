@@ -80,6 +80,9 @@ class Lowerer {
   // ---------------------------------------------------------- expressions (eval.cpp)
   std::optional<Value> eval(ast::ExprId id);
   std::optional<Value> eval_ident(const ast::IdentExpr& e, SourceRange at);
+  std::optional<Value> eval_vector(const ast::VectorExpr& e, SourceRange at);
+  std::optional<Value> eval_scaled(const ast::ScaledVectorExpr& e, SourceRange at);
+  std::optional<Value> eval_dep_ref(const ast::DepRefExpr& e, SourceRange at);
   std::optional<Value> eval_site(const ast::SiteExpr& e, SourceRange at);
   std::optional<Value> eval_bone(const ast::BoneVectorExpr& e, SourceRange at);
   std::optional<Value> eval_binary(const ast::BinaryExpr& e, SourceRange at);
