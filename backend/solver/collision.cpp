@@ -97,19 +97,26 @@ int CapsuleSet::part(std::string_view name) const {
   return -1;
 }
 
-CapsuleSet capsules_from_model(const skeleton::Model& m) {
-  CapsuleSet set;
-  set.moves_capsule.assign(static_cast<std::size_t>(m.bone_count()), 0);
-  kinematics::Data rest(m);
-  kinematics::forward_kinematics(m, rest, skeleton::rest_posture(m));
-  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b.index()]; };
+namespace {
 
-  // The torso: two capsules side by side on each spine segment, so that it
-  // bends and turns with the spine.
+// The parts of the body the arms must keep out of (-1: absent).
+struct BodyParts {
+  int torso = -1, neck = -1, head = -1;
+};
+// One arm's parts: the upper arm (shoulder to elbow), the forearm (elbow to
+// wrist), the hand (the palm: wrist to the index and to the little knuckle).
+struct ArmParts {
+  int upper = -1, fore = -1, hand = -1;
+};
+
+// The torso: two capsules side by side on each spine segment, so that it
+// bends and turns with the spine; the neck and the head.
+BodyParts add_body(const skeleton::Model& m, const kinematics::Data& rest, CapsuleSet& set) {
+  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b.index()]; };
+  BodyParts parts;
   const auto belly = bone(m, "belly"), waist = bone(m, "waist"), thorax = bone(m, "thorax");
-  int torso = -1, neck_part = -1, head_part = -1;
   if (belly && waist && thorax) {
-    torso = add_part(set, "torso");
+    parts.torso = add_part(set, "torso");
     const std::array<std::pair<skeleton::BoneId, std::pair<double, double>>, 3> segments{{
         {*belly, {joint(*belly).y(), joint(*waist).y()}},
         {*waist, {joint(*waist).y(), joint(*thorax).y()}},
@@ -119,55 +126,64 @@ CapsuleSet capsules_from_model(const skeleton::Model& m) {
       for (double side : {-1.0, 1.0}) {
         const Vector3d lo(side * kTorsoHalfSpan, span.first, kTorsoForward);
         const Vector3d hi(side * kTorsoHalfSpan, span.second, kTorsoForward);
-        add(set, rest, torso, b, lo, hi, kTorsoRadius);
+        add(set, rest, parts.torso, b, lo, hi, kTorsoRadius);
       }
     }
   }
   const auto neck = bone(m, "neck"), head = bone(m, "head");
   if (neck && head) {
-    neck_part = add_part(set, "neck");
-    add(set, rest, neck_part, *neck, joint(*neck) + Vector3d(0, 0, 0.1), joint(*head) + Vector3d(0, 0, 0.1),
+    parts.neck = add_part(set, "neck");
+    add(set, rest, parts.neck, *neck, joint(*neck) + Vector3d(0, 0, 0.1), joint(*head) + Vector3d(0, 0, 0.1),
         kNeckRadius);
-    head_part = add_part(set, "head");
-    add(set, rest, head_part, *head, joint(*head) + Vector3d(0, 0.8, 0.2), joint(*head) + Vector3d(0, 1.0, 0.2),
+    parts.head = add_part(set, "head");
+    add(set, rest, parts.head, *head, joint(*head) + Vector3d(0, 0.8, 0.2), joint(*head) + Vector3d(0, 1.0, 0.2),
         kHeadRadius);
   }
-  // Each arm: the upper arm (shoulder to elbow), the forearm (elbow to
-  // wrist), the hand (the palm: wrist to the index and to the little knuckle).
-  struct Arm {
-    int upper = -1, fore = -1, hand = -1;
-  };
-  std::array<Arm, 2> arms;
-  const std::array<const char*, 2> sides{"l", "r"};
-  for (std::size_t s = 0; s < 2; ++s) {
-    const std::string x = sides[s];
-    const auto shoulder = bone(m, "shoulder_" + x), elbow = bone(m, "elbow_" + x), wrist = bone(m, "wrist_" + x);
-    if (!shoulder || !elbow || !wrist) continue;
-    arms[s].upper = add_part(set, "upper_arm(" + x + ")");
-    add(set, rest, arms[s].upper, *shoulder, joint(*shoulder), joint(*elbow), kUpperArmRadius);
-    arms[s].fore = add_part(set, "forearm(" + x + ")");
-    add(set, rest, arms[s].fore, *elbow, joint(*elbow), joint(*wrist), kForearmRadius);
-    arms[s].hand = add_part(set, "hand(" + x + ")");
-    for (const char* finger : {"index_1_", "little_1_"}) {
-      if (const auto knuckle = bone(m, finger + x))
-        add(set, rest, arms[s].hand, *wrist, joint(*wrist), joint(*knuckle), kHandRadius);
-    }
-  }
+  return parts;
+}
 
-  // What must not interpenetrate: a hand or forearm with the torso, neck or
-  // head (the upper arm is left out: it hangs against the torso and reaches
-  // the head from the shoulder, both joints' own business), and any part of
-  // one arm with any part of the other.
+ArmParts add_arm(const skeleton::Model& m, const kinematics::Data& rest, CapsuleSet& set, const std::string& x) {
+  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b.index()]; };
+  ArmParts arm;
+  const auto shoulder = bone(m, "shoulder_" + x), elbow = bone(m, "elbow_" + x), wrist = bone(m, "wrist_" + x);
+  if (!shoulder || !elbow || !wrist) return arm;
+  arm.upper = add_part(set, "upper_arm(" + x + ")");
+  add(set, rest, arm.upper, *shoulder, joint(*shoulder), joint(*elbow), kUpperArmRadius);
+  arm.fore = add_part(set, "forearm(" + x + ")");
+  add(set, rest, arm.fore, *elbow, joint(*elbow), joint(*wrist), kForearmRadius);
+  arm.hand = add_part(set, "hand(" + x + ")");
+  for (const char* finger : {"index_1_", "little_1_"}) {
+    if (const auto knuckle = bone(m, finger + x)) add(set, rest, arm.hand, *wrist, joint(*wrist), joint(*knuckle), kHandRadius);
+  }
+  return arm;
+}
+
+// What must not interpenetrate: a hand or forearm with the torso, neck or
+// head (the upper arm is left out: it hangs against the torso and reaches
+// the head from the shoulder, both joints' own business), and any part of
+// one arm with any part of the other.
+void add_checked_pairs(const BodyParts& body, const std::array<ArmParts, 2>& arms, CapsuleSet& set) {
   const auto check = [&](int a, int b) {
     if (a >= 0 && b >= 0) set.checked.emplace_back(std::min(a, b), std::max(a, b));
   };
-  for (const Arm& arm : arms) {
+  for (const ArmParts& arm : arms) {
     for (int limb : {arm.fore, arm.hand})
-      for (int body : {torso, neck_part, head_part}) check(limb, body);
+      for (int part : {body.torso, body.neck, body.head}) check(limb, part);
   }
   for (int a : {arms[0].upper, arms[0].fore, arms[0].hand})
     for (int b : {arms[1].upper, arms[1].fore, arms[1].hand}) check(a, b);
+}
 
+}  // namespace
+
+CapsuleSet capsules_from_model(const skeleton::Model& m) {
+  CapsuleSet set;
+  set.moves_capsule.assign(static_cast<std::size_t>(m.bone_count()), 0);
+  kinematics::Data rest(m);
+  kinematics::forward_kinematics(m, rest, skeleton::rest_posture(m));
+  const BodyParts body = add_body(m, rest, set);
+  const std::array<ArmParts, 2> arms{add_arm(m, rest, set, "l"), add_arm(m, rest, set, "r")};
+  add_checked_pairs(body, arms, set);
   for (const Capsule& c : set.capsules) {
     for (int b = 0; b < m.bone_count(); ++b)
       if (skeleton::is_ancestor_or_self(m, skeleton::BoneId(b), c.bone)) set.moves_capsule[static_cast<std::size_t>(b)] = 1;
