@@ -310,78 +310,101 @@ void HingeEstimate::add(const CcRig& rig, const bvh::Pose& pose) {
   for (int s = 0; s < 2; ++s) sum_[s] += straight_[s].cross(retargeter_.forearm_in_humerus(rig, pose, s));
 }
 
-void Retargeter::retarget(const CcRig& rig, const bvh::Pose& pose, Posture& posture, RetargetStats& stats) const {
-  const Model& m = model_;
-  const RetargetTargets& t = targets_;
-  auto world = [&](bvh::JointId j, const Quaterniond& c) { return Quaterniond(pose.world_rotation[j.value] * c); };
-  const Quaterniond pelvis = world(rig.hip, hip_);
-  const Quaterniond belly = world(rig.waist, belly_), waist = world(rig.spine01, waist_),
-                    thorax = world(rig.spine02, thorax_);
-  Posture scratch = posture;
-  bool converged = true;
+Quaterniond Retargeter::world(const bvh::Pose& pose, bvh::JointId j, const Quaterniond& calibration) const {
+  return Quaterniond(pose.world_rotation[j.value] * calibration);
+}
 
+// The spine's three segments, each from the rig's bones above and below it;
+// the thorax's world orientation (the shoulders' reference).
+Quaterniond Retargeter::retarget_spine(const CcRig& rig, const bvh::Pose& pose, Posture& posture, Posture& scratch,
+                                       bool& converged) const {
+  const RetargetTargets& t = targets_;
+  const Quaterniond pelvis = world(pose, rig.hip, hip_);
+  const Quaterniond belly = world(pose, rig.waist, belly_), waist = world(pose, rig.spine01, waist_),
+                    thorax = world(pose, rig.spine02, thorax_);
   const std::array<std::pair<BoneId, Quaterniond>, 3> segments = {
       std::pair{t.belly, Quaterniond(pelvis.conjugate() * belly)},
       std::pair{t.waist, Quaterniond(belly.conjugate() * waist)},
       std::pair{t.thorax, Quaterniond(waist.conjugate() * thorax)}};
   for (const auto& [b, target] : segments) {
-    const int k0 = m.bone_dof_begin[b.index()];
-    Fit3 fit = fit_segment(m, scratch, b, target, Vector3d(posture[k0], posture[k0 + 1], posture[k0 + 2]));
+    const int k0 = model_.bone_dof_begin[b.index()];
+    Fit3 fit = fit_segment(model_, scratch, b, target, Vector3d(posture[k0], posture[k0 + 1], posture[k0 + 2]));
     for (int i = 0; i < 3; ++i) posture[k0 + i] = scratch[k0 + i] = fit.x[i];
     converged = converged && fit.converged;
   }
+  return thorax;
+}
 
-  for (int s = 0; s < 2; ++s) {
-    const Quaterniond humerus = world(rig.upperarm[s], shoulder_[s]);
-    const Quaterniond forearm = world(rig.forearm[s], elbow_[s]);
-    const Quaterniond hand = world(rig.hand[s], wrist_[s]);
-    // Shoulder complex: seeded by the previous frame's totals, then neutral.
-    auto prev_total = dependencies::shoulder_complex_total(
-        {posture[t.clavicle_elevation[s].value], posture[t.clavicle_antepulsion[s].value],
-         posture[t.shoulder_elevation[s].value], posture[t.shoulder_antepulsion[s].value]});
-    const Vector3d previous(prev_total.antepulsion, prev_total.elevation, posture[t.shoulder_rotation[s].value]);
-    Fit3 arm = fit_shoulder_complex(m, t, s, scratch, Quaterniond(thorax.conjugate() * humerus),
-                                    {previous, Vector3d::Zero().eval(), Vector3d(0, 90, 0)});
-    set_shoulder_complex(t, s, arm.x[0], arm.x[1], arm.x[2], scratch);
-    set_shoulder_complex(t, s, arm.x[0], arm.x[1], arm.x[2], posture);
-    converged = converged && arm.converged;
+// The shoulder complex of side `s` against the humerus in the thorax:
+// seeded by the previous frame's totals, then neutral.
+void Retargeter::retarget_shoulder(int s, const Quaterniond& thorax, const Quaterniond& humerus, Posture& posture,
+                                   Posture& scratch, bool& converged) const {
+  const RetargetTargets& t = targets_;
+  auto prev_total = dependencies::shoulder_complex_total(
+      {posture[t.clavicle_elevation[s].value], posture[t.clavicle_antepulsion[s].value],
+       posture[t.shoulder_elevation[s].value], posture[t.shoulder_antepulsion[s].value]});
+  const Vector3d previous(prev_total.antepulsion, prev_total.elevation, posture[t.shoulder_rotation[s].value]);
+  Fit3 arm = fit_shoulder_complex(model_, t, s, scratch, Quaterniond(thorax.conjugate() * humerus),
+                                  {previous, Vector3d::Zero().eval(), Vector3d(0, 90, 0)});
+  set_shoulder_complex(t, s, arm.x[0], arm.x[1], arm.x[2], scratch);
+  set_shoulder_complex(t, s, arm.x[0], arm.x[1], arm.x[2], posture);
+  converged = converged && arm.converged;
+}
 
-    // Elbow and wrist against the measured humerus: forearm direction and hand orientation.
-    const Quaterniond fore_target = humerus.conjugate() * forearm;
-    const Quaterniond hand_target = humerus.conjugate() * hand;
-    const Vector3d fore_dir = fore_target * Vector3d::UnitX();
-    const std::array<DofId, 4> dofs = {t.elbow_flexion[s], t.elbow_pronosupination[s], t.wrist_flexion[s],
-                                       t.wrist_deviation[s]};
-    auto f = [&](const Eigen::Vector4d& x, Eigen::Matrix<double, 6, 1>& r) {
-      for (int i = 0; i < 4; ++i) scratch[dofs[i].value] = x[i];
-      const Quaterniond e = kinematics::local_rotation(m, scratch, t.elbow[s]);
-      const Quaterniond h = e * kinematics::local_rotation(m, scratch, t.wrist[s]);
-      r.head<3>() = e * Vector3d::UnitX() - fore_dir;  // (a cross product would also vanish at 180 degrees)
-      r.tail<3>() = rotation_error(h, hand_target);
-    };
-    std::vector<Fit4> fits;
-    for (const Eigen::Vector4d& seed :
-         {Eigen::Vector4d(posture[dofs[0].value], posture[dofs[1].value], posture[dofs[2].value], posture[dofs[3].value]),
-          Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(90, 0, 0, 0)}) {
-      auto r = least_squares<4, 6>(f, seed);
-      Fit4 fit{r.x, r.residual, 0, r.converged};
-      for (int i = 0; i < 4; ++i) {
-        fit.x[i] = wrap_degrees(fit.x[i]);
-        fit.excess += range_excess(m, dofs[i], fit.x[i]);
-      }
-      fits.push_back(fit);
-      // Good enough: within a degree of the rig's elbow and inside the ranges.
-      if (fit.residual < 0.02 && fit.excess == 0) break;
+// Elbow and wrist of side `s` against the measured humerus: the forearm's
+// direction and the hand's orientation, from three seeds (the previous
+// frame's, straight, bent).
+void Retargeter::retarget_elbow_wrist(int s, const Quaterniond& humerus, const Quaterniond& forearm,
+                                      const Quaterniond& hand, Posture& posture, Posture& scratch,
+                                      RetargetStats& stats, bool& converged) const {
+  const Model& m = model_;
+  const RetargetTargets& t = targets_;
+  const Quaterniond hand_target = humerus.conjugate() * hand;
+  const Vector3d fore_dir = (humerus.conjugate() * forearm) * Vector3d::UnitX();
+  const std::array<DofId, 4> dofs = {t.elbow_flexion[s], t.elbow_pronosupination[s], t.wrist_flexion[s],
+                                     t.wrist_deviation[s]};
+  auto f = [&](const Eigen::Vector4d& x, Eigen::Matrix<double, 6, 1>& r) {
+    for (int i = 0; i < 4; ++i) scratch[dofs[i].value] = x[i];
+    const Quaterniond e = kinematics::local_rotation(m, scratch, t.elbow[s]);
+    const Quaterniond h = e * kinematics::local_rotation(m, scratch, t.wrist[s]);
+    r.head<3>() = e * Vector3d::UnitX() - fore_dir;  // (a cross product would also vanish at 180 degrees)
+    r.tail<3>() = rotation_error(h, hand_target);
+  };
+  std::vector<Fit4> fits;
+  for (const Eigen::Vector4d& seed :
+       {Eigen::Vector4d(posture[dofs[0].value], posture[dofs[1].value], posture[dofs[2].value], posture[dofs[3].value]),
+        Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(90, 0, 0, 0)}) {
+    auto r = least_squares<4, 6>(f, seed);
+    Fit4 fit{r.x, r.residual, 0, r.converged};
+    for (int i = 0; i < 4; ++i) {
+      fit.x[i] = wrap_degrees(fit.x[i]);
+      fit.excess += range_excess(m, dofs[i], fit.x[i]);
     }
-    const Fit4& elbow = closest(fits);
-    for (int i = 0; i < 4; ++i) posture[dofs[i].value] = scratch[dofs[i].value] = elbow.x[i];
-    // The part of the rig's elbow our hinge cannot follow (carrying angle, calibration).
-    const Vector3d fitted = kinematics::local_rotation(m, scratch, t.elbow[s]) * Vector3d::UnitX();
-    const double off = std::atan2(fitted.cross(fore_dir).norm(), fitted.dot(fore_dir)) / kDegree;
-    stats.elbow_residual_sum += off;
-    stats.max_elbow_residual = std::max(stats.max_elbow_residual, off);
-    // Converged for the elbow means: the hand exactly, the forearm direction up to that residual.
-    converged = converged && (elbow.converged || off < 15.0);
+    fits.push_back(fit);
+    // Good enough: within a degree of the rig's elbow and inside the ranges.
+    if (fit.residual < 0.02 && fit.excess == 0) break;
+  }
+  const Fit4& elbow = closest(fits);
+  for (int i = 0; i < 4; ++i) posture[dofs[i].value] = scratch[dofs[i].value] = elbow.x[i];
+  // The part of the rig's elbow our hinge cannot follow (carrying angle, calibration).
+  const Vector3d fitted = kinematics::local_rotation(m, scratch, t.elbow[s]) * Vector3d::UnitX();
+  const double off = std::atan2(fitted.cross(fore_dir).norm(), fitted.dot(fore_dir)) / kDegree;
+  stats.elbow_residual_sum += off;
+  stats.max_elbow_residual = std::max(stats.max_elbow_residual, off);
+  // Converged for the elbow means: the hand exactly, the forearm direction up to that residual.
+  converged = converged && (elbow.converged || off < 15.0);
+}
+
+void Retargeter::retarget(const CcRig& rig, const bvh::Pose& pose, Posture& posture, RetargetStats& stats) const {
+  Posture scratch = posture;
+  bool converged = true;
+  const Quaterniond thorax = retarget_spine(rig, pose, posture, scratch, converged);
+  for (int s = 0; s < 2; ++s) {
+    const Quaterniond humerus = world(pose, rig.upperarm[s], shoulder_[s]);
+    const Quaterniond forearm = world(pose, rig.forearm[s], elbow_[s]);
+    const Quaterniond hand = world(pose, rig.hand[s], wrist_[s]);
+    retarget_shoulder(s, thorax, humerus, posture, scratch, converged);
+    retarget_elbow_wrist(s, humerus, forearm, hand, posture, scratch, stats, converged);
   }
   ++stats.frames;
   if (!converged) ++stats.unconverged;

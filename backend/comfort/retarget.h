@@ -90,6 +90,15 @@ class Retargeter {
   const RetargetTargets& targets() const { return targets_; }
 
  private:
+  Eigen::Quaterniond world(const bvh::Pose& pose, bvh::JointId j, const Eigen::Quaterniond& calibration) const;
+  Eigen::Quaterniond retarget_spine(const CcRig& rig, const bvh::Pose& pose, skeleton::Posture& posture,
+                                    skeleton::Posture& scratch, bool& converged) const;
+  void retarget_shoulder(int side, const Eigen::Quaterniond& thorax, const Eigen::Quaterniond& humerus,
+                         skeleton::Posture& posture, skeleton::Posture& scratch, bool& converged) const;
+  void retarget_elbow_wrist(int side, const Eigen::Quaterniond& humerus, const Eigen::Quaterniond& forearm,
+                            const Eigen::Quaterniond& hand, skeleton::Posture& posture, skeleton::Posture& scratch,
+                            RetargetStats& stats, bool& converged) const;
+
   const skeleton::Model& model_;
   RetargetTargets targets_;
   // Per rig bone: our bone's world orientation = rig bone's * this.
