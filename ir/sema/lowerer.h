@@ -120,6 +120,9 @@ class Lowerer {
   void check_end_name(const ast::Sequence& seq);
   bool check_timeline(const ast::Sequence& seq);
   void declare(const ast::Sequence& seq);
+  void declare_dep(const ast::Dep& dep);
+  void apply_overrides(const ast::Dep& dep, ir::DepBinding& binding);
+  std::optional<Value> eval_override(const Override& o);
   std::optional<double> duration(ast::ExprId id, SourceRange element);
   void compact();
 

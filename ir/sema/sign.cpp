@@ -76,6 +76,82 @@ std::optional<double> Lowerer::duration(ast::ExprId id, SourceRange element) {
   return d;
 }
 
+// An override evaluated in its own text with no alias or variable in scope
+// (only earlier DEPs); a bare site is a point.
+std::optional<Value> Lowerer::eval_override(const Override& o) {
+  const ast::File* saved = file_;
+  file_ = o.file;
+  Frame isolated;
+  isolated.barrier = true;
+  frames_.push_back(std::move(isolated));
+  auto ov = eval(o.expr);
+  frames_.pop_back();
+  file_ = saved;
+  if (ov && ov->type == ir::Type::Site) ov = coerce(*ov, ir::Type::Point, "");
+  return ov;
+}
+
+// Every override of `dep` applied to `binding`, converted to the default's
+// type by the coercions used everywhere, but a mismatch reported as an
+// override's.
+void Lowerer::apply_overrides(const ast::Dep& dep, ir::DepBinding& binding) {
+  for (Override& o : overrides) {
+    if (o.name != dep.name) continue;
+    o.matched = true;
+    auto ov = eval_override(o);
+    if (!ov) continue;
+    std::size_t before = diags_.error_count();
+    auto converted = ov;
+    if (ov->type != binding.type) {
+      bool allowed = (binding.type == ir::Type::Length && ov->type == ir::Type::Number) ||
+                     (binding.type == ir::Type::Vector &&
+                      (ov->type == ir::Type::Direction || ov->type == ir::Type::BoneVector)) ||
+                     (binding.type == ir::Type::Direction &&
+                      (ov->type == ir::Type::Vector || ov->type == ir::Type::BoneVector));
+      converted = allowed ? coerce(*ov, binding.type, "the override") : std::nullopt;
+      if (!allowed) {
+        auto d = diag::Diagnostic::make(diag::Code::DepOverrideType,
+                                        fmt::format("override of `{}` is {}, but the dependency is {}", dep.name,
+                                                    ir::type_name(ov->type), ir::type_name(binding.type)),
+                                        ov->range);
+        d.note(fmt::format("`{}` is declared here with a default of type {}", dep.name, ir::type_name(binding.type)),
+               dep.name_range);
+        report(std::move(d));
+      }
+    }
+    if (converted && diags_.error_count() == before) {
+      binding.value = converted->expr;
+      binding.overridden = true;
+      binding.override_source = o.source;
+    }
+  }
+}
+
+// One `DEP`: its default (a bare site is a point), then its overrides.
+void Lowerer::declare_dep(const ast::Dep& dep) {
+  if (auto it = dep_index_.find(dep.name); it != dep_index_.end()) {
+    auto d = diag::Diagnostic::make(diag::Code::DuplicateDep,
+                                    fmt::format("dependency `{}` is already declared", dep.name), dep.name_range);
+    d.note("first declared here", sign_.deps[it->second].declared);
+    report(std::move(d));
+    return;
+  }
+  auto value = eval(dep.value);
+  if (!value) {
+    poisoned_deps_.insert(dep.name);
+    return;
+  }
+  if (value->type == ir::Type::Site) value = coerce(*value, ir::Type::Point, "");
+  ir::DepBinding binding;
+  binding.name = dep.name;
+  binding.type = value->type;
+  binding.value = value->expr;
+  binding.declared = dep.name_range;
+  apply_overrides(dep, binding);
+  dep_index_[dep.name] = sign_.deps.size();
+  sign_.deps.push_back(std::move(binding));
+}
+
 void Lowerer::declare(const ast::Sequence& seq) {
   for (const ast::Decl& decl : seq.decls) {
     if (const auto* alias_id = std::get_if<ast::StmtId>(&decl.node)) {
@@ -83,71 +159,7 @@ void Lowerer::declare(const ast::Sequence& seq) {
       bind_alias(alias.name, eval(alias.value));
       continue;
     }
-    const auto& dep = std::get<ast::Dep>(decl.node);
-    if (auto it = dep_index_.find(dep.name); it != dep_index_.end()) {
-      auto d = diag::Diagnostic::make(diag::Code::DuplicateDep,
-                                      fmt::format("dependency `{}` is already declared", dep.name), dep.name_range);
-      d.note("first declared here", sign_.deps[it->second].declared);
-      report(std::move(d));
-      continue;
-    }
-    auto value = eval(dep.value);
-    if (!value) {
-      poisoned_deps_.insert(dep.name);
-      continue;
-    }
-    // A dependency on a bare site is a point (where the site is).
-    if (value->type == ir::Type::Site) value = coerce(*value, ir::Type::Point, "");
-    ir::DepBinding binding;
-    binding.name = dep.name;
-    binding.type = value->type;
-    binding.value = value->expr;
-    binding.declared = dep.name_range;
-    // Overrides: evaluated in their own text with no alias or variable in
-    // scope (only earlier DEPs), converted to the default's type.
-    for (Override& o : overrides) {
-      if (o.name != dep.name) continue;
-      o.matched = true;
-      const ast::File* saved = file_;
-      file_ = o.file;
-      Frame isolated;
-      isolated.barrier = true;
-      frames_.push_back(std::move(isolated));
-      auto ov = eval(o.expr);
-      frames_.pop_back();
-      file_ = saved;
-      if (!ov) continue;
-      if (ov->type == ir::Type::Site) ov = coerce(*ov, ir::Type::Point, "");
-      std::size_t before = diags_.error_count();
-      auto converted = ov;
-      if (ov->type != binding.type) {
-        // Same coercions as everywhere, but reported as an override mismatch.
-        bool allowed = (binding.type == ir::Type::Length && ov->type == ir::Type::Number) ||
-                       (binding.type == ir::Type::Vector &&
-                        (ov->type == ir::Type::Direction || ov->type == ir::Type::BoneVector)) ||
-                       (binding.type == ir::Type::Direction &&
-                        (ov->type == ir::Type::Vector || ov->type == ir::Type::BoneVector));
-        converted = allowed ? coerce(*ov, binding.type, "the override") : std::nullopt;
-        if (!allowed) {
-          auto d = diag::Diagnostic::make(
-              diag::Code::DepOverrideType,
-              fmt::format("override of `{}` is {}, but the dependency is {}", dep.name,
-                          ir::type_name(ov->type),
-                          ir::type_name(binding.type)),
-              ov->range);
-          d.note(fmt::format("`{}` is declared here with a default of type {}", dep.name, ir::type_name(binding.type)),
-                 dep.name_range);
-          report(std::move(d));
-        }
-      }
-      if (converted && diags_.error_count() == before) {
-        binding.value = converted->expr;
-        binding.overridden = true;
-        binding.override_source = o.source;
-      }
-    }
-    dep_index_[dep.name] = sign_.deps.size();
-    sign_.deps.push_back(std::move(binding));
+    declare_dep(std::get<ast::Dep>(decl.node));
   }
 }
 
