@@ -14,7 +14,9 @@
 #include <cstdio>
 #include <ctime>
 #include <cstdlib>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -36,85 +38,138 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int seeds = 10;
+// What the run was asked for on the command line.
+struct HandshapeRun {
   std::string file = std::string(ZEBC_SOURCE_DIR) + "/tests/eval/handshapes.zbd";
   std::string stdlib = std::string(ZEBC_SOURCE_DIR) + "/stdlib";
+  int seeds = 10;
+};
+
+// The run, or the exit code (2, after the usage line) for an unknown option. Options come as pairs of
+// words, so a last word without its value is ignored.
+std::variant<HandshapeRun, int> parse_args(int argc, char** argv) {
+  HandshapeRun run;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--seeds") seeds = std::atoi(argv[i + 1]);
-    else if (a == "--file") file = argv[i + 1];
-    else if (a == "--stdlib") stdlib = argv[i + 1];
+    if (a == "--seeds") run.seeds = std::atoi(argv[i + 1]);
+    else if (a == "--file") run.file = argv[i + 1];
+    else if (a == "--stdlib") run.stdlib = argv[i + 1];
     else {
       fmt::print(stderr, "usage: handshape_bench [--seeds N] [--file PATH] [--stdlib DIR]\n");
       return 2;
     }
   }
-  compile::StdlibModels models = compile::load_stdlib_models(stdlib);
-  if (!models.error.empty()) {
-    fmt::print(stderr, "{}\n", models.error);
-    return 2;
-  }
-  const skeleton::Model& model = *models.skeleton;
+  return run;
+}
+
+// The handshapes' file lowered and run through the passes; or the exit code: 2 when it cannot be lowered, 1
+// when it has errors or no sign. Its diagnostics are only counted (`zebc check` is where to read them).
+std::variant<ir::Module, int> lower_handshapes(const HandshapeRun& run) {
   SourceManager sources;
   diag::DiagnosticEngine diags(sources);
   sema::LowerOptions options;
-  options.stdlib_dir = stdlib;
-  std::optional<ir::Module> module = sema::lower_file(file, options, sources, diags);
+  options.stdlib_dir = run.stdlib;
+  std::optional<ir::Module> module = sema::lower_file(run.file, options, sources, diags);
   if (!module) {
-    fmt::print(stderr, "cannot lower {}\n", file);
+    fmt::print(stderr, "cannot lower {}\n", run.file);
     return 2;
   }
   for (auto& d : ir::run_passes(*module)) diags.report(std::move(d));
   if (diags.has_errors() || module->signs.empty()) {
-    fmt::print(stderr, "{}: errors in the input\n", file);
+    fmt::print(stderr, "{}: errors in the input\n", run.file);
     return 1;
   }
-  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
+  return std::move(*module);
+}
 
+// One handshape over the seeds: its thumb constraints' scores, each run's wall and CPU time (ms), and the
+// runs whose every constraint is met.
+struct ShapeRuns {
+  std::vector<double> scores, times, cpu;
+  int met_runs = 0;
+  std::size_t per_run = 0;  // the thumb constraints of one run
+};
+
+// Handshape `s` solved with seeds 1..seeds, at the default parameters.
+ShapeRuns solve_shape(const skeleton::Model& model, const ir::Module& shapes, std::uint32_t s, int seeds,
+                      const solver::Comfort& comfort) {
+  ShapeRuns out;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    solver::SolverParams params;
+    params.seed = static_cast<std::uint64_t>(seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    const compile::SolvedSign solved = compile::solve_sign(model, shapes.signs[s], s, params, comfort);
+    const std::clock_t c1 = std::clock();
+    const auto t1 = std::chrono::steady_clock::now();
+    out.times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    out.cpu.push_back(1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
+    bool met = true;
+    for (const compile::SolvedKeyPosture& k : solved.key_postures) {
+      const std::vector<double> t = compile::thumb_scores(model, k);
+      out.per_run = t.size();
+      out.scores.insert(out.scores.end(), t.begin(), t.end());
+      for (const solver::ConstraintResult& c : k.solution.constraints) met = met && c.met;
+    }
+    out.met_runs += met;
+  }
+  return out;
+}
+
+// Every handshape's thumb scores together, and the runs over all of them, for the closing line.
+struct Summary {
   std::vector<double> all;
   int all_runs = 0, all_met_runs = 0;
+};
+
+// The table: a row per handshape, printed as soon as that handshape is solved.
+Summary solve_handshapes(const HandshapeRun& run, const skeleton::Model& model, const ir::Module& shapes,
+                         const solver::Comfort& comfort) {
+  Summary sum;
   fmt::print("{:<8} {:>6} {:>9} {:>9} {:>8} {:>10} {:>10}\n", "shape", "thumb", "median", "min", "all met",
              "wall ms", "cpu ms");
-  for (std::uint32_t s = 0; s < module->signs.size(); ++s) {
-    std::vector<double> scores, times, cpu;
-    int met_runs = 0;
-    std::size_t per_run = 0;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      solver::SolverParams params;
-      params.seed = static_cast<std::uint64_t>(seed);
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::clock_t c0 = std::clock();
-      const compile::SolvedSign solved = compile::solve_sign(model, module->signs[s], s, params, comfort);
-      const std::clock_t c1 = std::clock();
-      const auto t1 = std::chrono::steady_clock::now();
-      times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      cpu.push_back(1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
-      bool met = true;
-      for (const compile::SolvedKeyPosture& k : solved.key_postures) {
-        const std::vector<double> t = compile::thumb_scores(model, k);
-        per_run = t.size();
-        scores.insert(scores.end(), t.begin(), t.end());
-        for (const solver::ConstraintResult& c : k.solution.constraints) met = met && c.met;
-      }
-      met_runs += met;
-    }
-    all.insert(all.end(), scores.begin(), scores.end());
-    all_runs += seeds;
-    all_met_runs += met_runs;
-    fmt::print("{:<8} {:>6} {:>9.4f} {:>9.4f} {:>5}/{:<2} {:>10.3f} {:>10.3f}\n", module->signs[s].name, per_run,
-               quantile(scores, 0.5), scores.empty() ? 0.0 : *std::min_element(scores.begin(), scores.end()),
-               met_runs, seeds, quantile(times, 0.5), quantile(cpu, 0.5));
+  for (std::uint32_t s = 0; s < shapes.signs.size(); ++s) {
+    const ShapeRuns r = solve_shape(model, shapes, s, run.seeds, comfort);
+    sum.all.insert(sum.all.end(), r.scores.begin(), r.scores.end());
+    sum.all_runs += run.seeds;
+    sum.all_met_runs += r.met_runs;
+    fmt::print("{:<8} {:>6} {:>9.4f} {:>9.4f} {:>5}/{:<2} {:>10.3f} {:>10.3f}\n", shapes.signs[s].name, r.per_run,
+               quantile(r.scores, 0.5), r.scores.empty() ? 0.0 : *std::min_element(r.scores.begin(), r.scores.end()),
+               r.met_runs, run.seeds, quantile(r.times, 0.5), quantile(r.cpu, 0.5));
   }
+  return sum;
+}
+
+// The distribution over all handshapes, against the goal (every thumb constraint >= 0.98).
+void print_summary(const HandshapeRun& run, std::size_t shape_count, const Summary& sum) {
+  const std::vector<double>& all = sum.all;
   const auto at_least = [&](double x) {
     return static_cast<double>(std::count_if(all.begin(), all.end(), [x](double v) { return v >= x; })) /
            static_cast<double>(std::max<std::size_t>(1, all.size()));
   };
   fmt::print("thumb constraint scores: {} over {} handshapes x {} seeds; min {:.4f}, median {:.4f}; "
              ">= 0.98: {:.1f} %, >= 0.99: {:.1f} %; runs with every constraint met: {}/{}\n",
-             all.size(), module->signs.size(), seeds, all.empty() ? 0.0 : *std::min_element(all.begin(), all.end()),
-             quantile(all, 0.5), 100 * at_least(0.98), 100 * at_least(0.99), all_met_runs, all_runs);
+             all.size(), shape_count, run.seeds, all.empty() ? 0.0 : *std::min_element(all.begin(), all.end()),
+             quantile(all, 0.5), 100 * at_least(0.98), 100 * at_least(0.99), sum.all_met_runs, sum.all_runs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto parsed = parse_args(argc, argv);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const HandshapeRun& run = std::get<HandshapeRun>(parsed);
+  const compile::StdlibModels models = compile::load_stdlib_models(run.stdlib);
+  if (!models.error.empty()) {
+    fmt::print(stderr, "{}\n", models.error);
+    return 2;
+  }
+  const skeleton::Model& model = *models.skeleton;
+  const auto lowered = lower_handshapes(run);
+  if (const int* code = std::get_if<int>(&lowered)) return *code;
+  const ir::Module& shapes = std::get<ir::Module>(lowered);
+  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
+  const Summary sum = solve_handshapes(run, model, shapes, comfort);
+  print_summary(run, shapes.signs.size(), sum);
   return 0;
 }

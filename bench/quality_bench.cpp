@@ -11,9 +11,14 @@
 // --all: every examples/*.zbd. --unmet: list each unmet constraint (seed,
 // key posture, score, residual, source line): the diagnosis tool.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -50,85 +55,104 @@ struct Tally {
   }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the run was asked for on the command line.
+struct QualityRun {
+  std::vector<std::string> names;  // the signs' files (examples/NAME.zbd)
   int seeds = 100;
-  bool all = false, unmet = false, json = false;
-  std::vector<std::string> names = compile::thesis_evaluation_signs();
-  solver::SolverParams base;
+  bool unmet = false, json = false;
+  solver::SolverParams base;  // every solve's parameters but the seed
+};
+
+// The run, or the exit code (2, after the usage line) for an unknown option or one missing its value.
+std::variant<QualityRun, int> parse_args(int argc, char** argv) {
+  QualityRun run;
+  run.names = compile::thesis_evaluation_signs();
+  bool all = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--seeds" && i + 1 < argc) seeds = std::atoi(argv[++i]);
+    if (a == "--seeds" && i + 1 < argc) run.seeds = std::atoi(argv[++i]);
     else if (a == "--all") all = true;
-    else if (a == "--explore" && i + 1 < argc) base.exploration_count = std::atoi(argv[++i]);
-    else if (a == "--refine" && i + 1 < argc) base.refine_count = std::atoi(argv[++i]);
-    else if (a == "--iterations" && i + 1 < argc) base.max_iterations = std::atoi(argv[++i]);
-    else if (a == "--min-distance" && i + 1 < argc) base.min_distance_deg = std::atof(argv[++i]);
-    else if (a == "--continuity" && i + 1 < argc) base.continuity = std::atof(argv[++i]);
-    else if (a == "--unmet") unmet = true;
-    else if (a == "--json") json = true;
+    else if (a == "--explore" && i + 1 < argc) run.base.exploration_count = std::atoi(argv[++i]);
+    else if (a == "--refine" && i + 1 < argc) run.base.refine_count = std::atoi(argv[++i]);
+    else if (a == "--iterations" && i + 1 < argc) run.base.max_iterations = std::atoi(argv[++i]);
+    else if (a == "--min-distance" && i + 1 < argc) run.base.min_distance_deg = std::atof(argv[++i]);
+    else if (a == "--continuity" && i + 1 < argc) run.base.continuity = std::atof(argv[++i]);
+    else if (a == "--unmet") run.unmet = true;
+    else if (a == "--json") run.json = true;
     else if (a == "--signs" && i + 1 < argc) {
-      names.clear();
+      run.names.clear();
       std::stringstream ss(argv[++i]);
-      for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+      for (std::string n; std::getline(ss, n, ',');) run.names.push_back(n);
     } else {
       std::fprintf(stderr, "usage: quality_bench [--seeds S] [--all] [--signs a,b] [--unmet] [--json] [--explore N] [--refine M] [--iterations K] [--min-distance D] [--continuity C]\n");
       return 2;
     }
   }
-  if (all) names = bench::all_examples();
-  const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
-  if (!models.error.empty()) {
-    std::fprintf(stderr, "quality_bench: %s\n", models.error.c_str());
-    return 2;
-  }
-  const skeleton::Model& model = *models.skeleton;
-  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
+  // --all wins over --signs, wherever it comes.
+  if (all) run.names = bench::all_examples();
+  return run;
+}
 
+// One sign's file solved with seeds 1..S; with --unmet, each unmet constraint printed as it comes.
+Tally tally_sign(const QualityRun& run, const std::string& name, const bench::LoweredFile& f,
+                 const skeleton::Model& model, const solver::Comfort& comfort) {
+  Tally t;
+  for (int seed = 1; seed <= run.seeds; ++seed) {
+    solver::SolverParams p = run.base;
+    p.seed = static_cast<std::uint64_t>(seed);
+    const compile::SolvedModule solved = compile::solve_module(model, *f.module, p, comfort);
+    for (const compile::SolvedSign& s : solved.signs) {
+      const ir::Sign& sign = f.module->signs[s.sign];
+      for (const compile::SolvedKeyPosture& k : s.key_postures) {
+        bool every = true;
+        for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
+          const solver::ConstraintResult& r = k.solution.constraints[c];
+          t.scores.push_back(r.score);
+          t.met += r.met;
+          every = every && r.met;
+          if (run.unmet && !r.met) {
+            std::printf("%s seed %d kp %u: score %.4f residual %.3f %s  %s\n", name.c_str(), seed, k.key_posture + 1,
+                        r.score, r.residual, r.kind == solver::ConstraintKind::place ? "cm " : "deg",
+                        f.describe(sign, k.problem.ids[c]).c_str());
+          }
+        }
+        t.postures += 1;
+        t.postures_met += every;
+      }
+    }
+  }
+  return t;
+}
+
+// A row per sign, then the overall one; nothing (after saying which) when a sign does not lower cleanly.
+std::optional<nlohmann::json> tally_signs(const QualityRun& run, const skeleton::Model& model,
+                                          const solver::Comfort& comfort) {
   Tally overall;
   nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& name : names) {
+  for (const std::string& name : run.names) {
     const bench::LoweredFile f = bench::lower_example(name);
     if (f.errors || !f.module) {
       std::fprintf(stderr, "quality_bench: %s does not lower cleanly\n", name.c_str());
-      return 1;
+      return std::nullopt;
     }
-    Tally t;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      solver::SolverParams p = base;
-      p.seed = static_cast<std::uint64_t>(seed);
-      const compile::SolvedModule solved = compile::solve_module(model, *f.module, p, comfort);
-      for (const compile::SolvedSign& s : solved.signs) {
-        const ir::Sign& sign = f.module->signs[s.sign];
-        for (const compile::SolvedKeyPosture& k : s.key_postures) {
-          bool every = true;
-          for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
-            const solver::ConstraintResult& r = k.solution.constraints[c];
-            t.scores.push_back(r.score);
-            t.met += r.met;
-            every = every && r.met;
-            if (unmet && !r.met) {
-              std::printf("%s seed %d kp %u: score %.4f residual %.3f %s  %s\n", name.c_str(), seed, k.key_posture + 1,
-                          r.score, r.residual, r.kind == solver::ConstraintKind::place ? "cm " : "deg",
-                          f.describe(sign, k.problem.ids[c]).c_str());
-            }
-          }
-          t.postures += 1;
-          t.postures_met += every;
-        }
-      }
-    }
+    const Tally t = tally_sign(run, name, f, model, comfort);
     rows.push_back(t.json(name));
     overall.add(t);
   }
   rows.push_back(overall.json("overall"));
-  if (json) {
+  return rows;
+}
+
+// The rows as JSON (--json), or as a table under a line naming the parameters.
+void print_report(const QualityRun& run, const nlohmann::json& rows) {
+  if (run.json) {
     std::printf("%s\n", rows.dump(2).c_str());
-    return 0;
+    return;
   }
+  const solver::SolverParams& base = run.base;
   std::printf("quality over %d seeds, explore %d refine %d iterations %d min-distance %g continuity %g, fitted comfort\n",
-              seeds, base.exploration_count, base.refine_count, base.max_iterations, base.min_distance_deg, base.continuity);
+              run.seeds, base.exploration_count, base.refine_count, base.max_iterations, base.min_distance_deg,
+              base.continuity);
   std::printf("%-12s %7s %8s %8s %8s %8s %8s %8s %8s %9s\n", "sign", "scores", "min", "q01", "q05", "median", ">=0.99",
               "met", "kp", "kp all");
   for (const auto& r : rows) {
@@ -138,5 +162,23 @@ int main(int argc, char** argv) {
                 100 * r["share_met"].get<double>(), r["key_postures"].get<std::size_t>(),
                 r["key_postures_all_met"].get<std::size_t>());
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto parsed = parse_args(argc, argv);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const QualityRun& run = std::get<QualityRun>(parsed);
+  const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
+  if (!models.error.empty()) {
+    std::fprintf(stderr, "quality_bench: %s\n", models.error.c_str());
+    return 2;
+  }
+  const skeleton::Model& model = *models.skeleton;
+  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
+  const std::optional<nlohmann::json> rows = tally_signs(run, model, comfort);
+  if (!rows) return 1;
+  print_report(run, *rows);
   return 0;
 }

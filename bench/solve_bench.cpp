@@ -10,6 +10,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,22 +24,130 @@ using namespace zebc;
 
 using compile::quantile;
 
-int main(int argc, char** argv) {
-  int repeat = 5;
-  bool json = false;
+namespace {
+
+// What the run was asked for on the command line.
+struct SolveRun {
   std::vector<std::string> only;  // --example NAME (repeatable): those examples only, e.g. under callgrind
-  int jobs = 1;                   // --jobs N: the solver's threads (zebc's default: the number of cores)
+  int repeat = 5;  // --repeat R: seeds per key posture, its time their median
+  int jobs = 1;  // --jobs N: the solver's threads (zebc's default: the number of cores)
+  bool json = false;
+};
+
+// The run, or the exit code (2, after the usage line) for an unknown option or one missing its value.
+std::variant<SolveRun, int> parse_args(int argc, char** argv) {
+  SolveRun run;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--json") json = true;
-    else if (a == "--example" && i + 1 < argc) only.push_back(argv[++i]);
-    else if (a == "--jobs" && i + 1 < argc) jobs = std::max(1, std::atoi(argv[++i]));
+    if (a == "--repeat" && i + 1 < argc) run.repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--json") run.json = true;
+    else if (a == "--example" && i + 1 < argc) run.only.push_back(argv[++i]);
+    else if (a == "--jobs" && i + 1 < argc) run.jobs = std::max(1, std::atoi(argv[++i]));
     else {
       std::fprintf(stderr, "usage: solve_bench [--repeat R] [--jobs N] [--json] [--example NAME]...\n");
       return 2;
     }
   }
+  return run;
+}
+
+// One key posture solved with seeds 1..R: the median of its times (ms); nothing when a solution does not
+// answer every constraint of its problem (the bench would be timing a broken solver).
+std::optional<double> time_key_posture(const SolveRun& run, const skeleton::Model& model,
+                                       const solver::Problem& problem, const solver::Comfort& comfort) {
+  std::vector<double> reps;
+  for (int r = 1; r <= run.repeat; ++r) {
+    solver::SolverParams p;
+    p.seed = static_cast<std::uint64_t>(r);
+    p.jobs = run.jobs;
+    const auto t0 = std::chrono::steady_clock::now();
+    const solver::Solution s = solver::solve(model, problem, p, comfort);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (s.constraints.size() != problem.constraints.size()) return std::nullopt;
+    reps.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  return quantile(reps, 0.5);
+}
+
+// The time of every key posture of a file's signs, in order, or the exit code 3 when a solution is broken.
+std::variant<std::vector<double>, int> time_file(const SolveRun& run, const bench::LoweredFile& f,
+                                                 const skeleton::Model& model, const solver::Comfort& comfort) {
+  std::vector<double> file_ms;
+  for (std::uint32_t si = 0; si < f.module->signs.size(); ++si) {
+    const ir::Sign& sign = f.module->signs[si];
+    // The sequence once, for each key posture's start.
+    const compile::SolvedSign reference = compile::solve_sign(model, sign, si, solver::SolverParams{}, comfort);
+    for (std::size_t k = 0; k < reference.key_postures.size(); ++k) {
+      solver::Problem problem = reference.key_postures[k].problem.problem;
+      if (k > 0) problem.start = reference.key_postures[k - 1].solution.posture;
+      const std::optional<double> ms = time_key_posture(run, model, problem, comfort);
+      if (!ms) return 3;
+      file_ms.push_back(*ms);
+    }
+  }
+  return file_ms;
+}
+
+// What the report is made of: every key posture's time over all examples, and a row per example then the
+// overall one.
+struct Timings {
+  std::vector<double> all_ms;
+  nlohmann::json rows = nlohmann::json::array();
+};
+
+// Every example (or those of --example) timed, or the exit code: 1 when an example does not lower cleanly,
+// 3 when a solution is broken.
+std::variant<Timings, int> time_examples(const SolveRun& run, const skeleton::Model& model,
+                                         const solver::Comfort& comfort) {
+  Timings out;
+  for (const std::string& name : bench::all_examples()) {
+    if (!run.only.empty() && std::find(run.only.begin(), run.only.end(), name) == run.only.end()) continue;
+    const bench::LoweredFile f = bench::lower_example(name);
+    if (f.errors || !f.module) {
+      std::fprintf(stderr, "solve_bench: %s does not lower cleanly\n", name.c_str());
+      return 1;
+    }
+    const auto timed = time_file(run, f, model, comfort);
+    if (const int* code = std::get_if<int>(&timed)) return *code;
+    const std::vector<double>& file_ms = std::get<std::vector<double>>(timed);
+    out.all_ms.insert(out.all_ms.end(), file_ms.begin(), file_ms.end());
+    out.rows.push_back({{"example", name},
+                        {"key_postures", file_ms.size()},
+                        {"median_ms", quantile(file_ms, 0.5)},
+                        {"max_ms", quantile(file_ms, 1.0)},
+                        {"key_posture_ms", file_ms}});
+  }
+  out.rows.push_back({{"example", "overall"},
+                      {"key_postures", out.all_ms.size()},
+                      {"median_ms", quantile(out.all_ms, 0.5)},
+                      {"p95_ms", quantile(out.all_ms, 0.95)},
+                      {"max_ms", quantile(out.all_ms, 1.0)}});
+  return out;
+}
+
+// The rows as JSON (--json), or as a table under a line naming the parameters, then the overall figures.
+void print_report(const SolveRun& run, const Timings& timings) {
+  if (run.json) {
+    std::printf("%s\n", timings.rows.dump(2).c_str());
+    return;
+  }
+  std::printf("time per key posture, default parameters, %d thread(s), median of %d seeds each\n", run.jobs,
+              run.repeat);
+  std::printf("%-12s %5s %10s %10s\n", "example", "kp", "median ms", "max ms");
+  for (const auto& r : timings.rows) {
+    std::printf("%-12s %5zu %10.3f %10.3f\n", r["example"].get<std::string>().c_str(),
+                r["key_postures"].get<std::size_t>(), r["median_ms"].get<double>(), r["max_ms"].get<double>());
+  }
+  std::printf("overall: median %.3f ms, p95 %.3f ms over %zu key postures\n", quantile(timings.all_ms, 0.5),
+              quantile(timings.all_ms, 0.95), timings.all_ms.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto parsed = parse_args(argc, argv);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const SolveRun& run = std::get<SolveRun>(parsed);
   const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
   if (!models.error.empty()) {
     std::fprintf(stderr, "solve_bench: %s\n", models.error.c_str());
@@ -42,61 +155,8 @@ int main(int argc, char** argv) {
   }
   const skeleton::Model& model = *models.skeleton;
   const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
-
-  std::vector<double> all_ms;
-  nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& name : bench::all_examples()) {
-    if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
-    const bench::LoweredFile f = bench::lower_example(name);
-    if (f.errors || !f.module) {
-      std::fprintf(stderr, "solve_bench: %s does not lower cleanly\n", name.c_str());
-      return 1;
-    }
-    std::vector<double> file_ms;
-    for (std::uint32_t si = 0; si < f.module->signs.size(); ++si) {
-      const ir::Sign& sign = f.module->signs[si];
-      // The sequence once, for each key posture's start.
-      const compile::SolvedSign reference = compile::solve_sign(model, sign, si, solver::SolverParams{}, comfort);
-      for (std::size_t k = 0; k < reference.key_postures.size(); ++k) {
-        solver::Problem problem = reference.key_postures[k].problem.problem;
-        if (k > 0) problem.start = reference.key_postures[k - 1].solution.posture;
-        std::vector<double> reps;
-        for (int r = 1; r <= repeat; ++r) {
-          solver::SolverParams p;
-          p.seed = static_cast<std::uint64_t>(r);
-          p.jobs = jobs;
-          const auto t0 = std::chrono::steady_clock::now();
-          const solver::Solution s = solver::solve(model, problem, p, comfort);
-          const auto t1 = std::chrono::steady_clock::now();
-          if (s.constraints.size() != problem.constraints.size()) return 3;
-          reps.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        }
-        file_ms.push_back(quantile(reps, 0.5));
-      }
-    }
-    all_ms.insert(all_ms.end(), file_ms.begin(), file_ms.end());
-    rows.push_back({{"example", name},
-                    {"key_postures", file_ms.size()},
-                    {"median_ms", quantile(file_ms, 0.5)},
-                    {"max_ms", quantile(file_ms, 1.0)},
-                    {"key_posture_ms", file_ms}});
-  }
-  rows.push_back({{"example", "overall"},
-                  {"key_postures", all_ms.size()},
-                  {"median_ms", quantile(all_ms, 0.5)},
-                  {"p95_ms", quantile(all_ms, 0.95)},
-                  {"max_ms", quantile(all_ms, 1.0)}});
-  if (json) {
-    std::printf("%s\n", rows.dump(2).c_str());
-    return 0;
-  }
-  std::printf("time per key posture, default parameters, %d thread(s), median of %d seeds each\n", jobs, repeat);
-  std::printf("%-12s %5s %10s %10s\n", "example", "kp", "median ms", "max ms");
-  for (const auto& r : rows) {
-    std::printf("%-12s %5zu %10.3f %10.3f\n", r["example"].get<std::string>().c_str(),
-                r["key_postures"].get<std::size_t>(), r["median_ms"].get<double>(), r["max_ms"].get<double>());
-  }
-  std::printf("overall: median %.3f ms, p95 %.3f ms over %zu key postures\n", quantile(all_ms, 0.5),
-              quantile(all_ms, 0.95), all_ms.size());
+  const auto timed = time_examples(run, model, comfort);
+  if (const int* code = std::get_if<int>(&timed)) return *code;
+  print_report(run, std::get<Timings>(timed));
   return 0;
 }

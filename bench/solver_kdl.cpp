@@ -17,6 +17,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -64,12 +65,9 @@ double percentile(std::vector<double> v, double f) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(f * static_cast<double>(v.size())))];
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  std::string csv = std::string(ZEBC_SHARED_DIR) + "/anchors/kdl-bench/targets.csv";
-  std::size_t limit = 0;
-  bool print_failures = false;
+// The solver's parameters for the anchor, before the options.
+solver::SolverParams anchor_params() {
   solver::SolverParams params;
   // The anchor asks for 1e-3 in position and rotation: accept only converged
   // postures (the product score within 1e-9 of 1: position ~1e-9 units,
@@ -86,6 +84,21 @@ int main(int argc, char** argv) {
   params.refine_count = 8;
   params.max_iterations = 30;
   params.min_distance_deg = 20;
+  return params;
+}
+
+// What the run was asked for on the command line.
+struct KdlRun {
+  std::string csv = std::string(ZEBC_SHARED_DIR) + "/anchors/kdl-bench/targets.csv";
+  std::size_t limit = 0;  // --targets N: the first N targets only (0: all)
+  bool print_failures = false;  // --failures: each failed target printed as it comes
+  solver::SolverParams params = anchor_params();
+};
+
+// The run, or the exit code for an unknown option or method (an option
+// missing its value exits with 2 at once).
+std::variant<KdlRun, int> parse_args(int argc, char** argv) {
+  KdlRun run;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -95,104 +108,163 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--targets") limit = std::stoul(next());
-    else if (a == "--explore") params.exploration_count = std::stoi(next());
-    else if (a == "--refine") params.refine_count = std::stoi(next());
-    else if (a == "--iterations") params.max_iterations = std::stoi(next());
-    else if (a == "--distance") params.min_distance_deg = std::stod(next());
-    else if (a == "--damping") params.damping = std::stod(next());
-    else if (a == "--seed") params.seed = std::stoull(next());
-    else if (a == "--csv") csv = next();
-    else if (a == "--all") params.stop_at_first_accepted = false;
-    else if (a == "--failures") print_failures = true;
+    if (a == "--targets") run.limit = std::stoul(next());
+    else if (a == "--explore") run.params.exploration_count = std::stoi(next());
+    else if (a == "--refine") run.params.refine_count = std::stoi(next());
+    else if (a == "--iterations") run.params.max_iterations = std::stoi(next());
+    else if (a == "--distance") run.params.min_distance_deg = std::stod(next());
+    else if (a == "--damping") run.params.damping = std::stod(next());
+    else if (a == "--seed") run.params.seed = std::stoull(next());
+    else if (a == "--csv") run.csv = next();
+    else if (a == "--all") run.params.stop_at_first_accepted = false;
+    else if (a == "--failures") run.print_failures = true;
     else if (a == "--method") {
       auto m = solver::parse_method(next());
       if (!m) {
         fmt::print(stderr, "--method is dls or jt\n");
         return 2;
       }
-      params.method = *m;
+      run.params.method = *m;
     } else {
       fmt::print(stderr, "unknown option {}\n", a);
       return 2;
     }
   }
-  const skeleton::Model model = skeleton::load_model(std::string(ZEBC_SOURCE_DIR) + "/bench/kdl/arm9.json");
-  std::vector<KdlTarget> targets = read_targets(csv);
-  if (limit > 0 && limit < targets.size()) targets.resize(limit);
-  const skeleton::SiteId palm = *skeleton::find_site(model, "PALM");
-  const skeleton::BoneVectorRef tip = *skeleton::find_bone_vector(model, "tip");
-  constexpr double kDeg = 180.0 / std::numbers::pi;
+  return run;
+}
 
-  // The chain check: our FK of KDL's joint vectors.
-  kinematics::Data data(model);
+// The arm and what the targets are about on it: the palm centre (position)
+// and the tip's frame (rotation: its direction and normal are R's first two columns).
+struct Arm {
+  const skeleton::Model& model;
+  skeleton::SiteId palm;
+  skeleton::BoneVectorRef tip;
+};
+
+// The chain check: our FK of KDL's joint vectors must give KDL's poses.
+void check_chain(const Arm& arm, kinematics::Data& data, const std::vector<KdlTarget>& targets) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
   double worst_p = 0, worst_r = 0;
   for (const KdlTarget& t : targets) {
     skeleton::Posture q(9);
     for (int k = 0; k < 9; ++k) q[k] = t.q[static_cast<std::size_t>(k)] * kDeg;
-    kinematics::forward_kinematics(model, data, q);
-    worst_p = std::max(worst_p, (kinematics::site_position(model, data, palm) - t.p).norm());
-    worst_r = std::max(worst_r, (kinematics::bone_direction(data, tip) - t.r.col(0)).norm() +
-                                    (kinematics::bone_normal(data, tip) - t.r.col(1)).norm());
+    kinematics::forward_kinematics(arm.model, data, q);
+    worst_p = std::max(worst_p, (kinematics::site_position(arm.model, data, arm.palm) - t.p).norm());
+    worst_r = std::max(worst_r, (kinematics::bone_direction(data, arm.tip) - t.r.col(0)).norm() +
+                                    (kinematics::bone_normal(data, arm.tip) - t.r.col(1)).norm());
   }
   fmt::print("chain check: our FK of KDL's joint vectors, worst |dp| {:.2e} units, worst axis error {:.2e}\n",
              worst_p, worst_r);
+}
 
-  skeleton::Posture mid(9);
-  mid << 15, 7.5, 65, 0, 80, 75, 75, 5, 10;  // KDL's seed, as candidate 0
+// Target `i` as a problem: the palm centre at p, the tip's direction and
+// normal along R's first two columns, from `start`.
+solver::Problem target_problem(const Arm& arm, const KdlTarget& t, const skeleton::Posture& start, std::size_t i) {
+  solver::Problem problem;
+  problem.start = start;
+  problem.stream = static_cast<int>(i);
+  problem.constraints.push_back(solver::place(arm.model, arm.palm, solver::Target::fixed(t.p), "palm centre"));
+  problem.constraints.push_back(
+      solver::orient_along(solver::Subject::direction(arm.tip), solver::Target::fixed(t.r.col(0)), "x"));
+  problem.constraints.push_back(
+      solver::orient_along(solver::Subject::normal(arm.tip), solver::Target::fixed(t.r.col(1)), "y"));
+  return problem;
+}
+
+// kdl-bench's two errors of a posture: |dp| (units) and the angle of
+// R_target^T R (radians).
+struct PoseError {
+  double dp = 0, drot = 0;
+};
+
+PoseError pose_error(const Arm& arm, kinematics::Data& data, const KdlTarget& t, const skeleton::Posture& posture) {
+  kinematics::forward_kinematics(arm.model, data, posture);
+  PoseError e;
+  e.dp = (kinematics::site_position(arm.model, data, arm.palm) - t.p).norm();
+  Eigen::Matrix3d r;
+  r.col(0) = kinematics::bone_direction(data, arm.tip);
+  r.col(1) = kinematics::bone_normal(data, arm.tip);
+  r.col(2) = r.col(0).cross(r.col(1));
+  e.drot = Eigen::AngleAxisd(t.r.transpose() * r).angle();
+  return e;
+}
+
+// What the solves add up to: every solve's time, the successes' times, and the counts the report prints.
+struct Tally {
   std::vector<double> times_us, ok_times_us;
   int success = 0, within = 0, accepted = 0;
   long iterations = 0, refined = 0;
   int from_exploration = 0;
+};
+
+// Every target solved from KDL's seed and judged as kdl-bench does; with
+// --failures, each failure printed as it comes.
+Tally solve_targets(const Arm& arm, kinematics::Data& data, const std::vector<KdlTarget>& targets,
+                    const KdlRun& run) {
+  skeleton::Posture mid(9);
+  mid << 15, 7.5, 65, 0, 80, 75, 75, 5, 10;  // KDL's seed, as candidate 0
+  Tally tally;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const KdlTarget& t = targets[i];
-    solver::Problem problem;
-    problem.start = mid;
-    problem.stream = static_cast<int>(i);
-    problem.constraints.push_back(solver::place(model, palm, solver::Target::fixed(t.p), "palm centre"));
-    problem.constraints.push_back(solver::orient_along(solver::Subject::direction(tip), solver::Target::fixed(t.r.col(0)), "x"));
-    problem.constraints.push_back(solver::orient_along(solver::Subject::normal(tip), solver::Target::fixed(t.r.col(1)), "y"));
+    const solver::Problem problem = target_problem(arm, t, mid, i);
     const auto t0 = std::chrono::steady_clock::now();
-    const solver::Solution s = solver::solve(model, problem, params);
+    const solver::Solution s = solver::solve(arm.model, problem, run.params);
     const auto t1 = std::chrono::steady_clock::now();
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    times_us.push_back(us);
-    kinematics::forward_kinematics(model, data, s.posture);
-    const double dp = (kinematics::site_position(model, data, palm) - t.p).norm();
-    Eigen::Matrix3d r;
-    r.col(0) = kinematics::bone_direction(data, tip);
-    r.col(1) = kinematics::bone_normal(data, tip);
-    r.col(2) = r.col(0).cross(r.col(1));
-    const double drot = Eigen::AngleAxisd(t.r.transpose() * r).angle();
-    const bool in_limits = dependencies::within_ranges(model, s.posture, 0.0);
-    within += in_limits;
-    accepted += s.accepted;
-    iterations += s.stats.iterations;
-    refined += s.stats.refined;
-    from_exploration += s.stats.from_exploration;
-    if (in_limits && dp < 1e-3 && drot < 1e-3) {
-      ++success;
-      ok_times_us.push_back(us);
-    } else if (print_failures) {
-      fmt::print("failure #{}: dp {:.2e} drot {:.2e} within {} score {:.9f} refined {} iterations {}\n", i, dp, drot,
-                 in_limits, s.ik_score, s.stats.refined, s.stats.iterations);
+    tally.times_us.push_back(us);
+    const PoseError e = pose_error(arm, data, t, s.posture);
+    const bool in_limits = dependencies::within_ranges(arm.model, s.posture, 0.0);
+    tally.within += in_limits;
+    tally.accepted += s.accepted;
+    tally.iterations += s.stats.iterations;
+    tally.refined += s.stats.refined;
+    tally.from_exploration += s.stats.from_exploration;
+    if (in_limits && e.dp < 1e-3 && e.drot < 1e-3) {
+      ++tally.success;
+      tally.ok_times_us.push_back(us);
+    } else if (run.print_failures) {
+      fmt::print("failure #{}: dp {:.2e} drot {:.2e} within {} score {:.9f} refined {} iterations {}\n", i, e.dp,
+                 e.drot, in_limits, s.ik_score, s.stats.refined, s.stats.iterations);
     }
   }
-  const double n = static_cast<double>(targets.size());
+  return tally;
+}
+
+// The parameters, the success rate and the times, then a RESULT line in kdl-bench's own format to set beside
+// its output.
+void print_report(const solver::SolverParams& params, std::size_t targets, const Tally& tally) {
+  const std::vector<double>& times_us = tally.times_us;
+  const double n = static_cast<double>(targets);
   fmt::print("params: method {} explore {} refine {} min_distance {} deg iterations {} damping {} acceptance 1-1e-9 "
              "stop_at_first_accepted {} seed {}\n",
              solver::method_name(params.method), params.exploration_count, params.refine_count,
              params.min_distance_deg, params.max_iterations, params.damping, params.stop_at_first_accepted,
              params.seed);
-  fmt::print("targets {}  success {} ({:.2f} %)  within limits {}  accepted {}\n", targets.size(), success,
-             100.0 * success / n, within, accepted);
+  fmt::print("targets {}  success {} ({:.2f} %)  within limits {}  accepted {}\n", targets, tally.success,
+             100.0 * tally.success / n, tally.within, tally.accepted);
   fmt::print("time per solve (us): median {:.1f}  p95 {:.1f}  mean {:.1f}  max {:.1f}; over successes median {:.1f}\n",
              percentile(times_us, 0.5), percentile(times_us, 0.95),
              [&] { double s = 0; for (double v : times_us) s += v; return s / n; }(), percentile(times_us, 1.0),
-             percentile(ok_times_us, 0.5));
+             percentile(tally.ok_times_us, 0.5));
   fmt::print("mean refined {:.2f}  mean iterations {:.2f}  accepted straight from exploration {}\n",
-             static_cast<double>(refined) / n, static_cast<double>(iterations) / n, from_exploration);
-  fmt::print("RESULT,zebc_solver,{},{},{:.1f},{:.1f}\n", targets.size(), success, percentile(times_us, 0.5),
+             static_cast<double>(tally.refined) / n, static_cast<double>(tally.iterations) / n,
+             tally.from_exploration);
+  fmt::print("RESULT,zebc_solver,{},{},{:.1f},{:.1f}\n", targets, tally.success, percentile(times_us, 0.5),
              percentile(times_us, 0.95));
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto parsed = parse_args(argc, argv);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const KdlRun& run = std::get<KdlRun>(parsed);
+  const skeleton::Model model = skeleton::load_model(std::string(ZEBC_SOURCE_DIR) + "/bench/kdl/arm9.json");
+  std::vector<KdlTarget> targets = read_targets(run.csv);
+  if (run.limit > 0 && run.limit < targets.size()) targets.resize(run.limit);
+  const Arm arm{model, *skeleton::find_site(model, "PALM"), *skeleton::find_bone_vector(model, "tip")};
+  kinematics::Data data(model);
+  check_chain(arm, data, targets);
+  const Tally tally = solve_targets(arm, data, targets, run);
+  print_report(run.params, targets.size(), tally);
   return 0;
 }
