@@ -51,15 +51,15 @@ std::variant<HandshapeRun, int> parse_args(int argc, char** argv) {
   HandshapeRun run;
   // An option without its value, or a count that is not a positive
   // integer, is a usage error (not zero seeds measured).
-  const bool paired = argc % 2 == 1;
-  for (int i = 1; paired && i + 1 < argc; i += 2) {
+  bool usable = argc % 2 == 1;
+  for (int i = 1; usable && i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--seeds") run.seeds = std::atoi(argv[i + 1]);
     else if (a == "--file") run.file = argv[i + 1];
     else if (a == "--stdlib") run.stdlib = argv[i + 1];
-    else run.seeds = 0;
+    else usable = false;
   }
-  if (!paired || run.seeds < 1) {
+  if (!usable || run.seeds < 1) {
     fmt::print(stderr, "usage: handshape_bench [--seeds N] [--file PATH] [--stdlib DIR]\n");
     return 2;
   }
