@@ -335,6 +335,34 @@ class Builder {
     r_.report(std::move(d));
   }
 
+  // A section label is parsed anywhere a statement is, to say where it goes.
+  void misplaced_label(P::LabelStmtContext* l, SourceRange at, Block block, bool top_of_key_posture) {
+    bool keep = l->sectionLabel() && l->sectionLabel()->KEEP();
+    auto d = diag::Diagnostic::make(diag::Code::LabelOutsideKeyPosture,
+                                    fmt::format("section label `{}:` outside a key posture", keep ? "KEEP" : "HERE"), at);
+    d.note(top_of_key_posture || block != Block::KeyPosture
+               ? "`KEEP:` and `HERE:` go directly inside `KEY_POSTURE(...) { ... }`"
+               : "a label cannot be inside a `For`; put the `For` under the label");
+    r_.report(std::move(d));
+  }
+
+  ast::StmtId call_stmt(P::CallStmtContext* c, SourceRange at) {
+    ast::CallStmt s;
+    s.macro = sigil_name(c->MACRO_CALL());
+    s.name_range = range(c->MACRO_CALL(), at.begin);
+    s.args = args(c->args());
+    return file_.add(ast::Stmt{at, std::move(s)});
+  }
+
+  ast::StmtId for_stmt(P::ForStmtContext* c, SourceRange at, Block block) {
+    ast::ForStmt s;
+    s.var = sigil_name(c->VAR());
+    s.var_range = range(c->VAR(), at.begin);
+    for (auto* e : c->expr()) s.values.push_back(expr(e, at.end));
+    s.body = stmts(c->stmt(), block, false);
+    return file_.add(ast::Stmt{at, std::move(s)});
+  }
+
   std::optional<ast::StmtId> stmt(P::StmtContext* ctx, Block block, bool top_of_key_posture) {
     if (ctx == nullptr) return std::nullopt;
     SourceRange at = range(ctx);
@@ -344,15 +372,7 @@ class Builder {
     };
     const StmtAlt alt = stmt_alt(ctx);
     if (alt == StmtAlt::Label) {
-      auto* l = static_cast<P::LabelStmtContext*>(ctx);
-      bool keep = l->sectionLabel() && l->sectionLabel()->KEEP();
-      auto d = diag::Diagnostic::make(
-          diag::Code::LabelOutsideKeyPosture,
-          fmt::format("section label `{}:` outside a key posture", keep ? "KEEP" : "HERE"), at);
-      d.note(top_of_key_posture || block != Block::KeyPosture
-                 ? "`KEEP:` and `HERE:` go directly inside `KEY_POSTURE(...) { ... }`"
-                 : "a label cannot be inside a `For`; put the `For` under the label");
-      r_.report(std::move(d));
+      misplaced_label(static_cast<P::LabelStmtContext*>(ctx), at, block, top_of_key_posture);
       return std::nullopt;
     }
     if (alt == StmtAlt::Place) {
@@ -371,23 +391,8 @@ class Builder {
         return file_.add(ast::Stmt{at, ast::OrientPerpStmt{vector, direction}});
       return file_.add(ast::Stmt{at, ast::OrientAlongStmt{vector, direction}});
     }
-    if (alt == StmtAlt::Call) {
-      auto* c = static_cast<P::CallStmtContext*>(ctx);
-      ast::CallStmt s;
-      s.macro = sigil_name(c->MACRO_CALL());
-      s.name_range = range(c->MACRO_CALL(), at.begin);
-      s.args = args(c->args());
-      return file_.add(ast::Stmt{at, std::move(s)});
-    }
-    if (alt == StmtAlt::For) {
-      auto* c = static_cast<P::ForStmtContext*>(ctx);
-      ast::ForStmt s;
-      s.var = sigil_name(c->VAR());
-      s.var_range = range(c->VAR(), at.begin);
-      for (auto* e : c->expr()) s.values.push_back(expr(e, at.end));
-      s.body = stmts(c->stmt(), block, false);
-      return file_.add(ast::Stmt{at, std::move(s)});
-    }
+    if (alt == StmtAlt::Call) return call_stmt(static_cast<P::CallStmtContext*>(ctx), at);
+    if (alt == StmtAlt::For) return for_stmt(static_cast<P::ForStmtContext*>(ctx), at, block);
     if (alt == StmtAlt::Alias) {
       auto* c = static_cast<P::AliasStmtContext*>(ctx);
       if (block == Block::Transition) not_allowed(at, "an alias", block);

@@ -35,6 +35,69 @@ void report_invalid_utf8(Reporter& r) {
   }
 }
 
+// A run of adjacent bad characters from raw[i] (e.g. the bytes of one
+// non-ASCII letter) made one diagnostic; returns the run's last index. A
+// lone `@`, `#` or `$` is passed on as a nameless site, call or variable:
+// fewer cascades.
+std::size_t report_bad_characters(std::vector<std::unique_ptr<antlr4::Token>>& raw, std::size_t i, Reporter& r,
+                                  std::vector<std::unique_ptr<antlr4::Token>>& out) {
+  std::string_view text = r.text();
+  std::size_t j = i;
+  while (j + 1 < raw.size() && raw[j + 1]->getType() == ZebedeeLexer::BAD_CHAR &&
+         raw[j + 1]->getStartIndex() == raw[j]->getStopIndex() + 1)
+    ++j;
+  SourceRange all = r.range(r.range(raw[i].get()).begin, static_cast<std::uint32_t>(raw[j]->getStopIndex() + 1));
+  std::string_view chars = text.substr(all.begin, all.size());
+  if (utf8::first_invalid(chars) != chars.size()) return j;  // already reported as invalid UTF-8
+  std::string shown;
+  for (unsigned char c : chars) {
+    if (c < 0x20 || c == 0x7F)
+      shown += fmt::format("\\x{:02X}", c);
+    else
+      shown += static_cast<char>(c);
+  }
+  auto d = diag::Diagnostic::make(
+      diag::Code::BadCharacter,
+      fmt::format("unexpected character{} `{}`", utf8::count_chars(chars) > 1 ? "s" : "", excerpt(shown)), all);
+  if (chars == "@" || chars == "#" || chars == "$") {
+    d.note(fmt::format("`{}` must be followed by a name, as in `{}`", chars,
+                       chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
+    auto* token = static_cast<antlr4::CommonToken*>(raw[j].get());
+    token->setType(chars == "@" ? ZebedeeLexer::SITE : chars == "#" ? ZebedeeLexer::MACRO_CALL : ZebedeeLexer::VAR);
+    out.push_back(std::move(raw[j]));
+  } else if (chars == ";")
+    d.fixit({diag::FixIt::Kind::Remove, all, "", "statements need no `;`: remove it"});
+  r.report(std::move(d));
+  return j;
+}
+
+// An error token other than bad characters: reported, then repaired into
+// the token it was meant to be (a number, a string) or dropped.
+void report_bad_token(std::unique_ptr<antlr4::Token>& t, Reporter& r, std::optional<std::uint32_t>& unclosed_comment,
+                      std::vector<std::unique_ptr<antlr4::Token>>& out) {
+  const SourceRange range = r.range(t.get());
+  const std::string_view tok = r.text().substr(range.begin, range.size());
+  auto* token = static_cast<antlr4::CommonToken*>(t.get());
+  if (t->getType() == ZebedeeLexer::BAD_NUMBER) {
+    r.report(diag::Diagnostic::make(diag::Code::BadNumber, fmt::format("bad number `{}`", excerpt(tok)), range));
+    token->setType(ZebedeeLexer::NUMBER);
+    out.push_back(std::move(t));
+  } else if (t->getType() == ZebedeeLexer::UNTERMINATED_STRING) {
+    auto d = diag::Diagnostic::make(diag::Code::UnterminatedString, "unterminated string", range);
+    d.note("a string must end with `\"` on the line where it starts");
+    d.fixit({diag::FixIt::Kind::Insert, r.range(range.end, range.end), "\"", "insert `\"`"});
+    r.report(std::move(d));
+    token->setType(ZebedeeLexer::STRING);
+    out.push_back(std::move(t));
+  } else {  // UNCLOSED_COMMENT
+    auto d = diag::Diagnostic::make(diag::Code::UnclosedComment, "unclosed block comment",
+                                    r.range(range.begin, range.begin + 2));
+    d.note("the comment runs to the end of the file; close it with `*/`");
+    unclosed_comment = range.begin;
+    r.report(std::move(d));
+  }
+}
+
 }  // namespace
 
 std::mutex& antlr_mutex() {
@@ -45,74 +108,15 @@ std::mutex& antlr_mutex() {
 std::vector<std::unique_ptr<antlr4::Token>> check_tokens(std::vector<std::unique_ptr<antlr4::Token>> raw,
                                                          Reporter& r, std::optional<std::uint32_t>& unclosed_comment) {
   report_invalid_utf8(r);
-  std::string_view text = r.text();
   std::vector<std::unique_ptr<antlr4::Token>> out;
   out.reserve(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    auto& t = raw[i];
-    SourceRange range = r.range(t.get());
-    std::string_view tok = text.substr(range.begin, range.size());
-    switch (t->getType()) {
-      case ZebedeeLexer::BAD_CHAR: {
-        // Adjacent bad characters (e.g. the bytes of one non-ASCII letter)
-        // make one diagnostic.
-        std::size_t j = i;
-        while (j + 1 < raw.size() && raw[j + 1]->getType() == ZebedeeLexer::BAD_CHAR &&
-               raw[j + 1]->getStartIndex() == raw[j]->getStopIndex() + 1)
-          ++j;
-        SourceRange all = r.range(range.begin, static_cast<std::uint32_t>(raw[j]->getStopIndex() + 1));
-        std::string_view chars = text.substr(all.begin, all.size());
-        i = j;
-        if (utf8::first_invalid(chars) != chars.size()) break;  // already reported as invalid UTF-8
-        std::string shown;
-        for (unsigned char c : chars) {
-          if (c < 0x20 || c == 0x7F)
-            shown += fmt::format("\\x{:02X}", c);
-          else
-            shown += static_cast<char>(c);
-        }
-        auto d = diag::Diagnostic::make(
-            diag::Code::BadCharacter,
-            fmt::format("unexpected character{} `{}`", utf8::count_chars(chars) > 1 ? "s" : "", excerpt(shown)),
-            all);
-        if (chars == "@" || chars == "#" || chars == "$") {
-          d.note(fmt::format("`{}` must be followed by a name, as in `{}`", chars,
-                             chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
-          // Parse on as a nameless site, call or variable: fewer cascades.
-          auto* token = static_cast<antlr4::CommonToken*>(raw[i].get());
-          token->setType(chars == "@" ? ZebedeeLexer::SITE : chars == "#" ? ZebedeeLexer::MACRO_CALL : ZebedeeLexer::VAR);
-          out.push_back(std::move(raw[i]));
-        } else if (chars == ";")
-          d.fixit({diag::FixIt::Kind::Remove, all, "", "statements need no `;`: remove it"});
-        r.report(std::move(d));
-        break;
-      }
-      case ZebedeeLexer::BAD_NUMBER: {
-        r.report(diag::Diagnostic::make(diag::Code::BadNumber,
-                                        fmt::format("bad number `{}`", excerpt(tok)), range));
-        static_cast<antlr4::CommonToken*>(t.get())->setType(ZebedeeLexer::NUMBER);
-        out.push_back(std::move(t));
-        break;
-      }
-      case ZebedeeLexer::UNTERMINATED_STRING: {
-        auto d = diag::Diagnostic::make(diag::Code::UnterminatedString, "unterminated string", range);
-        d.note("a string must end with `\"` on the line where it starts");
-        d.fixit({diag::FixIt::Kind::Insert, r.range(range.end, range.end), "\"", "insert `\"`"});
-        r.report(std::move(d));
-        static_cast<antlr4::CommonToken*>(t.get())->setType(ZebedeeLexer::STRING);
-        out.push_back(std::move(t));
-        break;
-      }
-      case ZebedeeLexer::UNCLOSED_COMMENT: {
-        auto d = diag::Diagnostic::make(diag::Code::UnclosedComment, "unclosed block comment",
-                                        r.range(range.begin, range.begin + 2));
-        d.note("the comment runs to the end of the file; close it with `*/`");
-        unclosed_comment = range.begin;
-        r.report(std::move(d));
-        break;
-      }
-      default:
-        out.push_back(std::move(t));
+    switch (raw[i]->getType()) {
+      case ZebedeeLexer::BAD_CHAR: i = report_bad_characters(raw, i, r, out); break;
+      case ZebedeeLexer::BAD_NUMBER:
+      case ZebedeeLexer::UNTERMINATED_STRING:
+      case ZebedeeLexer::UNCLOSED_COMMENT: report_bad_token(raw[i], r, unclosed_comment, out); break;
+      default: out.push_back(std::move(raw[i]));
     }
   }
   return out;
