@@ -378,6 +378,71 @@ std::string skeleton_key(const ir::BoneVectorRef& vector) {
   return skeleton::language_key(vector.bone, side_of(vector.side), vector.phalanx);
 }
 
+namespace {
+
+// The constraint's subject and kind in the skeleton's terms; the reason
+// when the skeleton has no such site or bone, or the kind does not fit.
+std::optional<std::string> set_subject(const Model& model, const ir::Constraint& ic, Constraint& c) {
+  if (const auto* s = std::get_if<ir::SiteRef>(&ic.subject)) {
+    const auto site = skeleton::find_site(model, skeleton_key(*s));
+    if (!site || ic.kind != ir::ConstraintKind::Place)
+      return site ? "Place needs a site subject" : fmt::format("no site `{}` in the skeleton", skeleton_key(*s));
+    c.subject = Subject::of_site(model, *site);
+    c.kind = ConstraintKind::place;
+    return std::nullopt;
+  }
+  const auto& v = std::get<ir::BoneVectorRef>(ic.subject);
+  const auto ref = skeleton::find_bone_vector(model, skeleton_key(v));
+  if (!ref || ic.kind == ir::ConstraintKind::Place)
+    return ref ? "Orient needs a bone vector subject" : fmt::format("no bone `{}` in the skeleton", skeleton_key(v));
+  c.subject = v.kind == ir::VectorKind::Dir ? Subject::direction(*ref) : Subject::normal(*ref);
+  c.kind = ic.kind == ir::ConstraintKind::OrientAlong ? ConstraintKind::orient_along : ConstraintKind::orient_perp;
+  return std::nullopt;
+}
+
+// A target that reads the body and is no plain site or bone vector: the
+// expression, evaluated (value and Jacobian) by the shared evaluator. A
+// covariant expression is rigid in the lowest common ancestor of the bones
+// it reads (a finger's target built from its palm, a thumb pad placed from
+// the index pad and the palm): the solver can then split the hand from the
+// arm.
+Target expression_target(const Model& model, const std::shared_ptr<Evaluator>& evaluator, ir::ExprId target,
+                         std::vector<skeleton::BoneId> reads) {
+  evaluator->fold_constants(model, target);
+  skeleton::BoneId rigid;
+  if (evaluator->covariant(target)) {
+    rigid = reads.front();
+    for (skeleton::BoneId b : reads) {
+      while (rigid.valid() && !skeleton::is_ancestor_or_self(model, rigid, b)) rigid = model.parent(rigid);
+    }
+  }
+  Target t = Target::expression(
+      [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
+      std::move(reads), rigid);
+  t.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, const std::vector<int>& cols,
+                                   Eigen::Matrix3Xd& jacobian) { evaluator->eval_jacobian(m, d, target, jacobian, cols); };
+  return t;
+}
+
+// The target: a fixed point or direction when it reads nothing of the body,
+// a site or bone vector itself, or an expression.
+Target target_of(const Model& model, const ir::Sign& sign, const std::shared_ptr<Evaluator>& evaluator,
+                 const kinematics::Data& rest, const ir::Constraint& ic, ConstraintKind kind) {
+  std::vector<skeleton::BoneId> reads;
+  evaluator->reads(ic.target, reads);
+  const ir::ExprNode& node = sign.expr(ic.target).node;
+  if (reads.empty()) return Target::fixed(evaluator->eval(model, rest, ic.target).vec);
+  if (std::holds_alternative<ir::SiteValue>(node) && kind == ConstraintKind::place)
+    return Target::site_of(model, *evaluator->site_at(ic.target));
+  if (const auto* bv = std::get_if<ir::BoneVectorValue>(&node); bv && kind != ConstraintKind::place) {
+    const skeleton::BoneVectorRef& ref = *evaluator->vector_at(ic.target);
+    return bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
+  }
+  return expression_target(model, evaluator, ic.target, std::move(reads));
+}
+
+}  // namespace
+
 IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, const ir::KeyPosture& key) {
   IrProblem out;
   auto evaluator = std::make_shared<Evaluator>(model, sign);
@@ -388,62 +453,15 @@ IrProblem problem_from_key_posture(const Model& model, const ir::Sign& sign, con
     const ir::Constraint& ic = sign.constraint(id);
     Constraint c;
     c.label = fmt::format("constraint #{}", id.index);
-    if (const auto* s = std::get_if<ir::SiteRef>(&ic.subject)) {
-      const auto site = skeleton::find_site(model, skeleton_key(*s));
-      if (!site || ic.kind != ir::ConstraintKind::Place) {
-        out.errors.push_back({id, site ? "Place needs a site subject"
-                                       : fmt::format("no site `{}` in the skeleton", skeleton_key(*s))});
-        continue;
-      }
-      c.subject = Subject::of_site(model, *site);
-      c.kind = ConstraintKind::place;
-    } else {
-      const auto& v = std::get<ir::BoneVectorRef>(ic.subject);
-      const auto ref = skeleton::find_bone_vector(model, skeleton_key(v));
-      if (!ref || ic.kind == ir::ConstraintKind::Place) {
-        out.errors.push_back({id, ref ? "Orient needs a bone vector subject"
-                                      : fmt::format("no bone `{}` in the skeleton", skeleton_key(v))});
-        continue;
-      }
-      c.subject = v.kind == ir::VectorKind::Dir ? Subject::direction(*ref) : Subject::normal(*ref);
-      c.kind = ic.kind == ir::ConstraintKind::OrientAlong ? ConstraintKind::orient_along : ConstraintKind::orient_perp;
+    if (std::optional<std::string> why = set_subject(model, ic, c)) {
+      out.errors.push_back({id, std::move(*why)});
+      continue;
     }
     if (std::string unknown = evaluator->unknown_in(ic.target); !unknown.empty()) {
       out.errors.push_back({id, unknown});
       continue;
     }
-    std::vector<skeleton::BoneId> reads;
-    evaluator->reads(ic.target, reads);
-    const ir::ExprNode& node = sign.expr(ic.target).node;
-    if (reads.empty()) {
-      c.target = Target::fixed(evaluator->eval(model, rest, ic.target).vec);
-    } else if (std::holds_alternative<ir::SiteValue>(node) && c.kind == ConstraintKind::place) {
-      c.target = Target::site_of(model, *evaluator->site_at(ic.target));
-    } else if (const auto* bv = std::get_if<ir::BoneVectorValue>(&node); bv && c.kind != ConstraintKind::place) {
-      const skeleton::BoneVectorRef& ref = *evaluator->vector_at(ic.target);
-      c.target = bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
-    } else {
-      const ir::ExprId target = ic.target;
-      evaluator->fold_constants(model, target);
-      // A covariant expression is rigid in the lowest common ancestor of
-      // the bones it reads (a finger's target built from its palm, a thumb
-      // pad placed from the index pad and the palm): the solver can then
-      // split the hand from the arm.
-      skeleton::BoneId rigid;
-      if (evaluator->covariant(target)) {
-        rigid = reads.front();
-        for (skeleton::BoneId b : reads) {
-          while (rigid.valid() && !skeleton::is_ancestor_or_self(model, rigid, b)) rigid = model.parent(rigid);
-        }
-      }
-      c.target = Target::expression(
-          [evaluator, target](const Model& m, const kinematics::Data& d) { return evaluator->eval(m, d, target).vec; },
-          std::move(reads), rigid);
-      c.target.jacobian = [evaluator, target](const Model& m, const kinematics::Data& d, const std::vector<int>& cols,
-                                              Eigen::Matrix3Xd& jacobian) {
-        evaluator->eval_jacobian(m, d, target, jacobian, cols);
-      };
-    }
+    c.target = target_of(model, sign, evaluator, rest, ic, c.kind);
     out.problem.constraints.push_back(std::move(c));
     out.ids.push_back(id);
   }
