@@ -25,77 +25,99 @@ std::unique_ptr<antlr4::Token> synthetic(antlr4::TokenSource* lexer, antlr4::Cha
   return t;
 }
 
+// The expression's tokens framed as the value of a DEP of a nameless sign.
+std::vector<std::unique_ptr<antlr4::Token>> framed(antlr4::TokenSource* lexer, antlr4::CharStream* input,
+                                                   std::vector<std::unique_ptr<antlr4::Token>> body, std::size_t size) {
+  using detail::ZebedeeLexer;
+  std::vector<std::unique_ptr<antlr4::Token>> tokens;
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::SEQUENCE, "SEQUENCE", 0));
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::STRING, "\"\"", 0));
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::DEP, "DEP", 0));
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::IDENT, "_", 0));
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::EQ, "=", 0));
+  for (auto& t : body) tokens.push_back(std::move(t));
+  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::END, "End", size));
+  return tokens;
+}
+
+// The DEP's value, when the AST built is exactly one sequence holding
+// exactly the one DEP: anything else means the text was more than one
+// expression (reported, unless a syntax error already was).
+std::optional<ast::ExprId> the_expression(const ast::File& ast, detail::Reporter& reporter, SourceRange whole) {
+  const ast::Sequence* seq = ast.items.size() == 1 ? std::get_if<ast::Sequence>(&ast.items[0]) : nullptr;
+  bool one = seq != nullptr && seq->decls.size() == 1 && seq->timeline.empty() &&
+             std::holds_alternative<ast::Dep>(seq->decls[0].node);
+  if (one) return std::get<ast::Dep>(seq->decls[0].node).value;
+  if (reporter.errors() == 0)
+    reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected one expression, found more text", whole));
+  return std::nullopt;
+}
+
+// The expression's AST, or an empty file after the diagnostics (the lock
+// held by the caller).
+ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail::Reporter& reporter,
+                              const ParseOptions& options, std::size_t errors_before, diag::DiagnosticEngine& diags) {
+  using namespace detail;
+  ParsedExpression out;
+  const auto size = static_cast<std::uint32_t>(sources.contents(file).size());
+  out.file.file = file;
+  out.file.range = {file, 0, size};
+  ByteStream input(sources.contents(file));
+  ZebedeeLexer lexer(&input);
+  lexer.removeErrorListeners();
+  std::optional<std::uint32_t> unclosed_comment;
+  auto body = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
+  if (body.empty()) {
+    reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
+                                           SourceRange{file, 0, size}));
+    return out;
+  }
+  if (!check_depth(body, options.max_depth, reporter)) return out;
+  antlr4::ListTokenSource source(framed(&lexer, &input, std::move(body), size));
+  antlr4::CommonTokenStream stream(&source);
+  ZebedeeParser parser(&stream);
+  parser.removeErrorListeners();
+  auto strategy = std::make_shared<ErrorStrategy>(reporter);
+  strategy->set_end_offset(size);
+  parser.setErrorHandler(strategy);
+  ast::File ast = build_ast(parser.file(), reporter, options.max_depth);
+  const std::optional<ast::ExprId> expr = the_expression(ast, reporter, SourceRange{file, 0, size});
+  reporter.flush();
+  if (expr && diags.error_count() == errors_before) {
+    out.expr = *expr;
+    ast.file = file;
+    out.file = std::move(ast);
+  }
+  return out;
+}
+
 }  // namespace
 
 ParsedExpression parse_expression(const SourceManager& sources, FileId file, diag::DiagnosticEngine& diags,
                                   const ParseOptions& options) {
   using namespace detail;
-  ParsedExpression out;
-  out.file.file = file;
-  auto size = static_cast<std::uint32_t>(sources.contents(file).size());
-  out.file.range = {file, 0, size};
   Reporter reporter(sources, file, diags, options.max_errors == 0 ? 1 : options.max_errors);
-  std::size_t errors_before = diags.error_count();
+  const std::size_t errors_before = diags.error_count();
+  const auto size = static_cast<std::uint32_t>(sources.contents(file).size());
   // The same lock as parse_file (internal.h): files and --dep expressions
   // may be parsed from different threads.
   std::lock_guard<std::mutex> lock(antlr_mutex());
   try {
-    ByteStream input(sources.contents(file));
-    ZebedeeLexer lexer(&input);
-    lexer.removeErrorListeners();
-    std::optional<std::uint32_t> unclosed_comment;
-    auto body = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
-    if (body.empty()) {
-      reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
-                                             SourceRange{file, 0, size}));
-      reporter.flush();
-      return out;
-    }
-    if (!check_depth(body, options.max_depth, reporter)) {
-      reporter.flush();
-      return out;
-    }
-    std::vector<std::unique_ptr<antlr4::Token>> tokens;
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::SEQUENCE, "SEQUENCE", 0));
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::STRING, "\"\"", 0));
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::DEP, "DEP", 0));
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::IDENT, "_", 0));
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::EQ, "=", 0));
-    for (auto& t : body) tokens.push_back(std::move(t));
-    tokens.push_back(synthetic(&lexer, &input, ZebedeeLexer::END, "End", size));
-    antlr4::ListTokenSource source(std::move(tokens));
-    antlr4::CommonTokenStream stream(&source);
-    ZebedeeParser parser(&stream);
-    parser.removeErrorListeners();
-    auto strategy = std::make_shared<ErrorStrategy>(reporter);
-    strategy->set_end_offset(size);
-    parser.setErrorHandler(strategy);
-    ZebedeeParser::FileContext* tree = parser.file();
-    ast::File ast = build_ast(tree, reporter, options.max_depth);
-    // Exactly one sequence holding exactly the one DEP: anything else means
-    // the text was more than one expression.
-    const ast::Sequence* seq = ast.items.size() == 1 ? std::get_if<ast::Sequence>(&ast.items[0]) : nullptr;
-    bool one = seq != nullptr && seq->decls.size() == 1 && seq->timeline.empty() &&
-               std::holds_alternative<ast::Dep>(seq->decls[0].node);
-    if (!one && reporter.errors() == 0) {
-      reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken,
-                                             "expected one expression, found more text",
-                                             SourceRange{file, 0, size}));
-    }
+    ParsedExpression out = parse_locked(sources, file, reporter, options, errors_before, diags);
     reporter.flush();
-    if (one && diags.error_count() == errors_before) {
-      out.expr = std::get<ast::Dep>(seq->decls[0].node).value;
-      ast.file = file;
-      out.file = std::move(ast);
-    }
+    return out;
   } catch (const StopParsing&) {
     reporter.flush();
   } catch (const std::exception& e) {
+    // Not the text's fault: an internal error (Z0005), as in parse_file.
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, fmt::format("the parser gave up: {}", e.what()),
+    diags.report(diag::Diagnostic::make(diag::Code::InternalError, fmt::format("the parser gave up: {}", e.what()),
                                         SourceRange{file, 0, size}));
   }
-  return out;
+  ParsedExpression failed;
+  failed.file.file = file;
+  failed.file.range = {file, 0, size};
+  return failed;
 }
 
 }  // namespace zebc::parse
