@@ -70,19 +70,60 @@ void read_containment(const Json& list, const std::string& source, Model& m) {
   }
 }
 
+// The sub-block a non-terminal block names as its `key` (entry or exit).
+BlockId child_named(const Model& m, const Reader& r, const Block& b, const char* key) {
+  const std::string name = r.string(key);
+  auto it = m.block_index.find(name);
+  if (it == m.block_index.end()) r.fail(fmt::format("its {} `{}` is not a known block", key, name));
+  const BlockId id(it->second);
+  if (m.blocks[id].parent != BlockId(m.block_index.at(b.name))) {
+    r.fail(fmt::format("its {} `{}` is not one of its sub-blocks", key, name));
+  }
+  return id;
+}
+
+// Block i's horizontal connections: to siblings, each with one antecedent.
+void read_connections(const Reader& r, std::size_t i, Model& m) {
+  BlockHierarchy& h = m.blocks;
+  Block& b = h.blocks[i];
+  for (const Json& c : r.array("connections")) {
+    if (!c.is_string()) r.fail("`connections` must list block names");
+    const std::string name = c.get<std::string>();
+    auto it = m.block_index.find(name);
+    if (it == m.block_index.end()) r.fail(fmt::format("connection to an unknown block `{}`", name));
+    const BlockId to(it->second);
+    if (h[to].parent != b.parent) r.fail(fmt::format("connection to `{}`, which is not a sibling", name));
+    if (h[to].antecedent.valid()) {
+      r.fail(fmt::format("connection to `{}`, which already has the antecedent `{}`", name, h[h[to].antecedent].name));
+    }
+    h[to].antecedent = BlockId(static_cast<int>(i));
+    b.connections.push_back(to);
+  }
+}
+
+// Following antecedents must end, and end at the parent's entry: the
+// connections inside a block form a tree rooted at its entry.
+void check_reachable(const Reader& r, const BlockHierarchy& h, std::size_t i) {
+  const Block& b = h.blocks[i];
+  BlockId first(static_cast<int>(i));
+  for (std::size_t steps = 0; h[first].antecedent.valid(); ++steps) {
+    if (steps > h.blocks.size()) r.fail("its connections form a cycle");
+    first = h[first].antecedent;
+  }
+  if (b.parent.valid() && !h[b.parent].entry.valid()) {
+    r.fail(fmt::format("its parent `{}` names no entry, so its bones cannot be reached", h[b.parent].name));
+  }
+  if (b.parent.valid() && h[b.parent].entry != first) {
+    r.fail(fmt::format("it cannot be reached from the entry of `{}` through connections", h[b.parent].name));
+  }
+  if (!b.connections.empty() && !b.terminal() && !b.exit.valid()) {
+    r.fail("it has connections but no exit sub-block to leave from");
+  }
+}
+
 // Entries, exits and horizontal connections, with the thesis' rules.
 void read_links(const Json& list, const std::string& source, Model& m) {
   BlockHierarchy& h = m.blocks;
-  auto child_named = [&](const Reader& r, const Block& b, const char* key) {
-    const std::string name = r.string(key);
-    auto it = m.block_index.find(name);
-    if (it == m.block_index.end()) r.fail(fmt::format("its {} `{}` is not a known block", key, name));
-    const BlockId id(it->second);
-    if (h[id].parent != BlockId(m.block_index.at(b.name))) {
-      r.fail(fmt::format("its {} `{}` is not one of its sub-blocks", key, name));
-    }
-    return id;
-  };
   for (std::size_t i = 0; i < list.size(); ++i) {
     Block& b = h.blocks[i];
     Reader r(list[i], source, b.name, block_what(b.name));
@@ -93,46 +134,13 @@ void read_links(const Json& list, const std::string& source, Model& m) {
     } else {
       if (has_bone) r.fail("it has sub-blocks and a `bone`: only terminal blocks are bones");
       if (!r.has("entry") && !r.has("exit")) r.fail("a non-terminal block must name an entry or an exit sub-block");
-      if (r.has("entry")) b.entry = child_named(r, b, "entry");
-      if (r.has("exit")) b.exit = child_named(r, b, "exit");
+      if (r.has("entry")) b.entry = child_named(m, r, b, "entry");
+      if (r.has("exit")) b.exit = child_named(m, r, b, "exit");
     }
-    if (r.has("connections")) {
-      for (const Json& c : r.array("connections")) {
-        if (!c.is_string()) r.fail("`connections` must list block names");
-        const std::string name = c.get<std::string>();
-        auto it = m.block_index.find(name);
-        if (it == m.block_index.end()) r.fail(fmt::format("connection to an unknown block `{}`", name));
-        const BlockId to(it->second);
-        if (h[to].parent != b.parent) r.fail(fmt::format("connection to `{}`, which is not a sibling", name));
-        if (h[to].antecedent.valid()) {
-          r.fail(fmt::format("connection to `{}`, which already has the antecedent `{}`", name,
-                             h[h[to].antecedent].name));
-        }
-        h[to].antecedent = BlockId(static_cast<int>(i));
-        b.connections.push_back(to);
-      }
-    }
+    if (r.has("connections")) read_connections(r, i, m);
   }
   for (std::size_t i = 0; i < h.blocks.size(); ++i) {
-    const Block& b = h.blocks[i];
-    Reader r(list[i], source, b.name, block_what(b.name));
-    // Following antecedents must end, and end at the parent's entry: the
-    // connections inside a block form a tree rooted at its entry.
-    BlockId first(static_cast<int>(i));
-    for (std::size_t steps = 0; h[first].antecedent.valid(); ++steps) {
-      if (steps > h.blocks.size()) r.fail("its connections form a cycle");
-      first = h[first].antecedent;
-    }
-    if (b.parent.valid() && !h[b.parent].entry.valid()) {
-      r.fail(fmt::format("its parent `{}` names no entry, so its bones cannot be reached", h[b.parent].name));
-    }
-    if (b.parent.valid() && h[b.parent].entry != first) {
-      r.fail(fmt::format("it cannot be reached from the entry of `{}` through connections",
-                         h[b.parent].name));
-    }
-    if (!b.connections.empty() && !b.terminal() && !b.exit.valid()) {
-      r.fail("it has connections but no exit sub-block to leave from");
-    }
+    check_reachable(Reader(list[i], source, h.blocks[i].name, block_what(h.blocks[i].name)), h, i);
   }
   if (h[h.root].antecedent.valid()) {
     throw SkeletonError(h[h.root].name, fmt::format("{}: the root block `{}` cannot be connected to", source,
@@ -168,6 +176,35 @@ Eigen::Quaterniond read_frame(const Reader& bone) {
   return Eigen::Quaterniond(r).normalized();
 }
 
+// A bone's DOFs as the file lists them: named, each about its own axis.
+std::vector<Dof> read_dofs(const Reader& bone, const std::string& source, const std::string& bone_name, BoneId id) {
+  std::vector<Dof> dofs;
+  if (!bone.has("dofs")) return dofs;
+  for (const Json& d : bone.array("dofs")) {
+    json_reader::require_object(d, source, bone_name, block_what(bone_name) + " dof");
+    Reader first(d, source, bone_name, block_what(bone_name) + " dof");
+    Dof dof;
+    dof.movement = first.string("name");
+    if (dof.movement.empty()) first.fail("a DOF's `name` must not be empty");
+    dof.name = bone_name + "." + dof.movement;
+    Reader r(d, source, dof.name, fmt::format("dof `{}`", dof.name));
+    dof.summary = r.string_or("summary", "");
+    dof.bone = id;
+    dof.axis = read_axis(r);
+    dof.sign = r.number_or("sign", 1.0);
+    if (dof.sign != 1.0 && dof.sign != -1.0) r.fail("field `sign` must be 1 or -1");
+    dof.min_deg = r.number("min");
+    dof.max_deg = r.number("max");
+    if (dof.min_deg > dof.max_deg) r.fail(fmt::format("min {} > max {}", dof.min_deg, dof.max_deg));
+    for (const Dof& other : dofs) {
+      if (other.movement == dof.movement) r.fail("duplicate DOF name");
+      if (other.axis == dof.axis) r.fail(fmt::format("a second DOF about axis of `{}`", other.name));
+    }
+    dofs.push_back(std::move(dof));
+  }
+  return dofs;
+}
+
 void read_bones(const Json& list, const std::string& source, Model& m) {
   const BoneTree tree = build_bone_tree(m.blocks);
   std::size_t terminals = 0;
@@ -200,31 +237,7 @@ void read_bones(const Json& list, const std::string& source, Model& m) {
     m.bone_length.push_back(length);
     m.bone_index.emplace(b.name, static_cast<int>(i));
 
-    std::vector<Dof> dofs;
-    if (bone.has("dofs")) {
-      for (const Json& d : bone.array("dofs")) {
-        json_reader::require_object(d, source, b.name, block_what(b.name) + " dof");
-        Reader first(d, source, b.name, block_what(b.name) + " dof");
-        Dof dof;
-        dof.movement = first.string("name");
-        if (dof.movement.empty()) first.fail("a DOF's `name` must not be empty");
-        dof.name = b.name + "." + dof.movement;
-        Reader r(d, source, dof.name, fmt::format("dof `{}`", dof.name));
-        dof.summary = r.string_or("summary", "");
-        dof.bone = BoneId(static_cast<int>(i));
-        dof.axis = read_axis(r);
-        dof.sign = r.number_or("sign", 1.0);
-        if (dof.sign != 1.0 && dof.sign != -1.0) r.fail("field `sign` must be 1 or -1");
-        dof.min_deg = r.number("min");
-        dof.max_deg = r.number("max");
-        if (dof.min_deg > dof.max_deg) r.fail(fmt::format("min {} > max {}", dof.min_deg, dof.max_deg));
-        for (const Dof& other : dofs) {
-          if (other.movement == dof.movement) r.fail("duplicate DOF name");
-          if (other.axis == dof.axis) r.fail(fmt::format("a second DOF about axis of `{}`", other.name));
-        }
-        dofs.push_back(std::move(dof));
-      }
-    }
+    std::vector<Dof> dofs = read_dofs(bone, source, b.name, BoneId(static_cast<int>(i)));
     // Application order q_rest * qZ * qY * qX: z first.
     std::sort(dofs.begin(), dofs.end(), [](const Dof& a, const Dof& b2) { return a.axis > b2.axis; });
     m.bone_dof_begin.push_back(m.dof_count());
