@@ -497,6 +497,41 @@ class Builder {
     return d;
   }
 
+  // `DIR!bone(args)`, `NRM!bone(args)` or `!bone(args)`.
+  ast::ExprId bone_vector(P::BoneVectorExprContext* c, SourceRange at) {
+    ast::BoneVectorExpr b;
+    std::size_t k = c->kind ? c->kind->getType() : static_cast<std::size_t>(P::BANG);
+    b.kind = k == P::DIR_BANG ? ast::BoneVectorKind::Dir
+             : k == P::NRM_BANG ? ast::BoneVectorKind::Nrm
+                                : ast::BoneVectorKind::Plain;
+    b.bone = text(c->IDENT());
+    b.bone_range = range(c->IDENT(), at.end);
+    b.has_args = c->LPAREN() != nullptr;
+    b.args = args(c->args());
+    std::size_t d = max_depth_of(b.args) + 1;
+    return add(at, std::move(b), d);
+  }
+
+  // `<V | L>`, or `<x, y, z>` (a vector of another arity is reported and
+  // padded, so that lowering sees three components).
+  ast::ExprId vector(P::VectorExprContext* c, SourceRange at) {
+    if (c->PIPE() != nullptr) {
+      ast::ExprId v = expr(c->expr(0), at.end), l = expr(c->expr(1), at.end);
+      return add(at, ast::ScaledVectorExpr{v, l}, std::max(depth(v), depth(l)) + 1);
+    }
+    std::vector<ast::ExprId> xs;
+    for (auto* e : c->expr()) xs.push_back(expr(e, at.end));
+    if (xs.size() != 3 && c->GT() != nullptr && c->exception == nullptr) {
+      auto d = diag::Diagnostic::make(
+          diag::Code::VectorArity,
+          fmt::format("vector has {} component{}, expected 3", xs.size(), xs.size() == 1 ? "" : "s"), at);
+      d.note("write `<x, y, z>`, or `<V | L>` for V scaled to length L");
+      r_.report(std::move(d));
+    }
+    while (xs.size() < 3) xs.push_back(error_expr(at.end));
+    return add(at, ast::VectorExpr{xs[0], xs[1], xs[2]}, max_depth_of(xs) + 1);
+  }
+
   ast::ExprId primary(P::PrimaryContext* ctx, std::uint32_t fallback) {
     if (ctx == nullptr) return error_expr(fallback);
     SourceRange at = range(ctx);
@@ -520,38 +555,8 @@ class Builder {
       std::size_t d = max_depth_of(s.args) + 1;
       return add(at, std::move(s), d);
     }
-    if (alt == PrimaryAlt::BoneVector) {
-      auto* c = static_cast<P::BoneVectorExprContext*>(ctx);
-      ast::BoneVectorExpr b;
-      std::size_t k = c->kind ? c->kind->getType() : static_cast<std::size_t>(P::BANG);
-      b.kind = k == P::DIR_BANG ? ast::BoneVectorKind::Dir
-               : k == P::NRM_BANG ? ast::BoneVectorKind::Nrm
-                                  : ast::BoneVectorKind::Plain;
-      b.bone = text(c->IDENT());
-      b.bone_range = range(c->IDENT(), at.end);
-      b.has_args = c->LPAREN() != nullptr;
-      b.args = args(c->args());
-      std::size_t d = max_depth_of(b.args) + 1;
-      return add(at, std::move(b), d);
-    }
-    if (alt == PrimaryAlt::Vector) {
-      auto* c = static_cast<P::VectorExprContext*>(ctx);
-      if (c->PIPE() != nullptr) {
-        ast::ExprId v = expr(c->expr(0), at.end), l = expr(c->expr(1), at.end);
-        return add(at, ast::ScaledVectorExpr{v, l}, std::max(depth(v), depth(l)) + 1);
-      }
-      std::vector<ast::ExprId> xs;
-      for (auto* e : c->expr()) xs.push_back(expr(e, at.end));
-      if (xs.size() != 3 && c->GT() != nullptr && c->exception == nullptr) {
-        auto d = diag::Diagnostic::make(
-            diag::Code::VectorArity,
-            fmt::format("vector has {} component{}, expected 3", xs.size(), xs.size() == 1 ? "" : "s"), at);
-        d.note("write `<x, y, z>`, or `<V | L>` for V scaled to length L");
-        r_.report(std::move(d));
-      }
-      while (xs.size() < 3) xs.push_back(error_expr(at.end));
-      return add(at, ast::VectorExpr{xs[0], xs[1], xs[2]}, max_depth_of(xs) + 1);
-    }
+    if (alt == PrimaryAlt::BoneVector) return bone_vector(static_cast<P::BoneVectorExprContext*>(ctx), at);
+    if (alt == PrimaryAlt::Vector) return vector(static_cast<P::VectorExprContext*>(ctx), at);
     if (alt == PrimaryAlt::DepRef) {
       auto* c = static_cast<P::DepRefExprContext*>(ctx);
       return add(at, ast::DepRefExpr{text(c->IDENT()), range(c->IDENT(), at.begin)}, 1);
