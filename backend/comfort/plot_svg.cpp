@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "frontend/source/xml_text.h"
+
 namespace zebc::comfort {
 namespace {
 
@@ -22,17 +24,6 @@ std::string title_of(const std::string& group) {
   if (group == "clavicle") return "Clavicle (thesis figure 34)";
   if (group == "shoulder") return "Shoulder, gleno-humeral (thesis figure 35)";
   return group;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
 }
 
 // A "nice" tick spacing giving about 4-8 ticks over `span` degrees.
@@ -58,7 +49,7 @@ std::string panel(const DofDensity& d, double x0, double y0) {
   auto Y = [&](double c) { return y0 + kTop + ph - std::min(c, kYMax) / kYMax * ph; };
   std::string s;
   s += fmt::format("<g>\n<text x=\"{:.1f}\" y=\"{:.1f}\" class=\"t\">{} ({})</text>\n", x0 + kLeft,
-                   y0 + kTop - 10, escape(d.dof), escape(d.variable));
+                   y0 + kTop - 10, xml_escape(d.dof), xml_escape(d.variable));
   // Histogram at 1 degree, on the density scale: count / (n * width) / peak.
   const double per_bar = 1.0;
   const double n = static_cast<double>(std::max<std::size_t>(d.summary.count, 1));
@@ -144,7 +135,7 @@ std::string group_svg(const PlotGroup& group, const Provenance& provenance) {
        ".T{font-size:15px;font-weight:bold}.h rect{fill:#c8c8c8;stroke:none}"
        ".d{fill:none;stroke:#1f4e9a;stroke-width:1.6}.a{fill:none;stroke:#222;stroke-width:1}</style>\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s += fmt::format("<text x=\"12\" y=\"22\" class=\"T\">{}</text>\n", escape(group.title));
+  s += fmt::format("<text x=\"12\" y=\"22\" class=\"T\">{}</text>\n", xml_escape(group.title));
   s += fmt::format(
       "<text x=\"12\" y=\"38\">grey: histogram of the angles (1 degree bars); blue: Gaussian kernel density "
       "(Silverman bandwidth h), both divided by the density's maximum</text>\n");
@@ -162,8 +153,8 @@ std::string group_svg(const PlotGroup& group, const Provenance& provenance) {
   }
   s += fmt::format("<text x=\"12\" y=\"{:.0f}\" class=\"s\" style=\"text-anchor:start\">{} frames from {} takes "
                    "({}), {}</text>\n",
-                   height - 8, provenance.frames, provenance.takes.size(), escape(provenance.data),
-                   escape(provenance.tool));
+                   height - 8, provenance.frames, provenance.takes.size(), xml_escape(provenance.data),
+                   xml_escape(provenance.tool));
   s += "</svg>\n";
   return s;
 }

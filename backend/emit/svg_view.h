@@ -12,6 +12,7 @@
 #include "backend/compile/solve_module.h"
 #include "backend/emit/posture_geometry.h"
 #include "backend/skeleton/model.h"
+#include "frontend/source/xml_text.h"
 
 namespace zebc::emit {
 
@@ -52,8 +53,5 @@ struct ViewStyle {
 std::string svg_view(View view, const skeleton::Model& model, const compile::SolvedKeyPosture& solved,
                      const PostureGeometry& geometry, const ViewWindow& window, double x, double y, double w,
                      double h, const ViewStyle& style);
-
-// Text for SVG: &, <, >, " escaped.
-std::string xml_escape(const std::string& text);
 
 }  // namespace zebc::emit

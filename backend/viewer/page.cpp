@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "backend/emit/svg_view.h"
+#include "frontend/source/xml_text.h"
 
 namespace zebc::viewer {
 namespace {
@@ -43,7 +43,7 @@ std::string viewer_page(const PageAssets& assets, const nlohmann::json& data, co
   check_inlinable(assets.viewer_js, "script");
   check_inlinable(assets.three_js, "three.js");
   check_inlinable(assets.orbit_controls_js, "OrbitControls.js");
-  const std::array<std::pair<const char*, std::string>, 6> parts = {{{"{{TITLE}}", emit::xml_escape(title)},
+  const std::array<std::pair<const char*, std::string>, 6> parts = {{{"{{TITLE}}", zebc::xml_escape(title)},
                                                                      {"{{CSS}}", assets.css},
                                                                      {"{{THREE}}", assets.three_js},
                                                                      {"{{ORBIT}}", assets.orbit_controls_js},

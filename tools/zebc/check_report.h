@@ -53,8 +53,4 @@ std::string sarif_report(const CheckRun& run);
 // `(file)`, file-less ones to a testsuite `(paths)`.
 std::string junit_report(const CheckRun& run, const CheckTotals& totals);
 
-// `s` escaped for XML 1.0 text and attributes: markup characters as
-// entities, characters XML cannot hold and invalid UTF-8 as U+FFFD.
-std::string xml_escape(std::string_view s);
-
 }  // namespace zebc::driver

@@ -34,6 +34,7 @@
 #include "backend/compile/stdlib_models.h"
 #include "backend/emit/svg_view.h"
 #include "frontend/diagnostics/engine.h"
+#include "frontend/source/xml_text.h"
 #include "ir/passes/lower_and_check.h"
 #include "tools/zebc/cmd_eval_realism.h"
 #include "tools/zebc/command.h"
@@ -90,7 +91,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
       left + width + 90, height);
   int y = 40;
   for (const Row& r : rows) {
-    svg += fmt::format("<text x=\"10\" y=\"{}\">{}</text>\n", y + bar, emit::xml_escape(r.what));  // "< 0.5"
+    svg += fmt::format("<text x=\"10\" y=\"{}\">{}</text>\n", y + bar, zebc::xml_escape(r.what));  // "< 0.5"
     const double ours = std::clamp(std::abs(r.ours), 0.0, 1.0);
     svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"#3465a4\"/>", left, y,
                        ours * width, bar);
