@@ -54,10 +54,17 @@ for jobs in 2 1; do
   echo "check, $jobs job(s): $(seconds "$t0") s; $(grep -oE '[0-9]+ key postures' "$work/check$jobs.txt" | tail -1)"
 done
 met_share "$work/check2.txt" "$total"
+# Of the signs with a constraint unmet, those where a joint is held at its
+# limit by a constraint (Z0603, or Z0607 "held at its"): the model's
+# ranges, not the search, stop them.
+held=$(grep -E '^[^:]+\.sigml:[0-9]+:[0-9]+: (note|warning)\[Z060(3|7)\]: joint .* is held at its' "$work/check2.txt" | cut -d: -f1 | sort -u)
+bad=$(grep -oE '^[^:]+\.sigml:[0-9]+:[0-9]+: (error|warning)\[Z060(1|2|4|5)\]' "$work/check2.txt" | cut -d: -f1 | sort -u)
+echo "unmet signs with a joint held at its limit by a constraint: $(comm -12 <(echo "$held") <(echo "$bad") | grep -c . || true) of $(echo "$bad" | grep -c . || true)"
 grep -oE '(error|warning)\[Z0(6|8)..\]' "$work/check2.txt" | sort | uniq -c || true
 for half in a b; do
   n=$(wc -l < "$work/$half.txt")
-  grep -F -f <(sed 's|$|.zbd:|' "$work/$half.txt") "$work/check2.txt" > "$work/check_$half.txt" || true
+  # Diagnostics point into the XML (`PATH.sigml:L:C`).
+  grep -F -f <(sed 's|$|:|' "$work/$half.txt") "$work/check2.txt" > "$work/check_$half.txt" || true
   echo "-- half $half: $(met_share "$work/check_$half.txt" "$n")"
 done
 

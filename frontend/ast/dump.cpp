@@ -18,10 +18,10 @@ Overload(Fs...) -> Overload<Fs...>;
 
 class Dumper {
  public:
-  Dumper(const File& f, const SourceManager& sm) : f_(f), sm_(sm) {}
+  Dumper(const File& f, const SourceManager& sm, bool ranges) : f_(f), sm_(sm), ranges_(ranges) {}
 
   Json range(SourceRange r) const {
-    if (!r.valid()) return nullptr;
+    if (!ranges_ || !r.valid()) return nullptr;
     auto pos = [&](std::uint32_t off) {
       LineColumn lc = sm_.line_column(r.file, off);
       return Json{{"line", lc.line}, {"column", lc.column}, {"offset", off}};
@@ -203,6 +203,7 @@ class Dumper {
  private:
   const File& f_;
   const SourceManager& sm_;
+  bool ranges_;  // false: every range null (the tree's shape alone)
 };
 }  // namespace
 
@@ -218,8 +219,8 @@ const char* kind_name(const StmtNode& node) {
   return kNames[node.index()];
 }
 
-std::string dump_json(const File& file, const SourceManager& sources, int indent) {
-  Dumper d(file, sources);
+std::string dump_json(const File& file, const SourceManager& sources, int indent, bool ranges) {
+  Dumper d(file, sources, ranges);
   Json j = d.node("File", file.range);
   Json items = Json::array();
   for (const auto& it : file.items) items.push_back(d.item(it));

@@ -15,6 +15,8 @@ class SourceManager;
 
 namespace zebc::ast {
 
-std::string dump_json(const File& file, const SourceManager& sources, int indent = 2);
+// `ranges` false: every range is null, so that two texts with the same
+// shape dump the same (format::ast_shape).
+std::string dump_json(const File& file, const SourceManager& sources, int indent = 2, bool ranges = true);
 
 }  // namespace zebc::ast

@@ -1,7 +1,5 @@
 #include "frontend/format/format.h"
 
-#include <nlohmann/json.hpp>
-
 #include "frontend/ast/dump.h"
 #include "frontend/format/layout.h"
 #include "frontend/format/printer.h"
@@ -10,22 +8,6 @@
 
 namespace zebc::format {
 namespace {
-
-void strip_ranges(nlohmann::json& j) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end();) {
-      const std::string& key = it.key();
-      if (key == "range" || (key.size() > 6 && key.compare(key.size() - 6, 6, "_range") == 0)) {
-        it = j.erase(it);
-      } else {
-        strip_ranges(it.value());
-        ++it;
-      }
-    }
-  } else if (j.is_array()) {
-    for (auto& x : j) strip_ranges(x);
-  }
-}
 
 Result internal(std::string why) {
   Result r;
@@ -47,9 +29,7 @@ std::string lay_out_checked(const ast::File& tree, std::string_view text, std::s
 }  // namespace
 
 std::string ast_shape(const ast::File& file, const SourceManager& sources) {
-  auto j = nlohmann::json::parse(ast::dump_json(file, sources, -1));
-  strip_ranges(j);
-  return j.dump();
+  return ast::dump_json(file, sources, -1, false);
 }
 
 std::vector<std::string> comment_texts(std::string_view text) {

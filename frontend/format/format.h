@@ -36,7 +36,7 @@ Result format_file(const SourceManager& sources, FileId file, diag::DiagnosticEn
 // The same on text in memory (tests, editors); syntax diagnostics are dropped.
 Result format_text(std::string_view name, std::string_view text);
 
-// The AST dump (ast/dump.h) with every source range removed: two texts with
+// The AST dump (ast/dump.h) with every source range null: two texts with
 // the same shape parse to the same tree.
 std::string ast_shape(const ast::File& file, const SourceManager& sources);
 
