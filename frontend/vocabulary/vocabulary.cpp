@@ -2,6 +2,7 @@
 #include "frontend/vocabulary/vocabulary.h"
 
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -91,16 +92,36 @@ std::optional<Vocabulary> Vocabulary::parse(const std::string& json_text, std::s
   return v;
 }
 
+// The last vocabulary read, with the text it was read from: `zebc check`
+// lowers every file of a lexicon with the same skeleton, and parsing its
+// JSON was an eighth of lowering a small file. Compared by content, so an
+// edited skeleton (`zebc view --watch`) is read again.
+struct LoadedVocabulary {
+  std::mutex mutex;
+  std::string path, text;
+  std::optional<Vocabulary> vocabulary;
+};
+
 std::optional<Vocabulary> Vocabulary::load(const std::string& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = fmt::format("cannot read `{}`", path);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto v = parse(text.str(), error);
-  if (!v) error = fmt::format("`{}`: {}", path, error);
+  std::ostringstream read;
+  read << in.rdbuf();
+  std::string text = read.str();
+  static LoadedVocabulary last;
+  std::lock_guard<std::mutex> lock(last.mutex);
+  if (last.vocabulary && last.path == path && last.text == text) return last.vocabulary;
+  auto v = parse(text, error);
+  if (!v) {
+    error = fmt::format("`{}`: {}", path, error);
+    return v;
+  }
+  last.path = path;
+  last.text = std::move(text);
+  last.vocabulary = v;
   return v;
 }
 
