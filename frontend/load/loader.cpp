@@ -4,7 +4,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <set>
+#include <string_view>
+#include <utility>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -27,6 +32,35 @@ bool is_file(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
+// The prelude's files as parsed before: `zebc check` lowers every file of a
+// lexicon with the same prelude, and parsing it again was about half of
+// lowering a small file. A tree is reused only for the same text at the
+// same file id (the ranges hold the id; the prelude loads in the same order
+// for every file of one kind) and only if it parsed without a diagnostic,
+// so that it is what parsing would give.
+class ParsedPrelude {
+ public:
+  std::optional<ast::File> find(const std::string& path, FileId id, std::string_view text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = files_.find({path, id.index});
+    if (it == files_.end() || it->second.first != text) return std::nullopt;
+    return it->second.second;
+  }
+  void keep(const std::string& path, FileId id, std::string_view text, const ast::File& tree) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    files_.insert_or_assign({path, id.index}, std::pair{std::string(text), tree});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::pair<std::string, std::uint32_t>, std::pair<std::string, ast::File>> files_;
+};
+
+ParsedPrelude& parsed_prelude() {
+  static ParsedPrelude cache;
+  return cache;
+}
+
 class Loader {
  public:
   Loader(const std::string& stdlib_dir, SourceManager& sources, diag::DiagnosticEngine& diags)
@@ -41,9 +75,7 @@ class Loader {
     done_.insert(path);  // claimed now; completed when pushed to files_
     stack_.push_back({path, {}});
     const std::string user_name = sources_.name(file);
-    std::size_t errors_before = diags_.error_count();
-    ast::File tree = parse::parse_file(sources_, file, diags_);
-    if (diags_.error_count() > errors_before) program_.syntax_errors = true;
+    ast::File tree = parse(file, path, from_stdlib);
     for (const ast::Item& item : tree.items) {
       if (const auto* use = std::get_if<ast::Use>(&item)) resolve_use(*use, user_name, from_stdlib);
     }
@@ -105,6 +137,18 @@ class Loader {
     }
     name_for_display(*r.file);
     load(*r.file, found, from_stdlib);
+  }
+
+  ast::File parse(FileId file, const std::string& path, bool from_stdlib) {
+    const std::string_view text = sources_.contents(file);
+    if (from_stdlib)
+      if (std::optional<ast::File> kept = parsed_prelude().find(path, file, text)) return std::move(*kept);
+    const std::size_t before = diags_.diagnostics().size();
+    const std::size_t errors_before = diags_.error_count();
+    ast::File tree = parse::parse_file(sources_, file, diags_);
+    if (diags_.error_count() > errors_before) program_.syntax_errors = true;
+    if (from_stdlib && diags_.diagnostics().size() == before) parsed_prelude().keep(path, file, text, tree);
+    return tree;
   }
 
   // `<stdlib>/REL` for a path inside the stdlib, the path otherwise.
