@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "frontend/diagnostics/render.h"
 #include "ir/sema/lower.h"
 
@@ -354,4 +356,34 @@ TEST(SemaLower, EveryStdlibAndExampleFileLowersCleanly) {
     }
   }
   EXPECT_GE(files, 1u);
+}
+
+// The prelude and the vocabulary are read once per process while their text
+// is the same: a stdlib edited between two lowerings (`zebc view --watch`)
+// is read again, macro and skeleton alike.
+TEST(SemaLower, AnEditedStdlibIsReadAgainInTheSameProcess) {
+  const fs::path dir = fs::temp_directory_path() / ("zebc_stdlib_edit_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(std::string(ZEBC_SOURCE_DIR) + "/stdlib/skeleton.json", dir / "skeleton.json");
+  auto write_macro = [&](const std::string& site) {
+    std::ofstream(dir / "mine.zbd") << "MACRO put($h)\n  Place @PA($h) at @" << site << " + <FWD | 2>\nEnd\n";
+  };
+  sema::LowerOptions o;
+  o.stdlib_dir = dir.string();
+  const std::string sign = "SEQUENCE \"s\"\n  KEY_POSTURE(1) {\n    #put(s)\n  }\nEnd \"s\"\n";
+  write_macro("ST");
+  Lowered first = lower_text(sign, o);
+  write_macro("NO");
+  Lowered second = lower_text(sign, o);
+  fs::remove_all(dir);
+  ASSERT_TRUE(first.module && second.module) << first.diagnostics << second.diagnostics;
+  auto target_site = [](const Lowered& l) {
+    const ir::Sign& s = l.module->signs.at(0);
+    for (const ir::Expr& e : s.exprs)
+      if (const auto* site = std::get_if<ir::SiteValue>(&e.node)) return site->site.name;
+    return std::string();
+  };
+  EXPECT_EQ(target_site(first), "ST");
+  EXPECT_EQ(target_site(second), "NO");
 }
