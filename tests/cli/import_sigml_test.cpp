@@ -250,7 +250,8 @@ TEST(ImportSigml, SolvingDiagnosticsPointIntoTheXml) {
   EXPECT_TRUE(xml_lines.count(9)) << text.err;  // the directed motion's key posture
   EXPECT_NE(text.err.find("note: in the Zebedee translation"), std::string::npos) << text.err;
   auto sarif = run_zebc({"check", "--format", "sarif", data("unreachable.sigml")});
-  for (const nlohmann::json& r : nlohmann::json::parse(sarif.out)["runs"][0]["results"]) {
+  const nlohmann::json log = nlohmann::json::parse(sarif.out);
+  for (const nlohmann::json& r : log["runs"][0]["results"]) {
     const std::string uri = r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"];
     EXPECT_TRUE(uri.ends_with("unreachable.sigml") || uri.rfind("<stdlib>", 0) == 0) << uri;
   }
