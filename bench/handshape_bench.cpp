@@ -21,13 +21,11 @@
 
 #include <fmt/format.h>
 
-#include "backend/compile/comfort_hook.h"
 #include "backend/compile/solve_module.h"
-#include "backend/compile/stdlib_models.h"
 #include "backend/compile/thumb_constraints.h"
-#include "frontend/diagnostics/engine.h"
-#include "ir/passes/passes.h"
-#include "ir/sema/lower.h"
+#include "backend/pipeline/compilation_unit.h"
+
+#include "example_signs.h"
 
 namespace {
 using namespace zebc;
@@ -66,24 +64,19 @@ std::variant<HandshapeRun, int> parse_args(int argc, char** argv) {
   return run;
 }
 
-// The handshapes' file lowered and run through the passes; or the exit code: 2 when it cannot be lowered, 1
-// when it has errors or no sign. Its diagnostics are only counted (`zebc check` is where to read them).
-std::variant<ir::Module, int> lower_handshapes(const HandshapeRun& run) {
-  SourceManager sources;
-  diag::DiagnosticEngine diags(sources);
-  sema::LowerOptions options;
-  options.stdlib_dir = run.stdlib;
-  std::optional<ir::Module> module = sema::lower_file(run.file, options, sources, diags);
-  if (!module) {
+// The handshapes' file lowered; or the exit code: 2 when it cannot be read, 1 when it has errors or no
+// sign. Its diagnostics are not printed (`zebc check` is where to read them).
+std::variant<bench::LoweredFile, int> lower_handshapes(const HandshapeRun& run, const pipeline::Toolchain& toolchain) {
+  bench::LoweredFile shapes = bench::lower_example(toolchain, "handshapes", run.file);
+  if (!shapes.unit->lowered()) {
     fmt::print(stderr, "cannot lower {}\n", run.file);
     return 2;
   }
-  for (auto& d : ir::run_passes(*module)) diags.report(std::move(d));
-  if (diags.has_errors() || module->signs.empty()) {
+  if (shapes.errors() || shapes.module().signs.empty()) {
     fmt::print(stderr, "{}: errors in the input\n", run.file);
     return 1;
   }
-  return std::move(*module);
+  return shapes;
 }
 
 // One handshape over the seeds: its thumb constraints' scores, each run's wall and CPU time (ms), and the
@@ -95,15 +88,15 @@ struct ShapeRuns {
 };
 
 // Handshape `s` solved with seeds 1..seeds, at the default parameters.
-ShapeRuns solve_shape(const skeleton::Model& model, const ir::Module& shapes, std::uint32_t s, int seeds,
-                      const solver::Comfort& comfort) {
+ShapeRuns solve_shape(const pipeline::CompilationUnit& shapes, std::uint32_t s, int seeds) {
+  const skeleton::Model& model = shapes.toolchain().model();
   ShapeRuns out;
   for (int seed = 1; seed <= seeds; ++seed) {
     solver::SolverParams params;
     params.seed = static_cast<std::uint64_t>(seed);
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const compile::SolvedSign solved = compile::solve_sign(model, shapes.signs[s], s, params, comfort);
+    const compile::SolvedSign solved = shapes.solve_sign_with(s, params);
     const std::clock_t c1 = std::clock();
     const auto t1 = std::chrono::steady_clock::now();
     out.times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
@@ -127,13 +120,13 @@ struct Summary {
 };
 
 // The table: a row per handshape, printed as soon as that handshape is solved.
-Summary solve_handshapes(const HandshapeRun& run, const skeleton::Model& model, const ir::Module& shapes,
-                         const solver::Comfort& comfort) {
+Summary solve_handshapes(const HandshapeRun& run, const pipeline::CompilationUnit& unit) {
+  const ir::Module& shapes = unit.module();
   Summary sum;
   fmt::print("{:<8} {:>6} {:>9} {:>9} {:>8} {:>10} {:>10}\n", "shape", "thumb", "median", "min", "all met",
              "wall ms", "cpu ms");
   for (std::uint32_t s = 0; s < shapes.signs.size(); ++s) {
-    const ShapeRuns r = solve_shape(model, shapes, s, run.seeds, comfort);
+    const ShapeRuns r = solve_shape(unit, s, run.seeds);
     sum.all.insert(sum.all.end(), r.scores.begin(), r.scores.end());
     sum.all_runs += run.seeds;
     sum.all_met_runs += r.met_runs;
@@ -163,17 +156,12 @@ int main(int argc, char** argv) {
   auto parsed = parse_args(argc, argv);
   if (const int* code = std::get_if<int>(&parsed)) return *code;
   const HandshapeRun& run = std::get<HandshapeRun>(parsed);
-  const compile::StdlibModels models = compile::load_stdlib_models(run.stdlib);
-  if (!models.error.empty()) {
-    fmt::print(stderr, "{}\n", models.error);
-    return 2;
-  }
-  const skeleton::Model& model = *models.skeleton;
-  const auto lowered = lower_handshapes(run);
+  const std::optional<pipeline::Toolchain> toolchain = bench::load_toolchain("handshape_bench", run.stdlib);
+  if (!toolchain) return 2;
+  const auto lowered = lower_handshapes(run, *toolchain);
   if (const int* code = std::get_if<int>(&lowered)) return *code;
-  const ir::Module& shapes = std::get<ir::Module>(lowered);
-  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
-  const Summary sum = solve_handshapes(run, model, shapes, comfort);
-  print_summary(run, shapes.signs.size(), sum);
+  const pipeline::CompilationUnit& shapes = *std::get<bench::LoweredFile>(lowered).unit;
+  const Summary sum = solve_handshapes(run, shapes);
+  print_summary(run, shapes.module().signs.size(), sum);
   return 0;
 }

@@ -94,15 +94,14 @@ std::variant<QualityRun, int> parse_args(int argc, char** argv) {
 }
 
 // One sign's file solved with seeds 1..S; with --unmet, each unmet constraint printed as it comes.
-Tally tally_sign(const QualityRun& run, const std::string& name, const bench::LoweredFile& f,
-                 const skeleton::Model& model, const solver::Comfort& comfort) {
+Tally tally_sign(const QualityRun& run, const std::string& name, const bench::LoweredFile& f) {
   Tally t;
   for (int seed = 1; seed <= run.seeds; ++seed) {
     solver::SolverParams p = run.base;
     p.seed = static_cast<std::uint64_t>(seed);
-    const compile::SolvedModule solved = compile::solve_module(model, *f.module, p, comfort);
+    const compile::SolvedModule solved = f.unit->solve_with(p);
     for (const compile::SolvedSign& s : solved.signs) {
-      const ir::Sign& sign = f.module->signs[s.sign];
+      const ir::Sign& sign = f.module().signs[s.sign];
       for (const compile::SolvedKeyPosture& k : s.key_postures) {
         bool every = true;
         for (std::size_t c = 0; c < k.solution.constraints.size(); ++c) {
@@ -125,17 +124,16 @@ Tally tally_sign(const QualityRun& run, const std::string& name, const bench::Lo
 }
 
 // A row per sign, then the overall one; nothing (after saying which) when a sign does not lower cleanly.
-std::optional<nlohmann::json> tally_signs(const QualityRun& run, const skeleton::Model& model,
-                                          const solver::Comfort& comfort) {
+std::optional<nlohmann::json> tally_signs(const QualityRun& run, const pipeline::Toolchain& toolchain) {
   Tally overall;
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& name : run.names) {
-    const bench::LoweredFile f = bench::lower_example(name);
-    if (f.errors || !f.module) {
+    const bench::LoweredFile f = bench::lower_example(toolchain, name);
+    if (f.errors()) {
       std::fprintf(stderr, "quality_bench: %s does not lower cleanly\n", name.c_str());
       return std::nullopt;
     }
-    const Tally t = tally_sign(run, name, f, model, comfort);
+    const Tally t = tally_sign(run, name, f);
     rows.push_back(t.json(name));
     overall.add(t);
   }
@@ -170,14 +168,9 @@ int main(int argc, char** argv) {
   auto parsed = parse_args(argc, argv);
   if (const int* code = std::get_if<int>(&parsed)) return *code;
   const QualityRun& run = std::get<QualityRun>(parsed);
-  const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
-  if (!models.error.empty()) {
-    std::fprintf(stderr, "quality_bench: %s\n", models.error.c_str());
-    return 2;
-  }
-  const skeleton::Model& model = *models.skeleton;
-  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
-  const std::optional<nlohmann::json> rows = tally_signs(run, model, comfort);
+  const std::optional<pipeline::Toolchain> toolchain = bench::load_toolchain("quality_bench");
+  if (!toolchain) return 2;
+  const std::optional<nlohmann::json> rows = tally_signs(run, *toolchain);
   if (!rows) return 1;
   print_report(run, *rows);
   return 0;

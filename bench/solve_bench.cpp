@@ -70,13 +70,13 @@ std::optional<double> time_key_posture(const SolveRun& run, const skeleton::Mode
 }
 
 // The time of every key posture of a file's signs, in order, or the exit code 3 when a solution is broken.
-std::variant<std::vector<double>, int> time_file(const SolveRun& run, const bench::LoweredFile& f,
-                                                 const skeleton::Model& model, const solver::Comfort& comfort) {
+std::variant<std::vector<double>, int> time_file(const SolveRun& run, const bench::LoweredFile& f) {
+  const skeleton::Model& model = f.unit->toolchain().model();
+  const solver::Comfort& comfort = f.unit->toolchain().comfort;
   std::vector<double> file_ms;
-  for (std::uint32_t si = 0; si < f.module->signs.size(); ++si) {
-    const ir::Sign& sign = f.module->signs[si];
+  for (std::uint32_t si = 0; si < f.module().signs.size(); ++si) {
     // The sequence once, for each key posture's start.
-    const compile::SolvedSign reference = compile::solve_sign(model, sign, si, solver::SolverParams{}, comfort);
+    const compile::SolvedSign reference = f.unit->solve_sign_with(si, solver::SolverParams{});
     for (std::size_t k = 0; k < reference.key_postures.size(); ++k) {
       solver::Problem problem = reference.key_postures[k].problem.problem;
       if (k > 0) problem.start = reference.key_postures[k - 1].solution.posture;
@@ -97,17 +97,16 @@ struct Timings {
 
 // Every example (or those of --example) timed, or the exit code: 1 when an example does not lower cleanly,
 // 3 when a solution is broken.
-std::variant<Timings, int> time_examples(const SolveRun& run, const skeleton::Model& model,
-                                         const solver::Comfort& comfort) {
+std::variant<Timings, int> time_examples(const SolveRun& run, const pipeline::Toolchain& toolchain) {
   Timings out;
   for (const std::string& name : bench::all_examples()) {
     if (!run.only.empty() && std::find(run.only.begin(), run.only.end(), name) == run.only.end()) continue;
-    const bench::LoweredFile f = bench::lower_example(name);
-    if (f.errors || !f.module) {
+    const bench::LoweredFile f = bench::lower_example(toolchain, name);
+    if (f.errors()) {
       std::fprintf(stderr, "solve_bench: %s does not lower cleanly\n", name.c_str());
       return 1;
     }
-    const auto timed = time_file(run, f, model, comfort);
+    const auto timed = time_file(run, f);
     if (const int* code = std::get_if<int>(&timed)) return *code;
     const std::vector<double>& file_ms = std::get<std::vector<double>>(timed);
     out.all_ms.insert(out.all_ms.end(), file_ms.begin(), file_ms.end());
@@ -148,14 +147,9 @@ int main(int argc, char** argv) {
   auto parsed = parse_args(argc, argv);
   if (const int* code = std::get_if<int>(&parsed)) return *code;
   const SolveRun& run = std::get<SolveRun>(parsed);
-  const compile::StdlibModels models = compile::load_stdlib_models(bench::source_dir() / "stdlib");
-  if (!models.error.empty()) {
-    std::fprintf(stderr, "solve_bench: %s\n", models.error.c_str());
-    return 2;
-  }
-  const skeleton::Model& model = *models.skeleton;
-  const solver::Comfort comfort = compile::comfort_hook(model, *models.comfort);
-  const auto timed = time_examples(run, model, comfort);
+  const std::optional<pipeline::Toolchain> toolchain = bench::load_toolchain("solve_bench");
+  if (!toolchain) return 2;
+  const auto timed = time_examples(run, *toolchain);
   if (const int* code = std::get_if<int>(&timed)) return *code;
   print_report(run, std::get<Timings>(timed));
   return 0;

@@ -18,5 +18,9 @@ namespace zebc::ir {
 // otherwise the module, the errors in the input in `diags`.
 std::optional<Module> lower_and_check(const std::string& path, const sema::LowerOptions& options,
                                       SourceManager& sources, diag::DiagnosticEngine& diags);
+// The same on a file already registered with `sources` (an editor's buffer,
+// a test's text): sema::lower_registered, then the passes.
+std::optional<Module> lower_and_check(FileId file, const sema::LowerOptions& options, SourceManager& sources,
+                                      diag::DiagnosticEngine& diags);
 
 }  // namespace zebc::ir

@@ -163,13 +163,16 @@ std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions
     diags.report(diag::Diagnostic::make(code, fmt::format("cannot read `{}`: {}", e.path, e.reason)));
     return std::nullopt;
   }
-  if (sigml::is_sigml_path(path)) {
-    const TranslatedSigml translated = translate_sigml(*r.file, sources, diags);
-    std::optional<ir::Module> module = lower_loaded(translated.file, options, sources, diags);
-    if (module) attach_origins(*module, translated.imported);
-    return module;
-  }
-  return lower_loaded(*r.file, options, sources, diags);
+  return lower_registered(*r.file, options, sources, diags);
+}
+
+std::optional<ir::Module> lower_registered(FileId file, const LowerOptions& options, SourceManager& sources,
+                                           diag::DiagnosticEngine& diags) {
+  if (!sigml::is_sigml_path(sources.name(file))) return lower_loaded(file, options, sources, diags);
+  const TranslatedSigml translated = translate_sigml(file, sources, diags);
+  std::optional<ir::Module> module = lower_loaded(translated.file, options, sources, diags);
+  if (module) attach_origins(*module, translated.imported);
+  return module;
 }
 
 }  // namespace zebc::sema

@@ -81,5 +81,10 @@ std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions
 // `USE` paths are resolved relative to the file's name.
 std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
                                        SourceManager& sources, diag::DiagnosticEngine& diags);
+// A registered file of either kind, told by its name: a `.sigml` through its
+// Zebedee translation (docs/sigml.md), any other as Zebedee (lower_loaded).
+// lower_file is reading the file, then this.
+std::optional<ir::Module> lower_registered(FileId file, const LowerOptions& options, SourceManager& sources,
+                                           diag::DiagnosticEngine& diags);
 
 }  // namespace zebc::sema

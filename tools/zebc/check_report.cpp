@@ -96,8 +96,8 @@ CheckTotals totals(const CheckRun& run) {
   for (const FileReport& r : run.reports) {
     t.signs += r.lowered_signs();
     t.key_postures += r.key_postures();
-    t.errors += r.diags->error_count();
-    t.warnings += r.diags->warning_count();
+    t.errors += r.diags().error_count();
+    t.warnings += r.diags().warning_count();
     t.io_failure = t.io_failure || r.io_failure;
     if (r.worst_constraint && (!t.worst_constraint || r.worst_constraint->score < t.worst_constraint->score))
       t.worst_constraint = r.worst_constraint;
@@ -135,7 +135,7 @@ json json_report(const CheckRun& run, const CheckTotals& t) {
       doc["diagnostics"].push_back(json::parse(diag::render_json(d, run.global->sources())));
   doc["signs"] = json::array();
   for (const FileReport& r : run.reports) {
-    for (const auto& d : r.diagnostics()) doc["diagnostics"].push_back(json::parse(diag::render_json(d, *r.sources)));
+    for (const auto& d : r.diagnostics()) doc["diagnostics"].push_back(json::parse(diag::render_json(d, r.sources())));
     for (const SignReport& s : r.signs) {
       if (!s.lowered) continue;
       json sign = {{"file", r.path}, {"name", s.name}, {"solved", s.solved}};
@@ -175,7 +175,7 @@ std::string sarif_report(const CheckRun& run) {
   json& results = log["runs"][0]["results"];
   for (const FileReport& r : run.reports) {
     if (r.diagnostics().empty()) continue;
-    json file_log = json::parse(diag::render_sarif(r.diagnostics(), *r.sources));
+    json file_log = json::parse(diag::render_sarif(r.diagnostics(), r.sources()));
     for (auto& result : file_log["runs"][0]["results"]) results.push_back(std::move(result));
     // Every file has the same stdlib: the first one to point into it names it.
     if (file_log["runs"][0].contains("originalUriBaseIds") && !log["runs"][0].contains("originalUriBaseIds"))
@@ -216,13 +216,13 @@ std::string junit_report(const CheckRun& run, const CheckTotals&) {
       for (std::size_t i = 0; i < r.diagnostics().size(); ++i) file_level.push_back(i);
     }
     if (!file_level.empty()) {
-      const CaseBody b = case_body(r.diagnostics(), file_level, *r.sources, run.werror);
+      const CaseBody b = case_body(r.diagnostics(), file_level, r.sources(), run.werror);
       write_case(cases, r.path, "(file)", b, std::nullopt);
       ++tests;
       failures += b.failing;
     }
     for (const SignReport& s : r.signs) {
-      const CaseBody b = case_body(r.diagnostics(), s.diagnostics, *r.sources, run.werror);
+      const CaseBody b = case_body(r.diagnostics(), s.diagnostics, r.sources(), run.werror);
       write_case(cases, r.path, s.name, b, s.solved ? time_of(s.seconds) : std::nullopt);
       ++tests;
       failures += b.failing;

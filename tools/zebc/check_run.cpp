@@ -6,11 +6,9 @@
 #include <fmt/format.h>
 
 #include "backend/compile/solve_diagnostics.h"
-#include "backend/compile/solve_module.h"
 #include "frontend/parse/parser.h"
 #include "frontend/sigml/import.h"
 #include "ir/passes/notes.h"
-#include "ir/passes/lower_and_check.h"
 
 namespace zebc::driver {
 namespace {
@@ -74,7 +72,7 @@ std::optional<std::size_t> sign_of(const diag::Diagnostic& d, const std::vector<
 
 void record_figures(FileReport& report, SignReport& sign_report, const ir::Sign& sign,
                     const compile::SolvedSign& solved) {
-  const SourceManager& sources = *report.sources;
+  const SourceManager& sources = report.sources();
   for (const compile::SolvedKeyPosture& kp : solved.key_postures) {
     SolvedKeyPostureFigures f;
     f.ik_score = kp.solution.ik_score;
@@ -98,6 +96,46 @@ void record_figures(FileReport& report, SignReport& sign_report, const ir::Sign&
   }
 }
 
+// One report per sign of the module, or per SEQUENCE of the file (with
+// attribute_signs, which also gives each diagnostic so far its sign): the
+// index of each module sign's report.
+std::vector<std::size_t> sign_reports(FileReport& report, const CheckSettings& settings) {
+  const ir::Module& module = report.unit->module();
+  std::vector<std::size_t> report_of(module.signs.size());
+  if (settings.attribute_signs) report.signs = sequences_of(report.sources(), report.path);
+  for (std::size_t s = 0; s < module.signs.size(); ++s) {
+    const ir::Sign& sign = module.signs[s];
+    std::size_t at = report.signs.size();
+    for (std::size_t k = 0; k < report.signs.size(); ++k)
+      if (report.signs[k].range == sign.range) at = k;
+    if (at == report.signs.size()) report.signs.push_back(sign_report(sign.name, sign.range));
+    report.signs[at].lowered = true;
+    report.signs[at].key_postures = sign.key_postures.size();
+    report_of[s] = at;
+  }
+  if (!settings.attribute_signs) return report_of;
+  for (std::size_t i = 0; i < report.diagnostics().size(); ++i) {
+    if (auto s = sign_of(report.diagnostics()[i], report.signs)) report.signs[*s].diagnostics.push_back(i);
+    else report.file_level.push_back(i);
+  }
+  return report_of;
+}
+
+// Solves sign by sign, so each sign's time and diagnostics are its own.
+void solve_signs(FileReport& report, const std::vector<std::size_t>& report_of) {
+  pipeline::CompilationUnit& unit = *report.unit;
+  for (std::uint32_t s = 0; s < unit.module().signs.size(); ++s) {
+    const auto ts = std::chrono::steady_clock::now();
+    const std::size_t before = report.diagnostics().size();
+    const compile::SolvedSign& solved = unit.solve_sign(s);
+    SignReport& sr = report.signs[report_of[s]];
+    sr.solved = true;
+    record_figures(report, sr, unit.module().signs[s], solved);
+    for (std::size_t i = before; i < report.diagnostics().size(); ++i) sr.diagnostics.push_back(i);
+    sr.seconds = seconds_since(ts);
+  }
+}
+
 }  // namespace
 
 std::size_t FileReport::lowered_signs() const {
@@ -116,53 +154,14 @@ FileReport check_file(const std::string& path, const CheckSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   FileReport report;
   report.path = path;
-  report.sources = std::make_unique<SourceManager>();
-  report.diags = std::make_unique<diag::DiagnosticEngine>(*report.sources);
-  auto module = ir::lower_and_check(path, settings.lower, *report.sources, *report.diags);
-  if (!module) {
+  report.unit = std::make_unique<pipeline::CompilationUnit>(path, settings.toolchain);
+  if (!report.unit->lower()) {
     report.io_failure = true;
     report.seconds = seconds_since(t0);
     return report;
   }
-  const std::size_t before_solving = report.diags->diagnostics().size();
-
-  // One report per sign of the module, or per SEQUENCE of the file.
-  std::vector<std::size_t> report_of(module->signs.size());
-  if (settings.attribute_signs) report.signs = sequences_of(*report.sources, path);
-  for (std::size_t s = 0; s < module->signs.size(); ++s) {
-    const ir::Sign& sign = module->signs[s];
-    std::size_t at = report.signs.size();
-    for (std::size_t k = 0; k < report.signs.size(); ++k)
-      if (report.signs[k].range == sign.range) at = k;
-    if (at == report.signs.size()) report.signs.push_back(sign_report(sign.name, sign.range));
-    report.signs[at].lowered = true;
-    report.signs[at].key_postures = sign.key_postures.size();
-    report_of[s] = at;
-  }
-  if (settings.attribute_signs) {
-    for (std::size_t i = 0; i < before_solving; ++i) {
-      if (auto s = sign_of(report.diags->diagnostics()[i], report.signs)) report.signs[*s].diagnostics.push_back(i);
-      else report.file_level.push_back(i);
-    }
-  }
-
-  // Solving needs a module without errors (a cycle or a conflict leaves the
-  // constraints unsolvable as written).
-  if (settings.solve && settings.model && !report.diags->has_errors()) {
-    for (std::uint32_t s = 0; s < module->signs.size(); ++s) {
-      const auto ts = std::chrono::steady_clock::now();
-      const ir::Sign& sign = module->signs[s];
-      const compile::SolvedSign solved = compile::solve_sign(*settings.model, sign, s, settings.params, settings.comfort);
-      SignReport& sr = report.signs[report_of[s]];
-      sr.solved = true;
-      record_figures(report, sr, sign, solved);
-      for (auto& d : compile::sign_diagnostics(*settings.model, sign, solved, settings.params, *report.sources)) {
-        sr.diagnostics.push_back(report.diags->diagnostics().size());
-        report.diags->report(std::move(d));
-      }
-      sr.seconds = seconds_since(ts);
-    }
-  }
+  const std::vector<std::size_t> report_of = sign_reports(report, settings);
+  if (settings.solve && report.unit->solvable()) solve_signs(report, report_of);
   report.seconds = seconds_since(t0);
   return report;
 }

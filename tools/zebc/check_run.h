@@ -11,21 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "backend/skeleton/model.h"
-#include "backend/solver/params.h"
-#include "backend/solver/solve.h"
+#include "backend/pipeline/compilation_unit.h"
 #include "frontend/diagnostics/engine.h"
 #include "frontend/source/source_manager.h"
-#include "ir/sema/lower.h"
 
 namespace zebc::driver {
 
 struct CheckSettings {
-  sema::LowerOptions lower;
+  // toolchain.params.jobs: the solver's threads for each file; without
+  // solving, the toolchain has no models.
+  pipeline::Toolchain toolchain;
   bool solve = true;
-  solver::SolverParams params;  // params.jobs: the solver's threads for each file
-  const skeleton::Model* model = nullptr;  // required when solving
-  solver::Comfort comfort = solver::neutral_comfort;
   // Find every SEQUENCE of the file, even those that failed to lower, and
   // attribute each diagnostic to one (for the JUnit report).
   bool attribute_signs = false;
@@ -66,8 +62,7 @@ struct SignReport {
 
 struct FileReport {
   std::string path;
-  std::unique_ptr<SourceManager> sources;
-  std::unique_ptr<diag::DiagnosticEngine> diags;
+  std::unique_ptr<pipeline::CompilationUnit> unit;  // its sources and diagnostics
   bool io_failure = false;  // the file or the stdlib could not be read (exit 2)
   std::vector<SignReport> signs;        // lowered signs, or every SEQUENCE with attribute_signs
   std::vector<std::size_t> file_level;  // diagnostics attributed to no sign (attribute_signs)
@@ -75,7 +70,9 @@ struct FileReport {
   std::optional<WorstKeyPosture> worst_key_posture;
   double seconds = 0;
 
-  const std::vector<diag::Diagnostic>& diagnostics() const { return diags->diagnostics(); }
+  const SourceManager& sources() const { return unit->sources(); }
+  const diag::DiagnosticEngine& diags() const { return unit->diags(); }
+  const std::vector<diag::Diagnostic>& diagnostics() const { return unit->diags().diagnostics(); }
   std::size_t lowered_signs() const;
   std::size_t key_postures() const;
 };

@@ -40,8 +40,6 @@
 
 #include <fmt/format.h>
 
-#include "backend/compile/comfort_hook.h"
-#include "backend/compile/stdlib_models.h"
 #include "frontend/diagnostics/render.h"
 #include "tools/zebc/check_report.h"
 #include "tools/zebc/check_run.h"
@@ -161,25 +159,21 @@ std::variant<CheckArgs, int> parse_check_args(std::span<const std::string> args)
   return a;
 }
 
-// What every file is checked with; `models` holds the skeleton and comfort
-// model it points to. False after reporting an unusable option or stdlib.
-bool check_settings(const CheckArgs& a, CheckSettings& settings, compile::StdlibModels& models) {
+// What every file is checked with (the stdlib's models only when solving);
+// false after reporting an unusable option or stdlib.
+bool check_settings(const CheckArgs& a, CheckSettings& settings) {
   auto options = lower_options("check", a.sema);
   auto params = options ? solver_params("check", a.solver) : std::nullopt;
   if (!options || !params) return false;
-  settings.lower = *options;
-  settings.params = *params;
   settings.solve = !a.no_solve;
   settings.attribute_signs = a.format == "junit";
-  if (!settings.solve) return true;
-  models = compile::load_stdlib_models(options->stdlib_dir);
-  if (!models.error.empty()) {
-    std::cerr << "zebc check: error: " << models.error << "\n";
-    return false;
+  if (!settings.solve) {
+    settings.toolchain = pipeline::Toolchain{*options, *params, nullptr};
+    return true;
   }
-  settings.model = &*models.skeleton;
-  settings.comfort = a.solver.no_comfort ? solver::Comfort(solver::neutral_comfort)
-                                         : compile::comfort_hook(*models.skeleton, *models.comfort);
+  auto toolchain = load_toolchain("check", *options, *params, a.solver);
+  if (!toolchain) return false;
+  settings.toolchain = std::move(*toolchain);
   return true;
 }
 
@@ -203,8 +197,7 @@ int run_check(std::span<const std::string> args) {
   if (const int* code = std::get_if<int>(&parsed)) return *code;
   const CheckArgs& a = std::get<CheckArgs>(parsed);
   CheckSettings settings;
-  compile::StdlibModels models;
-  if (!check_settings(a, settings, models)) return kExitUsage;
+  if (!check_settings(a, settings)) return kExitUsage;
 
   SourceManager global_sources;
   diag::DiagnosticEngine global(global_sources);
@@ -215,9 +208,9 @@ int run_check(std::span<const std::string> args) {
     for (const auto& d : global.diagnostics()) std::cerr << diag::render_text(d, global_sources);
 
   // Files in parallel; whatever is left of the jobs goes to each file's solver.
-  const int jobs = std::max(1, settings.params.jobs);
+  const int jobs = std::max(1, settings.toolchain.params.jobs);
   const int file_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, files.size())));
-  settings.params.jobs = std::max(1, jobs / file_threads);
+  settings.toolchain.params.jobs = std::max(1, jobs / file_threads);
 
   CheckRun run;
   run.files = files;
@@ -226,11 +219,11 @@ int run_check(std::span<const std::string> args) {
   run.werror = a.werror;
   run.show_time = !a.no_time;
   run.jobs = jobs;
-  run.acceptance = settings.params.acceptance;
+  run.acceptance = settings.toolchain.params.acceptance;
   const bool ok = check_files(files, settings, file_threads, run.reports, [&](const FileReport& r, std::size_t finished) {
     if (a.format == "text" && !r.diagnostics().empty()) {
       progress.clear();
-      for (const auto& d : r.diagnostics()) std::cerr << diag::render_text(d, *r.sources);
+      for (const auto& d : r.diagnostics()) std::cerr << diag::render_text(d, r.sources());
     }
     progress.show(finished, r.path);
   });

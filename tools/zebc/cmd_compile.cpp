@@ -104,9 +104,9 @@ void print_summary(const ir::Module& module, const compile::SolvedModule& solved
 // Every output's bytes, in the plan's order; throws what the writers throw.
 std::vector<emit::OutputFile> render_outputs(const OutputPlan& plan, const CompiledFile& compiled,
                                              const CompileSettings& settings, bool frames) {
-  const skeleton::Model& model = settings.models->model();
-  const ir::Module& module = *compiled.module;
-  const emit::Compilation compilation{model, module, *compiled.solved, compiled.sources};
+  const skeleton::Model& model = settings.toolchain.model();
+  const ir::Module& module = compiled.unit.module();
+  const emit::Compilation compilation{model, module, compiled.unit.solved(), compiled.unit.sources()};
   const double seconds_per_unit = settings.animation.time_unit_s;
   emit::SvgOptions svg_options;
   svg_options.time_unit_s = seconds_per_unit;
@@ -115,15 +115,15 @@ std::vector<emit::OutputFile> render_outputs(const OutputPlan& plan, const Compi
     std::string bytes;
     switch (item.format) {
       case OutputFormat::json:
-        bytes = emit::output_json_text(compilation, compiled.diags.diagnostics(), json_output_options(compiled, settings, frames));
+        bytes = emit::output_json_text(compilation, compiled.unit.diags().diagnostics(), json_output_options(compiled, settings, frames));
         break;
       case OutputFormat::svg: bytes = emit::contact_sheet_svg(compilation, svg_options); break;
       case OutputFormat::bvh: bytes = animation::write_bvh(model, compiled.animations.front()); break;
       case OutputFormat::gltf:
-        bytes = animation::write_gltf(model, gltf_signs(module, *compiled.solved, compiled.animations, seconds_per_unit));
+        bytes = animation::write_gltf(model, gltf_signs(module, compiled.unit.solved(), compiled.animations, seconds_per_unit));
         break;
       case OutputFormat::glb:
-        bytes = animation::write_glb(model, gltf_signs(module, *compiled.solved, compiled.animations, seconds_per_unit));
+        bytes = animation::write_glb(model, gltf_signs(module, compiled.unit.solved(), compiled.animations, seconds_per_unit));
         break;
       case OutputFormat::html: bytes = html_page(compiled, settings); break;
     }
@@ -135,10 +135,10 @@ std::vector<emit::OutputFile> render_outputs(const OutputPlan& plan, const Compi
 // A BVH file holds one skeleton's one animation: one sign.
 bool bvh_fits(const OutputPlan& plan, const CompiledFile& compiled) {
   for (const OutputPlan::Item& item : plan.items) {
-    if (item.format != OutputFormat::bvh || compiled.module->signs.size() == 1) continue;
+    if (item.format != OutputFormat::bvh || compiled.unit.module().signs.size() == 1) continue;
     std::cerr << fmt::format("zebc compile: error: a BVH file holds one sign's animation, and `{}` has {} signs: "
                              "put each sign in its own file, or use --format json --frames\n",
-                             compiled.file, compiled.module->signs.size());
+                             compiled.unit.path(), compiled.unit.module().signs.size());
     return false;
   }
   return true;
@@ -163,7 +163,7 @@ int write_compiled(const OutputPlan& plan, const std::string& output, const Comp
     std::cerr << "zebc compile: error: " << *err << "\n";
     return kExitUsage;
   }
-  print_summary(*compiled.module, *compiled.solved, compiled.sources);
+  print_summary(compiled.unit.module(), compiled.unit.solved(), compiled.unit.sources());
   for (const emit::OutputFile& f : outputs) std::cout << "wrote " << f.path.string() << "\n";
   std::cout.flush();
   return std::cout ? exit_code : kExitUsage;
@@ -202,16 +202,16 @@ int run_compile(std::span<const std::string> args) {
 
   diag::TextRenderer text(std::cerr);
   const auto compiled = lower_file(files[0], *settings, &text);
-  if (!compiled->module || compiled->diags.has_errors() || !bvh_fits(*plan, *compiled)) {
-    compiled->diags.finish();
-    if (!compiled->module) return kExitUsage;
-    return compiled->diags.has_errors() ? kExitInputErrors : kExitUsage;
+  if (!compiled->unit.lowered() || compiled->unit.diags().has_errors() || !bvh_fits(*plan, *compiled)) {
+    compiled->unit.diags().finish();
+    if (!compiled->unit.lowered()) return kExitUsage;
+    return compiled->unit.diags().has_errors() ? kExitInputErrors : kExitUsage;
   }
   solve_file(*compiled, *settings, needs_animation(*plan) || frames);
   // From here on the diagnostics are the solver's (an unreachable target, a
   // posture under the acceptance threshold): the outputs are still written,
   // since they show the best posture found, and the exit code says 1.
-  const int exit_code = compiled->diags.has_errors() ? kExitInputErrors : kExitOk;
+  const int exit_code = compiled->unit.diags().has_errors() ? kExitInputErrors : kExitOk;
   return write_compiled(*plan, output, *compiled, *settings, frames, exit_code);
 }
 

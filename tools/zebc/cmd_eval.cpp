@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -28,14 +29,13 @@
 
 #include <fmt/format.h>
 
-#include "backend/compile/comfort_hook.h"
 #include "backend/compile/evaluation.h"
 #include "backend/compile/solve_module.h"
 #include "backend/compile/stdlib_models.h"
 #include "backend/emit/svg_view.h"
+#include "backend/pipeline/compilation_unit.h"
 #include "frontend/diagnostics/engine.h"
 #include "frontend/source/xml_text.h"
-#include "ir/passes/lower_and_check.h"
 #include "tools/zebc/cmd_eval_realism.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/sema_options.h"
@@ -121,9 +121,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
 struct EvalRun {
   std::string examples = "examples", handshapes = "tests/eval/handshapes.zbd", svg;
   int seeds = 100, hs_solves = 10;
-  sema::LowerOptions options;
-  solver::SolverParams params;
-  std::optional<SolverModels> models;
+  std::optional<pipeline::Toolchain> toolchain;
 };
 
 std::optional<int> positive(const std::string& text, int fallback) {
@@ -162,25 +160,19 @@ std::variant<EvalRun, int> parse_eval_args(std::span<const std::string> args) {
   auto options = lower_options("eval", sema_args);
   auto params = options ? solver_params("eval", solver_args) : std::nullopt;
   if (!options || !params) return kExitUsage;
-  run.options = *options;
-  run.params = *params;
-  run.models = load_solver_models("eval", options->stdlib_dir, solver_args);
-  if (!run.models) return kExitUsage;
+  run.toolchain = load_toolchain("eval", *options, *params, solver_args);
+  if (!run.toolchain) return kExitUsage;
   return run;
 }
 
 // A file lowered quietly (`zebc check` is where to read its diagnostics);
 // nothing, after saying why, when it cannot be read.
-std::optional<ir::Module> lower_quietly(const std::string& path, const EvalRun& run, bool& errors) {
-  SourceManager sources;
-  diag::DiagnosticEngine quiet(sources);
-  auto module = ir::lower_and_check(path, run.options, sources, quiet);
-  errors = quiet.has_errors();
-  if (!module) {
-    const std::string why = quiet.diagnostics().empty() ? "it cannot be read" : quiet.diagnostics().front().message;
-    std::cerr << fmt::format("zebc eval: error: {}\n", why);
-  }
-  return module;
+std::unique_ptr<pipeline::CompilationUnit> lower_quietly(const std::string& path, const EvalRun& run) {
+  auto unit = std::make_unique<pipeline::CompilationUnit>(path, *run.toolchain);
+  if (unit->lower()) return unit;
+  const auto& found = unit->diags().diagnostics();
+  std::cerr << fmt::format("zebc eval: error: {}\n", found.empty() ? "it cannot be read" : found.front().message);
+  return nullptr;
 }
 
 // The seven signs x run.seeds solves: the comparison's first rows, or the
@@ -190,17 +182,16 @@ std::variant<std::vector<Row>, int> evaluate_signs(const EvalRun& run, std::size
   std::size_t accepted_explore = 0, accepted_descent = 0;
   for (const std::string& name : compile::thesis_evaluation_signs()) {
     const std::string path = (std::filesystem::path(run.examples) / (name + ".zbd")).string();
-    bool errors = false;
-    auto module = lower_quietly(path, run, errors);
-    if (!module) return kExitUsage;
-    if (errors || module->signs.empty()) {
+    const auto unit = lower_quietly(path, run);
+    if (!unit) return kExitUsage;
+    if (!unit->solvable() || unit->module().signs.empty()) {
       std::cerr << fmt::format("zebc eval: error: {} does not compile (run zebc check {})\n", path, path);
       return kExitInputErrors;
     }
     for (int seed = 1; seed <= run.seeds; ++seed) {
-      solver::SolverParams p = run.params;
+      solver::SolverParams p = run.toolchain->params;
       p.seed = static_cast<std::uint64_t>(seed);
-      for (const auto& s : compile::solve_module(run.models->model(), *module, p, run.models->comfort).signs) {
+      for (const auto& s : unit->solve_with(p).signs) {
         for (const auto& k : s.key_postures) {
           ik.push_back(k.solution.ik_score);
           comforts.push_back(k.solution.comfort);
@@ -236,18 +227,21 @@ struct HandshapeFigures {
   std::string note;
 };
 
-// One handshape's thumb constraint scores over run.hs_solves solves.
-std::vector<double> thumb_scores(const EvalRun& run, const ir::Sign& sign, std::uint32_t index) {
-  std::vector<double> mine;
+// Each handshape's thumb constraint scores over run.hs_solves solves.
+std::vector<std::vector<double>> thumb_scores(const EvalRun& run, const pipeline::CompilationUnit& unit) {
+  const ir::Module& module = unit.module();
+  std::vector<std::vector<double>> per_sign(module.signs.size());
   for (int seed = 1; seed <= run.hs_solves; ++seed) {
-    solver::SolverParams p = run.params;
+    solver::SolverParams p = run.toolchain->params;
     p.seed = static_cast<std::uint64_t>(seed);
-    const compile::SolvedSign s = compile::solve_sign(run.models->model(), sign, index, p, run.models->comfort);
-    for (const auto& k : s.key_postures)
-      for (std::size_t c = 0; c < k.solution.constraints.size(); ++c)
-        if (is_thumb(sign.constraint(k.problem.ids[c]))) mine.push_back(k.solution.constraints[c].score);
+    for (const compile::SolvedSign& s : unit.solve_with(p).signs) {
+      const ir::Sign& sign = module.signs[s.sign];
+      for (const auto& k : s.key_postures)
+        for (std::size_t c = 0; c < k.solution.constraints.size(); ++c)
+          if (is_thumb(sign.constraint(k.problem.ids[c]))) per_sign[s.sign].push_back(k.solution.constraints[c].score);
+    }
   }
-  return mine;
+  return per_sign;
 }
 
 // The count of `SEQUENCE`s the file declares (a sign that does not lower,
@@ -265,19 +259,20 @@ std::optional<HandshapeFigures> evaluate_handshapes(const EvalRun& run) {
     f.note = fmt::format("handshapes: {} not found: part left out", run.handshapes);
     return f;
   }
-  bool errors = false;
-  auto module = lower_quietly(run.handshapes, run, errors);
-  if (!module) return std::nullopt;
+  const auto unit = lower_quietly(run.handshapes, run);
+  if (!unit) return std::nullopt;
+  const ir::Module& module = unit->module();
   const std::size_t declared = declared_signs(run.handshapes);
-  if (module->signs.size() < declared)
+  if (module.signs.size() < declared)
     f.note = fmt::format("handshapes: {} of {} signs of {} do not compile (missing macros?): left out",
-                         declared - module->signs.size(), declared, run.handshapes);
+                         declared - module.signs.size(), declared, run.handshapes);
   std::vector<double> thumb;
-  for (std::uint32_t si = 0; si < module->signs.size(); ++si) {
-    const std::vector<double> mine = thumb_scores(run, module->signs[si], si);
+  const std::vector<std::vector<double>> per_sign = thumb_scores(run, *unit);
+  for (std::uint32_t si = 0; si < module.signs.size(); ++si) {
+    const std::vector<double>& mine = per_sign[si];
     thumb.insert(thumb.end(), mine.begin(), mine.end());
     f.per_handshape.push_back(fmt::format("  {:<10} thumb constraints {:>4}  median {:.4f}  min {:.4f}",
-                                          module->signs[si].name, mine.size(), quantile(mine, 0.5), quantile(mine, 0)));
+                                          module.signs[si].name, mine.size(), quantile(mine, 0.5), quantile(mine, 0)));
   }
   if (thumb.empty()) return f;
   f.rows = {{"handshapes: thumb score, minimum", quantile(thumb, 0), 0.694, false},

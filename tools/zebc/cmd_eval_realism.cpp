@@ -17,13 +17,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "backend/compile/comfort_hook.h"
 #include "backend/compile/realism.h"
 #include "backend/compile/stdlib_models.h"
 #include "backend/emit/output_files.h"
 #include "backend/emit/svg_worst.h"
+#include "backend/pipeline/compilation_unit.h"
 #include "frontend/diagnostics/engine.h"
-#include "ir/passes/lower_and_check.h"
 #include "tools/zebc/cmd_eval_realism.h"
 #include "tools/zebc/command.h"
 #include "tools/zebc/sema_options.h"
@@ -36,11 +35,7 @@ namespace fs = std::filesystem;
 
 // A compiled file: its module and solutions live as long as the rows that
 // point into them.
-struct SolvedFile {
-  std::string path;
-  std::unique_ptr<ir::Module> module;
-  compile::SolvedModule solved;
-};
+using SolvedFile = std::unique_ptr<pipeline::CompilationUnit>;
 
 std::vector<std::string> input_files(const std::vector<std::string>& paths) {
   std::vector<std::string> files;
@@ -129,27 +124,21 @@ void print_worst(const std::vector<compile::KeyPostureRealism>& rows, std::size_
 }
 
 struct Run {
-  const skeleton::Model& model;
-  const solver::Comfort& comfort;
-  const sema::LowerOptions& lower;
-  const solver::SolverParams& params;
+  const pipeline::Toolchain& toolchain;
   std::size_t worst;
   std::string svg;
   bool json;
 };
 
-// Lowers and solves one file; nullopt (reported) if it does not compile.
-std::optional<SolvedFile> solve_file(const Run& run, const std::string& path) {
-  SourceManager sources;
-  diag::DiagnosticEngine quiet(sources);  // `zebc check` is where to read them
-  auto module = ir::lower_and_check(path, run.lower, sources, quiet);
-  if (!module || quiet.has_errors()) {
+// Lowers and solves one file; nullptr (reported) if it does not compile.
+SolvedFile solve_file(const Run& run, const std::string& path) {
+  auto unit = std::make_unique<pipeline::CompilationUnit>(path, run.toolchain);  // its diagnostics: `zebc check`
+  if (!unit->lower() || !unit->solvable()) {
     std::cerr << fmt::format("zebc eval: error: {} does not compile (run zebc check {})\n", path, path);
-    return std::nullopt;
+    return nullptr;
   }
-  SolvedFile f{path, std::make_unique<ir::Module>(std::move(*module)), {}};
-  f.solved = compile::solve_module(run.model, *f.module, run.params, run.comfort);
-  return f;
+  unit->solve();
+  return unit;
 }
 
 nlohmann::json rows_json(const std::vector<compile::KeyPostureRealism>& rows, const compile::RealismRates& r) {
@@ -178,7 +167,7 @@ std::string sheet(const Run& run, const std::vector<compile::KeyPostureRealism>&
   std::vector<emit::SheetEntry> entries;
   for (std::size_t i : order) entries.push_back({solved[i], label(rows[i]), figures(rows[i])});
   return emit::key_posture_sheet_svg(
-      run.model, fmt::format("zebc eval --realism: the {} key postures that move the trunk, head and idle arm most", entries.size()),
+      run.toolchain.model(), fmt::format("zebc eval --realism: the {} key postures that move the trunk, head and idle arm most", entries.size()),
       entries);
 }
 
@@ -191,16 +180,16 @@ int realism_report(const Run& run, const std::vector<std::string>& files) {
   }
   std::vector<SolvedFile> solved;
   for (const std::string& path : files) {
-    std::optional<SolvedFile> f = solve_file(run, path);
+    SolvedFile f = solve_file(run, path);
     if (!f) return kExitInputErrors;
-    solved.push_back(std::move(*f));
+    solved.push_back(std::move(f));
   }
   std::vector<compile::KeyPostureRealism> rows;
   std::vector<const compile::SolvedKeyPosture*> postures;
   for (const SolvedFile& f : solved) {
-    std::vector<compile::KeyPostureRealism> mine = compile::realism_rows(run.model, *f.module, f.solved, f.path);
+    std::vector<compile::KeyPostureRealism> mine = compile::realism_rows(run.toolchain.model(), f->module(), f->solved(), f->path());
     rows.insert(rows.end(), mine.begin(), mine.end());
-    for (const compile::SolvedSign& s : f.solved.signs)
+    for (const compile::SolvedSign& s : f->solved().signs)
       for (const compile::SolvedKeyPosture& k : s.key_postures) postures.push_back(&k);
   }
   const compile::RealismRates rates = compile::realism_rates(rows);
@@ -255,11 +244,9 @@ int run_eval_realism(std::span<const std::string> args) {
       return kExitUsage;
     }
   }
-  const std::optional<SolverModels> models = load_solver_models("eval", options->stdlib_dir, solver_args);
-  if (!models) return kExitUsage;
-  const skeleton::Model& model = models->model();
-  const solver::Comfort& comfort = models->comfort;
-  return realism_report({model, comfort, *options, *params, k, svg, json}, input_files(paths));
+  const auto toolchain = load_toolchain("eval", *options, *params, solver_args);
+  if (!toolchain) return kExitUsage;
+  return realism_report({*toolchain, k, svg, json}, input_files(paths));
 }
 
 }  // namespace zebc::driver

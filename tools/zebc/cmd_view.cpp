@@ -44,13 +44,13 @@ std::optional<nlohmann::json> input_view(const std::string& path, const CompileS
   }
   diag::TextRenderer text(std::cerr);
   const auto compiled = lower_file(path, settings, &text);
-  if (!compiled->module || compiled->diags.has_errors()) {
-    compiled->diags.finish();
-    exit_code = compiled->module ? kExitInputErrors : kExitUsage;
+  if (!compiled->unit.lowered() || compiled->unit.diags().has_errors()) {
+    compiled->unit.diags().finish();
+    exit_code = compiled->unit.lowered() ? kExitInputErrors : kExitUsage;
     return std::nullopt;
   }
   solve_file(*compiled, settings, true);
-  if (compiled->diags.has_errors()) exit_code = kExitInputErrors;
+  if (compiled->unit.diags().has_errors()) exit_code = kExitInputErrors;
   return compiled_view(*compiled, settings);
 }
 

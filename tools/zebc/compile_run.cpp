@@ -4,9 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "backend/compile/solve_diagnostics.h"
 #include "backend/emit/content_hash.h"
-#include "ir/passes/lower_and_check.h"
 
 namespace zebc::driver {
 namespace {
@@ -33,37 +31,30 @@ std::optional<CompileSettings> compile_settings(const std::string& command, cons
   if (!params) return std::nullopt;
   auto animation = animation_options(command, args.animation);
   if (!animation) return std::nullopt;
-  auto models = load_solver_models(command, lower->stdlib_dir, args.solver);
-  if (!models) return std::nullopt;
-  return CompileSettings{args, *lower, *params, *animation, std::make_shared<const SolverModels>(std::move(*models))};
+  auto toolchain = load_toolchain(command, *lower, *params, args.solver);
+  if (!toolchain) return std::nullopt;
+  return CompileSettings{args, std::move(*toolchain), *animation};
 }
 
 std::unique_ptr<CompiledFile> lower_file(const std::string& file, const CompileSettings& settings,
                                          diag::DiagnosticConsumer* printer) {
-  auto compiled = std::make_unique<CompiledFile>();
-  compiled->file = file;
-  if (printer) compiled->diags.add_consumer(printer);
-  compiled->module = ir::lower_and_check(file, settings.lower, compiled->sources, compiled->diags);
+  auto compiled = std::make_unique<CompiledFile>(file, settings.toolchain);
+  if (printer) compiled->unit.diags().add_consumer(printer);
+  compiled->unit.lower();
   return compiled;
 }
 
 void solve_file(CompiledFile& compiled, const CompileSettings& settings, bool animate) {
-  const skeleton::Model& model = settings.models->model();
-  const ir::Module& module = *compiled.module;
-  compiled.solved = compile::solve_module(model, module, settings.params, settings.models->comfort);
-  for (auto& d : compile::solving_diagnostics(model, module, *compiled.solved, settings.params, compiled.sources))
-    compiled.diags.report(std::move(d));
-  compiled.diags.finish();
-  if (!animate) return;
-  for (const compile::SolvedSign& s : compiled.solved->signs)
-    compiled.animations.push_back(animation::animate(model, module.signs[s.sign], s, settings.animation));
+  compiled.unit.solve();
+  compiled.unit.finish();
+  if (animate) compiled.animations = compiled.unit.animate(settings.animation);
 }
 
 emit::JsonOutputOptions json_output_options(const CompiledFile& compiled, const CompileSettings& settings, bool frames) {
   emit::JsonOutputOptions o;
-  o.input = compiled.file;
-  o.stdlib_dir = settings.lower.stdlib_dir;
-  o.params = settings.params;
+  o.input = compiled.unit.path();
+  o.stdlib_dir = settings.toolchain.lower.stdlib_dir;
+  o.params = settings.toolchain.params;
   o.neutral_comfort = settings.args.solver.no_comfort;
   o.dep_overrides = settings.args.sema.deps;
   o.deps_file = settings.args.sema.deps_file;

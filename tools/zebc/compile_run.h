@@ -10,11 +10,9 @@
 #include <vector>
 
 #include "backend/animation/animation.h"
-#include "backend/compile/solve_module.h"
 #include "backend/emit/json_output.h"
+#include "backend/pipeline/compilation_unit.h"
 #include "frontend/diagnostics/engine.h"
-#include "frontend/source/source_manager.h"
-#include "ir/ir.h"
 #include "tools/zebc/animation_options.h"
 #include "tools/zebc/sema_options.h"
 #include "tools/zebc/solver_options.h"
@@ -32,20 +30,16 @@ void add_compile_options(ArgParser& parser, CompileArgs& args);
 // error on stderr (`zebc COMMAND: error: ...`).
 struct CompileSettings {
   CompileArgs args;
-  sema::LowerOptions lower;
-  solver::SolverParams params;
+  pipeline::Toolchain toolchain;
   animation::AnimationOptions animation;
-  std::shared_ptr<const SolverModels> models;
 };
 std::optional<CompileSettings> compile_settings(const std::string& command, const CompileArgs& args);
 
-// One file through the pipeline. Not movable (the engine reads `sources`).
+// One file through the pipeline, with the animations of its signs when
+// asked for. Not movable (the unit's engine reads its sources).
 struct CompiledFile {
-  std::string file;
-  SourceManager sources;
-  diag::DiagnosticEngine diags{sources};
-  std::optional<ir::Module> module;  // nullopt: the file could not be read
-  std::optional<compile::SolvedModule> solved;
+  CompiledFile(const std::string& file, const pipeline::Toolchain& toolchain) : unit(file, toolchain) {}
+  pipeline::CompilationUnit unit;
   std::vector<animation::Animation> animations;  // one per solved sign, when asked for
 };
 

@@ -4,10 +4,9 @@
 #include <cmath>
 #include <iostream>
 #include <thread>
+#include <variant>
 
 #include <fmt/format.h>
-
-#include "backend/compile/comfort_hook.h"
 
 namespace zebc::driver {
 namespace {
@@ -115,15 +114,15 @@ std::optional<solver::SolverParams> solver_params(const std::string& command, co
   return p;
 }
 
-std::optional<SolverModels> load_solver_models(const std::string& command, const std::string& stdlib_dir,
-                                               const SolverArgs& args) {
-  SolverModels m{compile::load_stdlib_models(stdlib_dir), solver::Comfort(solver::neutral_comfort)};
-  if (!m.models.error.empty()) {
-    std::cerr << fmt::format("zebc {}: error: {}\n", command, m.models.error);
+std::optional<pipeline::Toolchain> load_toolchain(const std::string& command, const sema::LowerOptions& lower,
+                                                  const solver::SolverParams& params, const SolverArgs& args) {
+  auto loaded = pipeline::load_toolchain(lower, params,
+                                         args.no_comfort ? pipeline::ComfortChoice::neutral : pipeline::ComfortChoice::fitted);
+  if (auto* error = std::get_if<std::string>(&loaded)) {
+    std::cerr << fmt::format("zebc {}: error: {}\n", command, *error);
     return std::nullopt;
   }
-  if (!args.no_comfort) m.comfort = compile::comfort_hook(*m.models.skeleton, *m.models.comfort);
-  return m;
+  return std::get<pipeline::Toolchain>(std::move(loaded));
 }
 
 }  // namespace zebc::driver

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "backend/compile/stdlib_models.h"
+#include "backend/pipeline/toolchain.h"
 #include "backend/solver/params.h"
 #include "backend/solver/solve.h"
 #include "tools/zebc/args.h"
@@ -33,15 +33,10 @@ void add_solver_options(ArgParser& parser, SolverArgs& args);
 // reporting the bad option on stderr as `zebc COMMAND: error: ...` (exit 2).
 std::optional<solver::SolverParams> solver_params(const std::string& command, const SolverArgs& args);
 
-// The stdlib's skeleton and comfort model, and the comfort hook the solver
-// options ask for (--no-comfort: neutral).
-struct SolverModels {
-  compile::StdlibModels models;
-  solver::Comfort comfort;
-  const skeleton::Model& model() const { return *models.skeleton; }
-};
+// The toolchain of a command: the stdlib's skeleton and comfort model, and
+// the comfort hook the solver options ask for (--no-comfort: neutral);
 // nullopt after reporting `zebc COMMAND: error: ...` on stderr (exit 2).
-std::optional<SolverModels> load_solver_models(const std::string& command, const std::string& stdlib_dir,
-                                               const SolverArgs& args);
+std::optional<pipeline::Toolchain> load_toolchain(const std::string& command, const sema::LowerOptions& lower,
+                                                  const solver::SolverParams& params, const SolverArgs& args);
 
 }  // namespace zebc::driver

@@ -59,19 +59,19 @@ std::optional<viewer::PageAssets> load_viewer_assets(std::string& error) {
 }
 
 nlohmann::json compiled_view(const CompiledFile& compiled, const CompileSettings& settings) {
-  const skeleton::Model& model = settings.models->model();
-  const emit::Compilation c{model, *compiled.module, *compiled.solved, compiled.sources};
+  const skeleton::Model& model = settings.toolchain.model();
+  const emit::Compilation c{model, compiled.unit.module(), compiled.unit.solved(), compiled.unit.sources()};
   const nlohmann::json output =
-      emit::output_json(c, compiled.diags.diagnostics(), json_output_options(compiled, settings, false));
-  viewer::SourceLines lines(settings.lower.stdlib_dir);
-  return viewer::view(model, output, compiled.animations, compiled.file, lines);
+      emit::output_json(c, compiled.unit.diags().diagnostics(), json_output_options(compiled, settings, false));
+  viewer::SourceLines lines(settings.toolchain.lower.stdlib_dir);
+  return viewer::view(model, output, compiled.animations, compiled.unit.path(), lines);
 }
 
 nlohmann::json output_view(const std::string& path, const CompileSettings& settings) {
   std::string text;
   if (!read_text(path, text)) throw viewer::ViewError(fmt::format("`{}` cannot be read", path));
-  const skeleton::Model& model = settings.models->model();
-  viewer::SourceLines lines(settings.lower.stdlib_dir);
+  const skeleton::Model& model = settings.toolchain.model();
+  viewer::SourceLines lines(settings.toolchain.lower.stdlib_dir);
   try {
     const nlohmann::json output = nlohmann::json::parse(text);
     return viewer::view(model, output, viewer::animations_of_output(model, output), path, lines);
@@ -88,7 +88,7 @@ std::string view_page(const viewer::PageAssets& assets, std::vector<nlohmann::js
   for (const nlohmann::json& v : views) {
     for (const nlohmann::json& s : v["signs"]) title += (title.empty() ? "" : " | ") + s["name"].get<std::string>();
   }
-  const nlohmann::json data = viewer::page_data(std::move(views), settings.params.acceptance, watch);
+  const nlohmann::json data = viewer::page_data(std::move(views), settings.toolchain.params.acceptance, watch);
   return viewer::viewer_page(assets, data, title.empty() ? "zebc view" : title + " - zebc view");
 }
 

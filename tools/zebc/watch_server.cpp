@@ -69,12 +69,12 @@ void recompile(const std::string& file, const CompileSettings& settings, WatchSt
   diag::TextRenderer text(std::cerr);
   const auto compiled = lower_file(file, settings, &text);
   std::vector<FileStamp> files{stamp(file)};
-  for (std::size_t i = 0; i < compiled->sources.file_count(); ++i) {
-    const std::string& name = compiled->sources.name(FileId{static_cast<std::uint32_t>(i)});
+  for (std::size_t i = 0; i < compiled->unit.sources().file_count(); ++i) {
+    const std::string& name = compiled->unit.sources().name(FileId{static_cast<std::uint32_t>(i)});
     if (fs::path(name) != fs::path(file) && fs::exists(name)) files.push_back(stamp(name));
   }
   json view, errors = json::array();
-  const bool lowered = compiled->module && !compiled->diags.has_errors();
+  const bool lowered = compiled->unit.lowered() && !compiled->unit.diags().has_errors();
   bool ok = lowered;
   if (lowered) {
     // A failure past the input's checks is zebc's, not the file's: the
@@ -88,11 +88,11 @@ void recompile(const std::string& file, const CompileSettings& settings, WatchSt
                         {"location", file}, {"source", ""}, {"notes", json::array()}});
     }
   } else {
-    compiled->diags.finish();
-    viewer::SourceLines lines(settings.lower.stdlib_dir);
+    compiled->unit.diags().finish();
+    viewer::SourceLines lines(settings.toolchain.lower.stdlib_dir);
     json rendered = json::array();
-    for (const diag::Diagnostic& d : compiled->diags.diagnostics()) rendered.push_back(json::parse(diag::render_json(d, compiled->sources)));
-    if (!compiled->module) rendered.push_back({{"code", ""}, {"severity", "error"}, {"message", "`" + file + "` cannot be read"}});
+    for (const diag::Diagnostic& d : compiled->unit.diags().diagnostics()) rendered.push_back(json::parse(diag::render_json(d, compiled->unit.sources())));
+    if (!compiled->unit.lowered()) rendered.push_back({{"code", ""}, {"severity", "error"}, {"message", "`" + file + "` cannot be read"}});
     errors = viewer::diagnostic_views(rendered, lines);
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
@@ -121,7 +121,7 @@ void add_routes(httplib::Server& server, WatchState& state, const viewer::PageAs
   });
   server.Get("/data.json", [&](const httplib::Request&, httplib::Response& res) {
     std::lock_guard lock(state.mutex);
-    const json data = viewer::page_data(state.views.get<std::vector<json>>(), settings.params.acceptance, watch_settings(state));
+    const json data = viewer::page_data(state.views.get<std::vector<json>>(), settings.toolchain.params.acceptance, watch_settings(state));
     res.set_content(data.dump(), "application/json");
   });
   server.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
