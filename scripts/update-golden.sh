@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # update-golden.sh [BUILD_DIR]: regenerates every golden file (tests/golden/parse,
-# tests/golden/check, tests/golden/ir; see below)
+# tests/golden/check, tests/golden/ir, tests/golden/textmate; see below)
 # from the current zebc (default build/tools/zebc). Run from anywhere; paths
 # in the output are relative to the repository root. Review the diff (git
 # diff tests/golden) before committing: a golden is a claim about where each
@@ -76,3 +76,8 @@ for input in examples/*.zbd; do
   count=$((count + 1))
 done
 echo "updated $count IR goldens"
+
+# The TextMate grammar's tokens (tests/golden/textmate), through the
+# vscode-textmate client of tests/cli/textmate_grammar_test.cpp.
+ZEBC_UPDATE_GOLDEN=1 "$build/tests/zebc_cli_tests" --gtest_filter='*TextMate*' >/dev/null
+echo "updated the TextMate goldens"
