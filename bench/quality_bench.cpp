@@ -111,7 +111,7 @@ Tally tally_sign(const QualityRun& run, const std::string& name, const bench::Lo
           every = every && r.met;
           if (run.unmet && !r.met) {
             std::printf("%s seed %d kp %u: score %.4f residual %.3f %s  %s\n", name.c_str(), seed, k.key_posture + 1,
-                        r.score, r.residual, r.kind == solver::ConstraintKind::place ? "cm " : "deg",
+                        r.score, r.residual, r.kind == solver::ConstraintKind::Place ? "cm " : "deg",
                         f.describe(sign, k.problem.ids[c]).c_str());
           }
         }

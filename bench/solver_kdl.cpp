@@ -138,7 +138,7 @@ std::variant<KdlRun, int> parse_args(int argc, char** argv) {
 struct Arm {
   const skeleton::Model& model;
   skeleton::SiteId palm;
-  skeleton::BoneVectorRef tip;
+  skeleton::BoneAxes tip;
 };
 
 // The chain check: our FK of KDL's joint vectors must give KDL's poses.

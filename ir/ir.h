@@ -27,6 +27,7 @@
 
 #include "frontend/sigml/non_manual.h"
 #include "frontend/source/source_range.h"
+#include "ir/kinds.h"
 
 namespace zebc::ir {
 
@@ -36,7 +37,6 @@ namespace zebc::ir {
 enum class Type : std::uint8_t { Number, Length, Hand, Direction, Vector, Point, BoneVector, Site };
 const char* type_name(Type t);  // "number", "length", ... (as diagnostics print them)
 
-enum class Side : std::uint8_t { None, Left, Right };  // None: an unsided site or bone
 
 // ------------------------------------------------------------------ references
 
@@ -100,7 +100,6 @@ struct Expr {
 
 // ------------------------------------------------------------------ constraints
 
-enum class ConstraintKind : std::uint8_t { Place, OrientAlong, OrientPerp };
 // Here: this key posture only. Keep: declared KEEP here. Kept: a KEEP of an
 // earlier key posture still in force (docs/language.md section 4).
 enum class Scope : std::uint8_t { Here, Keep, Kept };

@@ -24,9 +24,9 @@ constexpr double kClavicleRadius = 0.3;                  // thesis units (2 cm)
 
 Vector3d side_color(skeleton::Side side) {
   switch (side) {
-    case skeleton::Side::right: return {0.16, 0.38, 0.75};
-    case skeleton::Side::left: return {0.85, 0.45, 0.10};
-    case skeleton::Side::none: break;
+    case skeleton::Side::Right: return {0.16, 0.38, 0.75};
+    case skeleton::Side::Left: return {0.85, 0.45, 0.10};
+    case skeleton::Side::None: break;
   }
   return {0.45, 0.45, 0.45};
 }
@@ -110,7 +110,7 @@ void add_face(const skeleton::Model& model, const kinematics::Data& rest, std::v
   if (const auto s = head("NO")) {
     const Vector3d tip = kinematics::site_position(model, rest, *s);
     const Vector3d root = tip + Vector3d(0, 0.15, -0.35);  // up the bridge, back into the face
-    out.push_back({bone_of(*s), root, tip, kNoseRadius, side_color(skeleton::Side::none)});
+    out.push_back({bone_of(*s), root, tip, kNoseRadius, side_color(skeleton::Side::None)});
   }
 }
 

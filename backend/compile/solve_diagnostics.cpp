@@ -31,7 +31,7 @@ constexpr std::size_t kHeldJointsReported = 3;
 // millimetre or so where arms are brought to touch.
 constexpr double kReportedCollisionCm = solver::kCapsuleErrorCm;
 
-bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::place; }
+bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::Place; }
 
 std::string residual_text(const solver::ConstraintResult& r) {
   return is_place(r.kind) ? fmt::format("{:.2f} cm", r.residual) : fmt::format("{:.2f}\u00b0", r.residual);

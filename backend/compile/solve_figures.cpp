@@ -71,7 +71,7 @@ Reach reach_of(const skeleton::Model& model, const solver::Problem& problem, con
   Reach r;
   if (constraint >= problem.constraints.size() || solution.posture.size() != model.dof_count()) return r;
   const solver::Constraint& c = problem.constraints[constraint];
-  if (c.kind != solver::ConstraintKind::place) return r;
+  if (c.kind != solver::ConstraintKind::Place) return r;
   // The DOFs the solve moved: every group's, as the solver's own reach test counts them.
   std::vector<char> moves(static_cast<std::size_t>(model.dof_count()), 0);
   for (const solver::ConstraintGroup& g : solver::split_problem(model, problem, params.split_subproblems, params.hold_references))

@@ -20,7 +20,7 @@ PostureGeometry posture_geometry(const skeleton::Model& model, const compile::So
     ConstraintGeometry cg;
     cg.target = c.target.evaluate(model, g.data);
     cg.anchor = kinematics::joint_position(g.data, c.subject.bone);
-    if (c.kind == solver::ConstraintKind::place) {
+    if (c.kind == solver::ConstraintKind::Place) {
       cg.place = true;
       cg.site = c.subject.site;
       cg.subject = kinematics::site_position(model, g.data, c.subject.site);

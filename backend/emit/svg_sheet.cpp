@@ -120,7 +120,7 @@ std::string panel_unmet(const ir::Sign& sign, const compile::SolvedKeyPosture& k
     }
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"#d62728\">unmet: {} \u2014 score {:.3f}, off by {:.2f} {}{}</text>\n",
                        x, ly, xml_escape(shorten(constraint_text(sign, k, ci), 64)), r.score, r.residual,
-                       r.kind == solver::ConstraintKind::place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
+                       r.kind == solver::ConstraintKind::Place ? "cm" : "deg", r.out_of_reach ? " (out of reach)" : "");
     ly += kLine;
     ++lines;
   }

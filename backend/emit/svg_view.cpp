@@ -21,9 +21,9 @@ constexpr const char* kUnmet = "#d62728";    // an unmet constraint: red
 
 const char* side_colour(skeleton::Side s) {
   switch (s) {
-    case skeleton::Side::right: return kRight;
-    case skeleton::Side::left: return kLeft;
-    case skeleton::Side::none: break;
+    case skeleton::Side::Right: return kRight;
+    case skeleton::Side::Left: return kLeft;
+    case skeleton::Side::None: break;
   }
   return kMidline;
 }
@@ -207,7 +207,7 @@ std::string place_svg(const skeleton::Model& model, const solver::Constraint& c,
 std::string orientation_svg(const solver::Constraint& c, const ConstraintGeometry& cg, const Canvas& px) {
   const Eigen::Vector2d a = px(cg.anchor), s = px(cg.anchor + 0.5 * cg.subject), t = px(cg.anchor + 0.5 * cg.target);
   std::string out = line_svg(a, s, kUnmet, "stroke-width=\"1.2\"");
-  if (c.kind == solver::ConstraintKind::orient_along)
+  if (c.kind == solver::ConstraintKind::OrientAlong)
     out += line_svg(a, t, kUnmet, "stroke-width=\"1.2\" stroke-dasharray=\"3 2\"");
   return out;
 }
@@ -222,7 +222,7 @@ std::string constraints_svg(const skeleton::Model& model, const compile::SolvedK
     for (std::size_t i = 0; i < results.size() && i < constraints.size() && i < g.constraints.size(); ++i) {
       const bool unmet = !results[i].met;
       if (unmet != (pass == 1)) continue;
-      if (constraints[i].kind == solver::ConstraintKind::place)
+      if (constraints[i].kind == solver::ConstraintKind::Place)
         out += place_svg(model, constraints[i], results[i], g.constraints[i], px, style);
       else if (unmet)
         out += orientation_svg(constraints[i], g.constraints[i], px);

@@ -125,10 +125,10 @@ Eigen::Vector3d bone_direction(const Data& data, BoneId bone) {
 Eigen::Vector3d bone_normal(const Data& data, BoneId bone) {
   return bone_vector(data, bone, Eigen::Vector3d::UnitY());
 }
-Eigen::Vector3d bone_direction(const Data& data, const skeleton::BoneVectorRef& ref) {
+Eigen::Vector3d bone_direction(const Data& data, const skeleton::BoneAxes& ref) {
   return bone_vector(data, ref.bone, ref.dir);
 }
-Eigen::Vector3d bone_normal(const Data& data, const skeleton::BoneVectorRef& ref) {
+Eigen::Vector3d bone_normal(const Data& data, const skeleton::BoneAxes& ref) {
   return bone_vector(data, ref.bone, ref.nrm);
 }
 

@@ -52,7 +52,7 @@ Eigen::Vector3d bone_vector(const Data& data, BoneId bone, const Eigen::Vector3d
 Eigen::Vector3d bone_direction(const Data& data, BoneId bone);
 Eigen::Vector3d bone_normal(const Data& data, BoneId bone);
 // The language's DIR!name / NRM!name (a vocabulary entry, see find_bone_vector).
-Eigen::Vector3d bone_direction(const Data& data, const skeleton::BoneVectorRef& ref);
-Eigen::Vector3d bone_normal(const Data& data, const skeleton::BoneVectorRef& ref);
+Eigen::Vector3d bone_direction(const Data& data, const skeleton::BoneAxes& ref);
+Eigen::Vector3d bone_normal(const Data& data, const skeleton::BoneAxes& ref);
 
 }  // namespace zebc::kinematics

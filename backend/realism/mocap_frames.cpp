@@ -20,7 +20,7 @@ int subject_of(const std::string& file) {
   return subject;
 }
 
-double thorax_tilt_deg(const kinematics::Data& data, const skeleton::BoneVectorRef& thorax) {
+double thorax_tilt_deg(const kinematics::Data& data, const skeleton::BoneAxes& thorax) {
   return angle_between_deg(kinematics::bone_direction(data, thorax), Eigen::Vector3d::UnitY());
 }
 

@@ -54,7 +54,7 @@ struct SelectedFrames {
 int subject_of(const std::string& file);
 
 // Our thorax' tilt from the vertical, degrees: the angle of DIR!thorax to +Y.
-double thorax_tilt_deg(const kinematics::Data& data, const skeleton::BoneVectorRef& thorax);
+double thorax_tilt_deg(const kinematics::Data& data, const skeleton::BoneAxes& thorax);
 
 // Throws std::runtime_error when the model lacks the thorax' bone vector
 // (or what SigningSpace needs).

@@ -26,7 +26,7 @@ class PalmProblem {
  private:
   const skeleton::Model& model_;
   std::array<skeleton::SiteId, 2> palm_site_;
-  std::array<skeleton::BoneVectorRef, 2> palm_;
+  std::array<skeleton::BoneAxes, 2> palm_;
 };
 
 }  // namespace zebc::realism

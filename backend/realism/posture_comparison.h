@@ -39,7 +39,7 @@ class PostureComparer {
 
   double unit_cm_;
   std::array<skeleton::BoneId, 2> shoulder_, elbow_, wrist_;
-  skeleton::BoneVectorRef thorax_;
+  skeleton::BoneAxes thorax_;
 };
 
 }  // namespace zebc::realism

@@ -51,7 +51,7 @@ class SigningSpace {
   std::array<double, 2> straight_reach_;  // shoulder joint to PA at rest
   skeleton::SiteId chest_, crown_;
   skeleton::BoneId root_;
-  skeleton::BoneVectorRef thorax_;
+  skeleton::BoneAxes thorax_;
 };
 
 }  // namespace zebc::realism

@@ -22,7 +22,7 @@ struct Block {
   std::string summary;
   int level = 0;
   bool conscious = false;
-  Side side = Side::none;
+  Side side = Side::None;
   BlockId parent;                     // containment (vertical relation); none for the root
   std::vector<BlockId> children;      // sub-blocks, in file order
   BlockId entry;                      // non-terminal: the sub-block connections enter by

@@ -6,6 +6,8 @@
 #include <compare>
 #include <cstdint>
 
+#include "ir/kinds.h"
+
 namespace zebc::skeleton {
 
 template <class Tag>
@@ -24,7 +26,7 @@ using BoneId = Id<struct BoneTag>;    // a node of the bone tree (one per termin
 using DofId = Id<struct DofTag>;      // an entry of the posture vector
 using SiteId = Id<struct SiteTag>;    // a body site
 
-// Which side of the body an element belongs to; `none` on the midline.
-enum class Side : std::uint8_t { none, left, right };
+// Which side of the body an element belongs to (the language's sides).
+using Side = ir::Side;
 
 }  // namespace zebc::skeleton

@@ -17,9 +17,9 @@ std::string block_what(const std::string& name) { return fmt::format("block `{}`
 
 Side read_side(const Reader& r) {
   const std::string s = r.string_or("side", "");
-  if (s.empty()) return Side::none;
-  if (s == "l") return Side::left;
-  if (s == "r") return Side::right;
+  if (s.empty()) return Side::None;
+  if (s == "l") return Side::Left;
+  if (s == "r") return Side::Right;
   r.fail(fmt::format("field `side` must be \"l\" or \"r\", not \"{}\"", s));
 }
 

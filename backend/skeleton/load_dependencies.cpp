@@ -104,7 +104,7 @@ void read_thumbs(const Json& list, const std::string& source, Model& m) {
     ThumbCmc t;
     const std::string side = r.string("side");
     if (side != "l" && side != "r") r.fail("field `side` must be \"l\" or \"r\"");
-    t.side = side == "l" ? Side::left : Side::right;
+    t.side = side == "l" ? Side::Left : Side::Right;
     auto b = find_block(m, block);
     if (!b) r.fail(fmt::format("unknown block `{}`", block));
     t.block = *b;

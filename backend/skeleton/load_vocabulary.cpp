@@ -2,31 +2,26 @@
 // argument forms (none, hand, hand + phalanx). Each (name, side, phalanx)
 // becomes one model site (offset converted to the bone's local frame) or one
 // bone-vector entry, keyed by its canonical spelling (language_key).
+#include <map>
+#include <optional>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "backend/kinematics/data.h"
 #include "backend/kinematics/forward_kinematics.h"
 #include "backend/skeleton/load_steps.h"
 #include "backend/skeleton/skeleton_error.h"
+#include "frontend/vocabulary/vocabulary.h"
 
 namespace zebc::skeleton::load_steps {
 namespace {
 
 using json_reader::Reader;
 
-enum class Args { none, hand, hand_phalanx };
-
-Args read_args(const Reader& r) {
-  const std::string a = r.string("args");
-  if (a == "none") return Args::none;
-  if (a == "hand") return Args::hand;
-  if (a == "hand_phalanx") return Args::hand_phalanx;
-  r.fail(fmt::format("field `args` must be \"none\", \"hand\" or \"hand_phalanx\", not \"{}\"", a));
-}
-
 Side side_of(const std::string& key, const Reader& r) {
-  if (key == "l") return Side::left;
-  if (key == "r") return Side::right;
+  if (key == "l") return Side::Left;
+  if (key == "r") return Side::Right;
   r.fail(fmt::format("unknown side `{}` (sides are \"l\" and \"r\")", key));
 }
 
@@ -39,29 +34,22 @@ BoneId bone_named(const Model& m, const Reader& r) {
 
 // Calls `one(key, reader)` for every (side, phalanx) of one form.
 template <class Fn>
-void for_each_target(const Reader& form, const std::string& name, Args args, Fn one) {
+void for_each_target(const Reader& form, const std::string& name, const vocabulary::Form& names, Fn one) {
   const std::string& source = form.source();
   auto read_one = [&](const Json& target, const std::string& key) {
     json_reader::require_object(target, source, key, fmt::format("`{}`", key));
     one(key, Reader(target, source, key, fmt::format("`{}`", key)));
   };
-  if (args == Args::none) {
+  if (names.args == vocabulary::Arguments::None) {
     one(name, form);
     return;
   }
   const Json& sides = form.object("sides");
   if (sides.empty()) form.fail("`sides` is empty");
-  int phalanx_min = 0, phalanx_max = 0;
-  if (args == Args::hand_phalanx) {
-    json_reader::require_object(form.get("phalanx"), source, name, form.what() + " phalanx");
-    Reader range(form.get("phalanx"), source, name, form.what() + " phalanx");
-    phalanx_min = range.integer("min");
-    phalanx_max = range.integer("max");
-    if (phalanx_min < 1 || phalanx_min > phalanx_max) range.fail("needs 1 <= min <= max");
-  }
+  const int phalanx_min = names.phalanx_min, phalanx_max = names.phalanx_max;
   for (auto it = sides.begin(); it != sides.end(); ++it) {
     const Side side = side_of(it.key(), form);
-    if (args == Args::hand) {
+    if (names.args == vocabulary::Arguments::Hand) {
       read_one(it.value(), language_key(name, side));
       continue;
     }
@@ -77,26 +65,37 @@ void for_each_target(const Reader& form, const std::string& name, Args args, Fn 
   }
 }
 
+// Calls `on_form(name, reader, form)` for every form of every site (or
+// bone) of `table`: the names and argument forms are the language's reading
+// of them (`names`), the reader is the form's JSON, for its geometry.
 template <class Fn>
-void for_each_form(const Json& table, const std::string& source, const char* kind, Fn on_form) {
-  if (!table.is_object()) {
-    throw SkeletonError("", fmt::format("{}: `vocabulary.{}` must be an object", source, kind));
-  }
+void for_each_form(const Json& table, const std::string& source, const char* kind,
+                   const std::map<std::string, const vocabulary::Entry*>& names, Fn on_form) {
   for (auto it = table.begin(); it != table.end(); ++it) {
     const std::string name = it.key();
-    const std::string what = fmt::format("{} `{}`", kind == std::string("sites") ? "site" : "bone", name);
-    json_reader::require_object(it.value(), source, name, what);
-    Reader entry(it.value(), source, name, what);
-    bool seen[3] = {false, false, false};
-    for (const Json& f : entry.array("forms")) {
-      json_reader::require_object(f, source, name, what + " form");
-      Reader form(f, source, name, what);
-      const Args args = read_args(form);
-      if (seen[static_cast<int>(args)]) form.fail("two forms with the same arguments");
-      seen[static_cast<int>(args)] = true;
-      on_form(name, form, args);
+    const std::string what = fmt::format("{} `{}`", kind, name);
+    const vocabulary::Entry& entry = *names.at(name);
+    const Json& forms = it.value().at("forms");
+    for (std::size_t i = 0; i < forms.size(); ++i) {
+      json_reader::require_object(forms[i], source, name, what + " form");
+      on_form(name, Reader(forms[i], source, name, what), entry.forms[i]);
     }
   }
+}
+
+// The language's reading of the section, which validates every name's forms.
+vocabulary::Vocabulary language_names(const Json& doc, const std::string& source) {
+  vocabulary::VocabularyError error;
+  std::optional<vocabulary::Vocabulary> names = vocabulary::Vocabulary::read(doc, error);
+  if (!names) throw SkeletonError(error.entry, fmt::format("{}: {}", source, error.message));
+  return std::move(*names);
+}
+
+std::map<std::string, const vocabulary::Entry*> entries(const vocabulary::Vocabulary& names, bool sites) {
+  std::map<std::string, const vocabulary::Entry*> out;
+  for (const std::string& n : sites ? names.site_names() : names.bone_names())
+    out.emplace(n, sites ? names.site(n) : names.bone(n));
+  return out;
 }
 
 }  // namespace
@@ -104,14 +103,15 @@ void for_each_form(const Json& table, const std::string& source, const char* kin
 void read_vocabulary(const Json& doc, const std::string& source, Model& m) {
   Reader top(doc, source, "", "the skeleton file");
   json_reader::require_object(top.get("vocabulary"), source, "vocabulary", "`vocabulary`");
-  Reader vocabulary(top.get("vocabulary"), source, "vocabulary", "`vocabulary`");
+  const vocabulary::Vocabulary names = language_names(doc, source);
 
   // Site offsets are written in world axes at rest: the rest frames convert them.
   kinematics::Data rest(m);
   kinematics::forward_kinematics(m, rest);
 
-  for_each_form(vocabulary.object("sites"), source, "sites", [&](const std::string& name, const Reader& form, Args args) {
-    for_each_target(form, name, args, [&](const std::string& key, const Reader& r) {
+  const Json& section = doc.at("vocabulary");
+  const auto form_of_site = [&](const std::string& name, const Reader& form, const vocabulary::Form& f) {
+    for_each_target(form, name, f, [&](const std::string& key, const Reader& r) {
       Site site;
       site.name = key;
       site.bone = bone_named(m, r);
@@ -119,10 +119,10 @@ void read_vocabulary(const Json& doc, const std::string& source, Model& m) {
       if (!m.site_index.emplace(key, m.site_count()).second) r.fail("duplicate site");
       m.sites.push_back(std::move(site));
     });
-  });
-  for_each_form(vocabulary.object("bones"), source, "bones", [&](const std::string& name, const Reader& form, Args args) {
-    for_each_target(form, name, args, [&](const std::string& key, const Reader& r) {
-      BoneVectorRef ref;
+  };
+  const auto form_of_bone = [&](const std::string& name, const Reader& form, const vocabulary::Form& f) {
+    for_each_target(form, name, f, [&](const std::string& key, const Reader& r) {
+      BoneAxes ref;
       ref.bone = bone_named(m, r);
       ref.dir = r.vector3("dir");
       ref.nrm = r.vector3("nrm");
@@ -131,7 +131,9 @@ void read_vocabulary(const Json& doc, const std::string& source, Model& m) {
       ref.nrm.normalize();
       if (!m.bone_vectors.emplace(key, ref).second) r.fail("duplicate bone vector");
     });
-  });
+  };
+  for_each_form(section.at("sites"), source, "site", entries(names, true), form_of_site);
+  for_each_form(section.at("bones"), source, "bone", entries(names, false), form_of_bone);
 }
 
 }  // namespace zebc::skeleton::load_steps

@@ -24,25 +24,16 @@ std::optional<SiteId> find_site(const Model& m, std::string_view canonical_name)
 std::optional<BlockId> find_block(const Model& m, std::string_view name) {
   return lookup<BlockId>(m.block_index, name);
 }
-std::optional<BoneVectorRef> find_bone_vector(const Model& m, std::string_view canonical_name) {
+std::optional<BoneAxes> find_bone_vector(const Model& m, std::string_view canonical_name) {
   auto it = m.bone_vectors.find(canonical_name);
   if (it == m.bone_vectors.end()) return std::nullopt;
   return it->second;
 }
 
-std::string_view side_letter(Side s) {
-  switch (s) {
-    case Side::left: return "l";
-    case Side::right: return "r";
-    case Side::none: break;
-  }
-  return "";
-}
-
 std::string language_key(std::string_view name, Side side, int phalanx) {
-  if (side == Side::none) return std::string(name);
-  if (phalanx <= 0) return fmt::format("{}({})", name, side_letter(side));
-  return fmt::format("{}({},{})", name, side_letter(side), phalanx);
+  if (side == Side::None) return std::string(name);
+  if (phalanx <= 0) return fmt::format("{}({})", name, ir::side_letter(side));
+  return fmt::format("{}({},{})", name, ir::side_letter(side), phalanx);
 }
 
 Posture rest_posture(const Model& m) { return Posture::Zero(m.dof_count()); }

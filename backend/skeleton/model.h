@@ -68,7 +68,7 @@ struct Distribution {
 
 // The thumb's carpo-metacarpal complex (docs/anatomy.md section 3).
 struct ThumbCmc {
-  Side side = Side::none;
+  Side side = Side::None;
   BlockId block;
   BoneId scaphoid, trapezium, metacarpal;
   DofId opposition, flexion;  // the scaphoid's X and Z DOFs
@@ -81,8 +81,10 @@ struct Site {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // in the bone's local frame
 };
 
-// A language-level bone vector: `DIR!palm(l)` is `dir` of bone `bone`.
-struct BoneVectorRef {
+// The two axes a bone vector of the language names, resolved on the model:
+// `DIR!palm(l)` is `dir` of bone `bone`, `NRM!palm(l)` its `nrm` (the IR's
+// unresolved reference is ir::BoneVectorRef).
+struct BoneAxes {
   BoneId bone;
   Eigen::Vector3d dir = Eigen::Vector3d::UnitX();  // in the bone's local frame
   Eigen::Vector3d nrm = Eigen::Vector3d::UnitY();
@@ -114,7 +116,7 @@ struct Model {
   std::vector<std::vector<int>> range_of_dof;  // dynamic ranges bounding the DOF
   std::vector<std::vector<int>> distributions_of;
 
-  std::map<std::string, BoneVectorRef, std::less<>> bone_vectors;  // "palm(l)", "index(r,3)", "head"
+  std::map<std::string, BoneAxes, std::less<>> bone_vectors;  // "palm(l)", "index(r,3)", "head"
   std::map<std::string, int, std::less<>> bone_index, dof_index, site_index, block_index;
 
   int bone_count() const { return static_cast<int>(bone_name.size()); }
@@ -130,11 +132,11 @@ std::optional<BoneId> find_bone(const Model& m, std::string_view name);
 std::optional<DofId> find_dof(const Model& m, std::string_view name);
 std::optional<SiteId> find_site(const Model& m, std::string_view canonical_name);
 std::optional<BlockId> find_block(const Model& m, std::string_view name);
-std::optional<BoneVectorRef> find_bone_vector(const Model& m, std::string_view canonical_name);
+std::optional<BoneAxes> find_bone_vector(const Model& m, std::string_view canonical_name);
 
 // The canonical spelling of a language site or bone with its arguments:
 // ("I_KN", left, 2) -> "I_KN(l,2)"; ("PA", right) -> "PA(r)"; ("ABST") -> "ABST".
-std::string language_key(std::string_view name, Side side = Side::none, int phalanx = 0);
+std::string language_key(std::string_view name, Side side = Side::None, int phalanx = 0);
 
 // The rest posture: every DOF at 0.
 Posture rest_posture(const Model& m);
@@ -142,6 +144,5 @@ Posture rest_posture(const Model& m);
 // True when `ancestor` is `b` or one of its ancestors in the bone tree.
 bool is_ancestor_or_self(const Model& m, BoneId ancestor, BoneId b);
 
-std::string_view side_letter(Side s);  // "l", "r" or ""
 
 }  // namespace zebc::skeleton

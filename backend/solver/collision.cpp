@@ -237,7 +237,7 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
   const auto find_contacts = [&] {
     contacts_found = true;
     for (const Constraint* c : constraints) {
-      if (c->kind != ConstraintKind::place) continue;
+      if (c->kind != ConstraintKind::Place) continue;
       const Vector3d target = c->target.evaluate(model, data);
       const std::uint64_t at_target = parts_near(set, w, target);
       if (!at_target) continue;

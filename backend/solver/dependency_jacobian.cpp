@@ -77,8 +77,8 @@ void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton:
         double sum = 0;
         for (skeleton::DofId k : d.dofs) sum += posture[k.value];
         Eigen::VectorXd total = Eigen::VectorXd::Zero(j.rows());
-        for (std::size_t i = 0; i < d.dofs.size(); ++i) {
-          if (!clamped(model, posture, d.dofs[i], d.weights[i] * sum)) total += d.weights[i] * j.col(d.dofs[i].value);
+        for (std::size_t w = 0; w < d.dofs.size(); ++w) {
+          if (!clamped(model, posture, d.dofs[w], d.weights[w] * sum)) total += d.weights[w] * j.col(d.dofs[w].value);
         }
         for (skeleton::DofId k : d.dofs) j.col(k.value).setZero();
         j.col(d.dofs[0].value) = total;

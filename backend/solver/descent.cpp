@@ -18,7 +18,7 @@ namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-int rows_of(ConstraintKind k) { return k == ConstraintKind::orient_perp ? 1 : 3; }
+int rows_of(ConstraintKind k) { return k == ConstraintKind::OrientPerp ? 1 : 3; }
 
 // The chord (|target - vector| for unit vectors) of half the OrientAlong
 // tolerance: the dead band of an orientation's residual.
@@ -76,7 +76,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
   // Every constraint assigns its rows of w.full_jacobian whole: no zeroing.
   for (std::size_t i = 0; i < g.constraints.size(); ++i) {
     const Constraint& c = *g.constraints[i];
-    if (c.kind == ConstraintKind::place) {
+    if (c.kind == ConstraintKind::Place) {
       kinematics::site_jacobian(m, w.data, c.subject.site, g.column_of, w.compact);
       w.full_jacobian.middleRows<3>(row) = w.compact;
       if (const Eigen::Matrix3Xd* t = target_jacobian(g, w, c.target)) w.full_jacobian.middleRows<3>(row) -= *t;
@@ -85,7 +85,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
       const Eigen::Vector3d dir = unit_or_zero(w.targets[i]);
       kinematics::bone_vector_jacobian(m, w.data, c.subject.bone, c.subject.local, g.column_of, w.compact);
-      if (c.kind == ConstraintKind::orient_along) {
+      if (c.kind == ConstraintKind::OrientAlong) {
         // The exact derivative of the banded rows (the radial part at full weight).
         const Eigen::Vector3d e = dir - v;
         const double len = e.norm();
@@ -136,13 +136,13 @@ double assemble(const Group& g, Workspace& w, const Posture& q, bool with_jacobi
     const ConstraintValue value = evaluate(m, w.data, c, t);
     score *= value.score;
     w.all_met = w.all_met && within_tolerance(*g.params, c.kind,
-                                              c.kind == ConstraintKind::place ? value.residual * m.unit_cm : value.residual);
-    if (c.kind == ConstraintKind::place) {
+                                              c.kind == ConstraintKind::Place ? value.residual * m.unit_cm : value.residual);
+    if (c.kind == ConstraintKind::Place) {
       w.residual.segment<3>(row) = g.params->place_weight * (t - kinematics::site_position(m, w.data, c.subject.site));
     } else {
       const Eigen::Vector3d v = kinematics::bone_vector(w.data, c.subject.bone, c.subject.local);
       const Eigen::Vector3d dir = unit_or_zero(t);
-      if (c.kind == ConstraintKind::orient_along) {
+      if (c.kind == ConstraintKind::OrientAlong) {
         const Eigen::Vector3d e = dir - v;
         w.residual.segment<3>(row) = band_scale(g, w, e.norm()) * e;
       } else {

@@ -324,7 +324,7 @@ std::vector<char> bones_read(const Model& model, const Group& g, const Collision
   if (collisions) {
     for (const Capsule& capsule : collisions->capsules->capsules) add_bone_chain(model, capsule.bone, bones);
     for (const Constraint* c : collisions->constraints) {
-      if (c->kind == ConstraintKind::place) add_bones_read(model, *c, bones);
+      if (c->kind == ConstraintKind::Place) add_bones_read(model, *c, bones);
     }
   }
   return bones;

@@ -12,15 +12,6 @@
 namespace zebc::solver {
 namespace {
 
-skeleton::Side side_of(ir::Side s) {
-  switch (s) {
-    case ir::Side::Left: return skeleton::Side::left;
-    case ir::Side::Right: return skeleton::Side::right;
-    case ir::Side::None: break;
-  }
-  return skeleton::Side::none;
-}
-
 // A value of the expression language: a number, or a 3-vector (direction,
 // vector or point alike).
 struct Value {
@@ -53,7 +44,7 @@ class Evaluator {
 
   // The first unknown name an expression reads, or "".
   std::string unknown_in(ir::ExprId id, int depth = 0) const {
-    if (!id.valid() || id.index >= sign_.exprs.size() || depth > 64) return "malformed expression";
+    if (!id.valid() || id.index >= sign_.exprs.size() || depth > kMaxDepth) return "malformed expression";
     const ir::ExprNode& node = sign_.exprs[id.index].node;
     if (std::holds_alternative<ir::SiteValue>(node) && !sites_[id.index]) {
       return fmt::format("no site `{}` in the skeleton", skeleton_key(std::get<ir::SiteValue>(node).site));
@@ -70,7 +61,7 @@ class Evaluator {
 
   // Every bone the expression reads (following TargetOf).
   void reads(ir::ExprId id, std::vector<skeleton::BoneId>& out, int depth = 0) const {
-    if (!id.valid() || depth > 64) return;
+    if (!id.valid() || depth > kMaxDepth) return;
     if (sites_[id.index]) out.push_back(model_site_bone_[id.index]);
     if (vectors_[id.index]) out.push_back(vectors_[id.index]->bone);
     for_children(id, [&](ir::ExprId c) { reads(c, out, depth + 1); });
@@ -102,7 +93,7 @@ class Evaluator {
   }
 
   Value eval(const Model& model, const kinematics::Data& data, ir::ExprId id, int depth = 0) const {
-    if (depth > 64) throw std::runtime_error("expression nested too deep");
+    if (depth > kMaxDepth) throw std::runtime_error("expression nested too deep");
     if (id.index < known_.size() && known_[id.index]) return constant_[id.index];
     const ir::Expr& e = sign_.expr(id);
     return std::visit(
@@ -117,7 +108,7 @@ class Evaluator {
           } else if constexpr (std::is_same_v<T, ir::SiteValue>) {
             v.vec = kinematics::site_position(model, data, *sites_[id.index]);
           } else if constexpr (std::is_same_v<T, ir::BoneVectorValue>) {
-            const skeleton::BoneVectorRef& ref = *vectors_[id.index];
+            const skeleton::BoneAxes& ref = *vectors_[id.index];
             v.vec = n.vector.kind == ir::VectorKind::Dir ? kinematics::bone_direction(data, ref)
                                                          : kinematics::bone_normal(data, ref);
           } else if constexpr (std::is_same_v<T, ir::VectorOf>) {
@@ -196,7 +187,7 @@ class Evaluator {
             v.vec = kinematics::site_position(model, data, *sites_[id.index]);
             kinematics::site_jacobian(model, data, *sites_[id.index], jac);
           } else if constexpr (std::is_same_v<T, ir::BoneVectorValue>) {
-            const skeleton::BoneVectorRef& ref = *vectors_[id.index];
+            const skeleton::BoneAxes& ref = *vectors_[id.index];
             const Eigen::Vector3d local =
                 (n.vector.kind == ir::VectorKind::Dir ? ref.dir : ref.nrm).normalized();
             v.vec = kinematics::bone_vector(data, ref.bone, local);
@@ -293,7 +284,7 @@ class Evaluator {
   // constant vector, or a vector of numbers). Such a target is invariant to
   // the DOFs above the lowest common ancestor of what it reads.
   bool covariant(ir::ExprId id, int depth = 0) const {
-    if (!id.valid() || depth > 64) return false;
+    if (!id.valid() || depth > kMaxDepth) return false;
     const ir::ExprNode& node = sign_.exprs[id.index].node;
     if (const auto* c = std::get_if<ir::ConstVector>(&node)) {
       return c->value[0] == 0 && c->value[1] == 0 && c->value[2] == 0;
@@ -309,7 +300,7 @@ class Evaluator {
   }
 
   const std::optional<skeleton::SiteId>& site_at(ir::ExprId id) const { return sites_[id.index]; }
-  const std::optional<skeleton::BoneVectorRef>& vector_at(ir::ExprId id) const { return vectors_[id.index]; }
+  const std::optional<skeleton::BoneAxes>& vector_at(ir::ExprId id) const { return vectors_[id.index]; }
 
  private:
   template <class Fn>
@@ -364,7 +355,7 @@ class Evaluator {
   std::vector<Value> constant_;  // the value of each constant expression...
   std::vector<char> known_;      // ...when computed once (bind_bones)
   std::vector<std::optional<skeleton::SiteId>> sites_;
-  std::vector<std::optional<skeleton::BoneVectorRef>> vectors_;
+  std::vector<std::optional<skeleton::BoneAxes>> vectors_;
   std::vector<skeleton::BoneId> model_site_bone_;
   std::vector<std::string> missing_;
 };
@@ -372,10 +363,10 @@ class Evaluator {
 }  // namespace
 
 std::string skeleton_key(const ir::SiteRef& site) {
-  return skeleton::language_key(site.name, side_of(site.side), site.phalanx);
+  return skeleton::language_key(site.name, site.side, site.phalanx);
 }
 std::string skeleton_key(const ir::BoneVectorRef& vector) {
-  return skeleton::language_key(vector.bone, side_of(vector.side), vector.phalanx);
+  return skeleton::language_key(vector.bone, vector.side, vector.phalanx);
 }
 
 namespace {
@@ -388,7 +379,7 @@ std::optional<std::string> set_subject(const Model& model, const ir::Constraint&
     if (!site || ic.kind != ir::ConstraintKind::Place)
       return site ? "Place needs a site subject" : fmt::format("no site `{}` in the skeleton", skeleton_key(*s));
     c.subject = Subject::of_site(model, *site);
-    c.kind = ConstraintKind::place;
+    c.kind = ic.kind;
     return std::nullopt;
   }
   const auto& v = std::get<ir::BoneVectorRef>(ic.subject);
@@ -396,7 +387,7 @@ std::optional<std::string> set_subject(const Model& model, const ir::Constraint&
   if (!ref || ic.kind == ir::ConstraintKind::Place)
     return ref ? "Orient needs a bone vector subject" : fmt::format("no bone `{}` in the skeleton", skeleton_key(v));
   c.subject = v.kind == ir::VectorKind::Dir ? Subject::direction(*ref) : Subject::normal(*ref);
-  c.kind = ic.kind == ir::ConstraintKind::OrientAlong ? ConstraintKind::orient_along : ConstraintKind::orient_perp;
+  c.kind = ic.kind;
   return std::nullopt;
 }
 
@@ -432,10 +423,10 @@ Target target_of(const Model& model, const ir::Sign& sign, const std::shared_ptr
   evaluator->reads(ic.target, reads);
   const ir::ExprNode& node = sign.expr(ic.target).node;
   if (reads.empty()) return Target::fixed(evaluator->eval(model, rest, ic.target).vec);
-  if (std::holds_alternative<ir::SiteValue>(node) && kind == ConstraintKind::place)
+  if (std::holds_alternative<ir::SiteValue>(node) && kind == ConstraintKind::Place)
     return Target::site_of(model, *evaluator->site_at(ic.target));
-  if (const auto* bv = std::get_if<ir::BoneVectorValue>(&node); bv && kind != ConstraintKind::place) {
-    const skeleton::BoneVectorRef& ref = *evaluator->vector_at(ic.target);
+  if (const auto* bv = std::get_if<ir::BoneVectorValue>(&node); bv && kind != ConstraintKind::Place) {
+    const skeleton::BoneAxes& ref = *evaluator->vector_at(ic.target);
     return bv->vector.kind == ir::VectorKind::Dir ? Target::direction(ref) : Target::normal(ref);
   }
   return expression_target(model, evaluator, ic.target, std::move(reads));

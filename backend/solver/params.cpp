@@ -41,9 +41,9 @@ std::optional<std::string> validate(const SolverParams& p) {
 
 bool within_tolerance(const SolverParams& p, ConstraintKind kind, double residual_cm_or_deg) {
   switch (kind) {
-    case ConstraintKind::place: return residual_cm_or_deg <= p.place_tolerance_cm;
-    case ConstraintKind::orient_along: return residual_cm_or_deg <= p.along_tolerance_deg;
-    case ConstraintKind::orient_perp: return residual_cm_or_deg <= p.perp_tolerance_deg;
+    case ConstraintKind::Place: return residual_cm_or_deg <= p.place_tolerance_cm;
+    case ConstraintKind::OrientAlong: return residual_cm_or_deg <= p.along_tolerance_deg;
+    case ConstraintKind::OrientPerp: return residual_cm_or_deg <= p.perp_tolerance_deg;
   }
   return false;
 }

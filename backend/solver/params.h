@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "ir/kinds.h"
+
 namespace zebc::solver {
 
 enum class Method : std::uint8_t {
@@ -110,7 +112,7 @@ std::optional<std::string> validate(const SolverParams& p);
 
 // Whether a constraint's residual (cm for Place, degrees for Orient) is
 // within its tolerance: the constraint is met.
-enum class ConstraintKind : std::uint8_t;
+using ConstraintKind = ir::ConstraintKind;
 bool within_tolerance(const SolverParams& p, ConstraintKind kind, double residual_cm_or_deg);
 
 std::string_view method_name(Method m);

@@ -56,13 +56,13 @@ Subject Subject::of_site(const Model& model, skeleton::SiteId site) {
   s.local = model.site(site).offset;
   return s;
 }
-Subject Subject::direction(const skeleton::BoneVectorRef& v) {
+Subject Subject::direction(const skeleton::BoneAxes& v) {
   Subject s;
   s.bone = v.bone;
   s.local = v.dir.normalized();
   return s;
 }
-Subject Subject::normal(const skeleton::BoneVectorRef& v) {
+Subject Subject::normal(const skeleton::BoneAxes& v) {
   Subject s;
   s.bone = v.bone;
   s.local = v.nrm.normalized();
@@ -82,7 +82,7 @@ Target Target::site_of(const Model& model, skeleton::SiteId s) {
   t.reads = {t.rigid_in};
   return t;
 }
-Target Target::direction(const skeleton::BoneVectorRef& v) {
+Target Target::direction(const skeleton::BoneAxes& v) {
   Target t;
   t.source = Source::bone_vector;
   t.bone = t.rigid_in = v.bone;
@@ -90,7 +90,7 @@ Target Target::direction(const skeleton::BoneVectorRef& v) {
   t.reads = {v.bone};
   return t;
 }
-Target Target::normal(const skeleton::BoneVectorRef& v) {
+Target Target::normal(const skeleton::BoneAxes& v) {
   Target t = direction(v);
   t.local = v.nrm.normalized();
   return t;
@@ -115,19 +115,19 @@ Eigen::Vector3d Target::evaluate(const Model& model, const kinematics::Data& dat
 }
 
 Constraint place(const Model& model, skeleton::SiteId site, Target target, std::string label) {
-  return {ConstraintKind::place, Subject::of_site(model, site), std::move(target), std::move(label)};
+  return {ConstraintKind::Place, Subject::of_site(model, site), std::move(target), std::move(label)};
 }
 Constraint orient_along(Subject vector, Target direction, std::string label) {
-  return {ConstraintKind::orient_along, std::move(vector), std::move(direction), std::move(label)};
+  return {ConstraintKind::OrientAlong, std::move(vector), std::move(direction), std::move(label)};
 }
 Constraint orient_perp(Subject vector, Target direction, std::string label) {
-  return {ConstraintKind::orient_perp, std::move(vector), std::move(direction), std::move(label)};
+  return {ConstraintKind::OrientPerp, std::move(vector), std::move(direction), std::move(label)};
 }
 
 ConstraintValue evaluate(const Model& model, const kinematics::Data& data, const Constraint& c,
                          const Eigen::Vector3d& target) {
   ConstraintValue v;
-  if (c.kind == ConstraintKind::place) {
+  if (c.kind == ConstraintKind::Place) {
     const double d = (kinematics::site_position(model, data, c.subject.site) - target).norm();
     v.score = std::exp(-d);
     v.residual = d;
@@ -136,7 +136,7 @@ ConstraintValue evaluate(const Model& model, const kinematics::Data& data, const
   const Eigen::Vector3d dir = kinematics::bone_vector(data, c.subject.bone, c.subject.local);
   const double n = target.norm();
   const double cosine = n > 0 ? std::clamp(dir.dot(target) / n, -1.0, 1.0) : 0.0;
-  if (c.kind == ConstraintKind::orient_along) {
+  if (c.kind == ConstraintKind::OrientAlong) {
     v.score = 0.5 * (1 + cosine);
     // atan2 of |cross| and dot is exact near 0, where acos loses digits.
     v.residual = std::atan2(dir.cross(target).norm(), dir.dot(target)) * kDegPerRad;

@@ -22,7 +22,6 @@ namespace zebc::solver {
 using skeleton::Model;
 using skeleton::Posture;
 
-enum class ConstraintKind : std::uint8_t { place, orient_along, orient_perp };
 
 // What a constraint moves: a site (Place) or a vector fixed in a bone (Orient).
 struct Subject {
@@ -31,8 +30,8 @@ struct Subject {
   Eigen::Vector3d local = Eigen::Vector3d::UnitX();  // the vector, in the bone's frame
 
   static Subject of_site(const Model& model, skeleton::SiteId site);
-  static Subject direction(const skeleton::BoneVectorRef& v);  // DIR!name
-  static Subject normal(const skeleton::BoneVectorRef& v);     // NRM!name
+  static Subject direction(const skeleton::BoneAxes& v);  // DIR!name
+  static Subject normal(const skeleton::BoneAxes& v);     // NRM!name
 };
 
 // A point (Place) or a direction (Orient): fixed, a site's position or a
@@ -70,15 +69,15 @@ struct Target {
 
   static Target fixed(const Eigen::Vector3d& v);
   static Target site_of(const Model& model, skeleton::SiteId s);    // a site's position
-  static Target direction(const skeleton::BoneVectorRef& v);       // DIR!name
-  static Target normal(const skeleton::BoneVectorRef& v);          // NRM!name
+  static Target direction(const skeleton::BoneAxes& v);       // DIR!name
+  static Target normal(const skeleton::BoneAxes& v);          // NRM!name
   static Target expression(Live f, std::vector<skeleton::BoneId> reads, skeleton::BoneId rigid_in = {});
   bool is_live() const { return source != Source::fixed; }
   Eigen::Vector3d evaluate(const Model& model, const kinematics::Data& data) const;
 };
 
 struct Constraint {
-  ConstraintKind kind = ConstraintKind::place;
+  ConstraintKind kind = ConstraintKind::Place;
   Subject subject;
   Target target;
   std::string label;  // for diagnostics: the source text or a name

@@ -49,11 +49,11 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
     r.label = c.label;
     r.kind = c.kind;
     r.score = v.score;
-    r.residual = c.kind == ConstraintKind::place ? v.residual * model.unit_cm : v.residual;
+    r.residual = c.kind == ConstraintKind::Place ? v.residual * model.unit_cm : v.residual;
     r.met = within_tolerance(p, c.kind, r.residual);
     double reach = 0;
     Eigen::Vector3d root;
-    if (c.kind == ConstraintKind::place && !r.met && reach_of(model, data, c, moves, reach, root) &&
+    if (c.kind == ConstraintKind::Place && !r.met && reach_of(model, data, c, moves, reach, root) &&
         (target - root).norm() > reach) {
       r.out_of_reach = true;
       r.out_of_reach_cm = r.residual;
@@ -84,9 +84,9 @@ TrunkNeed worst_unmet(const Model& model, const Problem& problem, const std::vec
   double worst = 1;
   for (const Constraint* c : members) {
     const ConstraintValue v = evaluate(model, data, *c, c->target.evaluate(model, data));
-    const double residual = c->kind == ConstraintKind::place ? v.residual * model.unit_cm : v.residual;
-    const double tolerance = c->kind == ConstraintKind::place       ? p.place_tolerance_cm
-                             : c->kind == ConstraintKind::orient_along ? p.along_tolerance_deg
+    const double residual = c->kind == ConstraintKind::Place ? v.residual * model.unit_cm : v.residual;
+    const double tolerance = c->kind == ConstraintKind::Place       ? p.place_tolerance_cm
+                             : c->kind == ConstraintKind::OrientAlong ? p.along_tolerance_deg
                                                                        : p.perp_tolerance_deg;
     if (residual / tolerance > worst) {
       worst = residual / tolerance;

@@ -13,7 +13,7 @@ namespace zebc::solver {
 
 struct ConstraintResult {
   std::string label;
-  ConstraintKind kind = ConstraintKind::place;
+  ConstraintKind kind = ConstraintKind::Place;
   double score = 0;
   double residual = 0;  // centimetres for Place, degrees for Orient
   bool met = false;     // residual within its tolerance (SolverParams::place/along/perp_tolerance_*)

@@ -128,7 +128,7 @@ HandAssignment assign_to_hands(const Model& model, const Problem& problem, const
     // the other hand) is the arm's; so is anything reading the other hand's
     // fingers. An orientation is met by the fingers once the palm is placed.
     if (other_fingers || a.finger_dofs[i].empty()) continue;
-    if (c.kind == ConstraintKind::place && a.finger_dofs[i].size() < a.dofs[i].size()) continue;
+    if (c.kind == ConstraintKind::Place && a.finger_dofs[i].size() < a.dofs[i].size()) continue;
     a.hand[i] = h;
   }
   return a;
@@ -141,7 +141,7 @@ bool palm_framed(const Model& model, const Problem& problem, const ConstraintGro
   std::vector<Eigen::Vector3d> palm_vectors;
   for (int ci : group.constraints) {
     const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
-    if (c.kind != ConstraintKind::place && c.subject.bone.valid() &&
+    if (c.kind != ConstraintKind::Place && c.subject.bone.valid() &&
         model.bone_block[c.subject.bone.index()] == palm_block) {
       palm_vectors.push_back(c.subject.local);
     }

@@ -36,15 +36,6 @@ json metres(const json& cm) {
   return out;
 }
 
-const char* side_name(skeleton::Side s) {
-  switch (s) {
-    case skeleton::Side::right: return "right";
-    case skeleton::Side::left: return "left";
-    case skeleton::Side::none: break;
-  }
-  return "none";
-}
-
 json skeleton_view(const skeleton::Model& model) {
   const double m = model.unit_cm / 100.0;
   const std::vector<Eigen::Vector3d> offsets = animation::rest_offsets(model);
@@ -53,7 +44,7 @@ json skeleton_view(const skeleton::Model& model) {
     bones.push_back({{"name", model.bone_name[i]},
                      {"parent", model.bone_parent[i]},
                      {"offset", vec3(offsets[i], 1.0)},
-                     {"side", side_name(model.bone_side[i])}});
+                     {"side", std::string(ir::side_word(model.bone_side[i]))}});
   }
   // A part's ends in its bone's joint frame: at rest every frame is aligned
   // with the world, so that is the world point less the joint's position.

@@ -13,30 +13,45 @@ namespace {
 
 using nlohmann::json;
 
-bool read_forms(const json& entry, const std::string& what, Entry& out, std::string& error) {
+// A hand_phalanx form's range of phalanges: {"min": 1, "max": 3}.
+bool read_phalanx(const json& form, Form& out, std::string& error) {
+  const json* p = form.contains("phalanx") ? &form["phalanx"] : nullptr;
+  if (p == nullptr || !p->is_object() || !p->contains("min") || !p->contains("max") || !(*p)["min"].is_number_integer() ||
+      !(*p)["max"].is_number_integer()) {
+    error = "a hand_phalanx form needs \"phalanx\": {\"min\", \"max\"}";
+    return false;
+  }
+  out.phalanx_min = (*p)["min"].get<int>();
+  out.phalanx_max = (*p)["max"].get<int>();
+  if (out.phalanx_min >= 1 && out.phalanx_min <= out.phalanx_max) return true;
+  error = "a hand_phalanx form's phalanx needs 1 <= min <= max";
+  return false;
+}
+
+bool read_form(const json& f, Form& out, std::string& error) {
+  const std::string args = f.is_object() && f.contains("args") && f["args"].is_string() ? f["args"].get<std::string>() : "";
+  if (args == "none") out.args = Arguments::None;
+  else if (args == "hand") out.args = Arguments::Hand;
+  else if (args == "hand_phalanx") out.args = Arguments::HandPhalanx;
+  else {
+    error = fmt::format("field `args` must be \"none\", \"hand\" or \"hand_phalanx\", not \"{}\"", args);
+    return false;
+  }
+  return out.args != Arguments::HandPhalanx || read_phalanx(f, out, error);
+}
+
+bool read_forms(const json& entry, Entry& out, std::string& error) {
   if (!entry.is_object() || !entry.contains("forms") || !entry["forms"].is_array()) {
-    error = fmt::format("{} `{}` has no \"forms\" array", what, out.name);
+    error = "has no \"forms\" array";
     return false;
   }
   if (entry.contains("summary") && entry["summary"].is_string()) out.summary = entry["summary"].get<std::string>();
   for (const json& f : entry["forms"]) {
     Form form;
-    std::string args = f.is_object() && f.contains("args") && f["args"].is_string() ? f["args"].get<std::string>() : "";
-    if (args == "none") form.args = Arguments::None;
-    else if (args == "hand") form.args = Arguments::Hand;
-    else if (args == "hand_phalanx") {
-      form.args = Arguments::HandPhalanx;
-      const json* p = f.contains("phalanx") ? &f["phalanx"] : nullptr;
-      if (p == nullptr || !p->is_object() || !(*p).contains("min") || !(*p).contains("max") ||
-          !(*p)["min"].is_number_integer() || !(*p)["max"].is_number_integer()) {
-        error = fmt::format("{} `{}`: a hand_phalanx form needs \"phalanx\": {{\"min\", \"max\"}}", what, out.name);
-        return false;
-      }
-      form.phalanx_min = (*p)["min"].get<int>();
-      form.phalanx_max = (*p)["max"].get<int>();
-    } else {
-      error = fmt::format("{} `{}`: unknown argument form `{}` (expected none, hand or hand_phalanx)", what,
-                          out.name, args);
+    if (!read_form(f, form, error)) return false;
+    for (const Form& seen : out.forms) {
+      if (seen.args != form.args) continue;
+      error = "two forms with the same arguments";
       return false;
     }
     out.forms.push_back(form);
@@ -44,16 +59,20 @@ bool read_forms(const json& entry, const std::string& what, Entry& out, std::str
   return true;
 }
 
-bool read_table(const json& vocab, const char* key, const std::string& what, std::map<std::string, Entry>& out,
-                std::string& error) {
+bool read_table(const json& vocab, const char* key, const char* what, std::map<std::string, Entry>& out,
+                VocabularyError& error) {
   if (!vocab.contains(key) || !vocab[key].is_object()) {
-    error = fmt::format("the vocabulary has no \"{}\" object", key);
+    error = {"", fmt::format("the vocabulary has no \"{}\" object", key)};
     return false;
   }
   for (auto it = vocab[key].begin(); it != vocab[key].end(); ++it) {
     Entry e;
     e.name = it.key();
-    if (!read_forms(it.value(), what, e, error)) return false;
+    std::string why;
+    if (!read_forms(it.value(), e, why)) {
+      error = {e.name, fmt::format("{} `{}`: {}", what, e.name, why)};
+      return false;
+    }
     out.emplace(e.name, std::move(e));
   }
   return true;
@@ -76,13 +95,20 @@ const Form* Entry::form_with(std::size_t count) const {
 }
 
 std::optional<Vocabulary> Vocabulary::parse(const std::string& json_text, std::string& error) {
-  json doc = json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  const json doc = json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) {
     error = "not valid JSON";
     return std::nullopt;
   }
+  VocabularyError why;
+  std::optional<Vocabulary> v = read(doc, why);
+  if (!v) error = why.message;
+  return v;
+}
+
+std::optional<Vocabulary> Vocabulary::read(const json& doc, VocabularyError& error) {
   if (!doc.is_object() || !doc.contains("vocabulary") || !doc["vocabulary"].is_object()) {
-    error = "no \"vocabulary\" object";
+    error = {"", "no \"vocabulary\" object"};
     return std::nullopt;
   }
   Vocabulary v;

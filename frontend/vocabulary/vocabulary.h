@@ -10,7 +10,10 @@
 //                                       "phalanx": {"min": 1, "max": 3}, ...} ] } }
 //   }
 //
-// A name may have several forms: `@AB` (none) and `@AB(h)` (hand).
+// A name may have several forms: `@AB` (none) and `@AB(h)` (hand). This is
+// the one reader of the section's names and forms: the skeleton loader
+// (backend/skeleton/load_vocabulary.cpp) reads each form's geometry beside
+// the forms read here.
 #pragma once
 
 #include <map>
@@ -18,12 +21,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace zebc::vocabulary {
 
 enum class Arguments { None, Hand, HandPhalanx };
 
 struct Form {
-  Arguments args = Arguments::None;
+  Arguments args = Arguments::None;  // at most one form of each kind per name
   int phalanx_min = 0;  // HandPhalanx only
   int phalanx_max = 0;
 };
@@ -36,6 +41,13 @@ struct Entry {
   const Form* form_with(std::size_t count) const;
 };
 
+// Why a vocabulary was refused: the site or bone at fault ("" for the whole
+// section) and what is wrong with it.
+struct VocabularyError {
+  std::string entry;
+  std::string message;
+};
+
 class Vocabulary {
  public:
   // Reads the vocabulary of a skeleton file; on failure returns nullopt and
@@ -43,6 +55,8 @@ class Vocabulary {
   static std::optional<Vocabulary> load(const std::string& skeleton_json_path, std::string& error);
   // The same from the JSON text (tests).
   static std::optional<Vocabulary> parse(const std::string& json_text, std::string& error);
+  // The same from the parsed skeleton document.
+  static std::optional<Vocabulary> read(const nlohmann::json& document, VocabularyError& error);
 
   const Entry* site(const std::string& name) const;
   const Entry* bone(const std::string& name) const;

@@ -63,23 +63,14 @@ class Dumper {
     return fmt::format("{}:{}:{}-{}:{}", file_name(r.file), b.line, b.column, e.line, e.column);
   }
 
-  static const char* side(Side s) {
-    switch (s) {
-      case Side::None: return "none";
-      case Side::Left: return "left";
-      case Side::Right: return "right";
-    }
-    return "none";
-  }
-
   static json site(const SiteRef& s) {
-    return {{"name", s.name}, {"side", side(s.side)}, {"phalanx", s.phalanx}, {"text", describe(s)}};
+    return {{"name", s.name}, {"side", std::string(side_word(s.side))}, {"phalanx", s.phalanx}, {"text", describe(s)}};
   }
 
   static json vector(const BoneVectorRef& v) {
     return {{"kind", v.kind == VectorKind::Dir ? "DIR" : "NRM"},
             {"bone", v.bone},
-            {"side", side(v.side)},
+            {"side", std::string(side_word(v.side))},
             {"phalanx", v.phalanx},
             {"text", describe(v)}};
   }

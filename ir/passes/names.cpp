@@ -6,20 +6,11 @@ namespace zebc::ir {
 namespace {
 std::string arguments(Side side, std::uint8_t phalanx) {
   if (side == Side::None && phalanx == 0) return "";
-  if (phalanx == 0) return fmt::format("({})", side_name(side));
+  if (phalanx == 0) return fmt::format("({})", side_letter(side));
   if (side == Side::None) return fmt::format("({})", phalanx);
-  return fmt::format("({},{})", side_name(side), phalanx);
+  return fmt::format("({},{})", side_letter(side), phalanx);
 }
 }  // namespace
-
-const char* side_name(Side side) {
-  switch (side) {
-    case Side::None: return "";
-    case Side::Left: return "l";
-    case Side::Right: return "r";
-  }
-  return "";
-}
 
 const char* kind_name(ConstraintKind kind) {
   switch (kind) {

@@ -25,7 +25,6 @@ std::string describe(const Constraint& constraint);
 // orders subjects deterministically.
 std::string subject_key(const Subject& subject);
 
-const char* side_name(Side side);                // "", "l", "r"
 const char* kind_name(ConstraintKind kind);      // "place", "orient_along", "orient_perp"
 const char* scope_name(Scope scope);             // "here", "keep", "kept"
 

@@ -21,7 +21,7 @@ TEST_P(Thumb, McpJointStaysOnACircleAsTheScaphoidTurns) {
   for (double flexion : {-10.0, 0.0, 7.0}) {
     Data data(m);
     data.posture[cmc.flexion.value] = flexion;
-    data.posture[zebc::testing::dof_id(m, std::string("wrist_") + (GetParam() == Side::left ? "l" : "r") + ".flexion").value] = 30;
+    data.posture[zebc::testing::dof_id(m, std::string("wrist_") + (GetParam() == Side::Left ? "l" : "r") + ".flexion").value] = 30;
     zebc::kinematics::forward_kinematics(m, data);
     const auto first = zebc::dependencies::mcp_circle(m, data, cmc);
     EXPECT_GT(first.radius, 0.2);  // the trapezium puts the MCP well off the axis
@@ -48,7 +48,7 @@ TEST_P(Thumb, OppositionAxisIsNineDegreesOffTheForearm) {
 TEST_P(Thumb, OppositionBringsTheThumbTipTowardsTheLittleFingertip) {
   const auto& m = stdlib_skeleton();
   const auto cmc = *zebc::dependencies::thumb_cmc(m, GetParam());
-  const std::string s = GetParam() == Side::left ? "l" : "r";
+  const std::string s = GetParam() == Side::Left ? "l" : "r";
   const auto tip = zebc::testing::site_id(m, "T_TIP(" + s + ")");
   const auto little = zebc::testing::site_id(m, "L_TIP(" + s + ")");
   Data data(m);
@@ -68,6 +68,6 @@ TEST_P(Thumb, OppositionBringsTheThumbTipTowardsTheLittleFingertip) {
   EXPECT_LT(opposed, previous);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothHands, Thumb, ::testing::Values(Side::left, Side::right));
+INSTANTIATE_TEST_SUITE_P(BothHands, Thumb, ::testing::Values(Side::Left, Side::Right));
 
 }  // namespace

@@ -15,7 +15,7 @@ using zebc::skeleton::language_key;
 using zebc::skeleton::Side;
 using zebc::testing::stdlib_skeleton;
 
-const Side kSides[] = {Side::left, Side::right};
+const Side kSides[] = {Side::Left, Side::Right};
 
 TEST(SkeletonLoad, StandardSkeletonHasTheThesisStructure) {
   const auto& m = stdlib_skeleton();

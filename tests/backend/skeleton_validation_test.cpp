@@ -7,6 +7,7 @@
 
 #include "backend/skeleton/load.h"
 #include "backend/skeleton/skeleton_error.h"
+#include "frontend/vocabulary/vocabulary.h"
 
 namespace {
 
@@ -172,6 +173,24 @@ TEST(SkeletonValidation, BadSiteForms) {
   expect_rejected([](json& d) {
     d["vocabulary"]["sites"]["TIP"]["forms"].push_back(d["vocabulary"]["sites"]["TIP"]["forms"][0]);
   }, "TIP", "two forms with the same arguments");
+  expect_rejected([](json& d) {
+    d["vocabulary"]["bones"]["finger"]["forms"][0] = {{"args", "hand_phalanx"}, {"phalanx", {{"min", 0}, {"max", 3}}}};
+  }, "finger", "1 <= min <= max");
+}
+
+// The language (frontend/vocabulary) and the model read the names and forms
+// of the vocabulary with one reader: what one refuses, the other refuses.
+TEST(SkeletonValidation, TheLanguageAndTheModelRefuseTheSameVocabulary) {
+  json doc = mini();
+  doc["vocabulary"]["sites"]["TIP"]["forms"][0]["args"] = "two hands";
+  std::string language_error;
+  EXPECT_FALSE(zebc::vocabulary::Vocabulary::parse(doc.dump(), language_error));
+  try {
+    load_model_from_string(doc.dump(), "test.json");
+    ADD_FAILURE() << "the model accepted what the language refuses: " << language_error;
+  } catch (const SkeletonError& e) {
+    EXPECT_NE(std::string(e.what()).find(language_error), std::string::npos) << e.what();
+  }
 }
 
 TEST(SkeletonValidation, DuplicateNames) {

@@ -19,7 +19,7 @@ inline const skeleton::Model& kdl_arm() {
   return model;
 }
 
-inline skeleton::BoneVectorRef bone_vector_ref(const skeleton::Model& m, const std::string& name) {
+inline skeleton::BoneAxes bone_axes(const skeleton::Model& m, const std::string& name) {
   auto v = skeleton::find_bone_vector(m, name);
   if (!v) throw std::runtime_error("no bone vector " + name);
   return *v;
@@ -49,12 +49,12 @@ struct KnownPosture {
     return solver::place(model, id, solver::Target::fixed(kinematics::site_position(model, data, id)), site);
   }
   solver::Constraint along_dir(const std::string& vector) const {
-    const skeleton::BoneVectorRef v = bone_vector_ref(model, vector);
+    const skeleton::BoneAxes v = bone_axes(model, vector);
     return solver::orient_along(solver::Subject::direction(v),
                                 solver::Target::fixed(kinematics::bone_direction(data, v)), "DIR!" + vector);
   }
   solver::Constraint along_nrm(const std::string& vector) const {
-    const skeleton::BoneVectorRef v = bone_vector_ref(model, vector);
+    const skeleton::BoneAxes v = bone_axes(model, vector);
     return solver::orient_along(solver::Subject::normal(v), solver::Target::fixed(kinematics::bone_normal(data, v)),
                                 "NRM!" + vector);
   }

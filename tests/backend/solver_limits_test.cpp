@@ -32,7 +32,7 @@ TEST(SolverLimits, RandomProblemsNeverLeaveTheRanges) {
         const char* site = sites[static_cast<std::size_t>(rng.uniform() * 6)];
         p.constraints.push_back(solver::place(m, site_id(m, site), solver::Target::fixed(chest + random_vector(rng, 12)), site));
       } else {
-        const skeleton::BoneVectorRef v = bone_vector_ref(m, vectors[static_cast<std::size_t>(rng.uniform() * 5)]);
+        const skeleton::BoneAxes v = bone_axes(m, vectors[static_cast<std::size_t>(rng.uniform() * 5)]);
         const solver::Target t = solver::Target::fixed(random_vector(rng, 1).normalized());
         p.constraints.push_back(rng.uniform() < 0.7 ? solver::orient_along(solver::Subject::direction(v), t)
                                                     : solver::orient_perp(solver::Subject::normal(v), t));

@@ -88,7 +88,7 @@ TEST(SolverScores, PlaceAlongAndPerpendicular) {
   kinematics::Data d(m);
   kinematics::forward_kinematics(m, d, skeleton::rest_posture(m));
   const skeleton::SiteId palm = site_id(m, "PALM");  // at (-2.24, -9.8, 0)
-  const skeleton::BoneVectorRef tip = bone_vector_ref(m, "tip");  // DIR world +X at rest
+  const skeleton::BoneAxes tip = bone_axes(m, "tip");  // DIR world +X at rest
   const solver::Constraint c = solver::place(m, palm, solver::Target::fixed({-2.24, -9.8, 2}));
   EXPECT_NEAR(solver::evaluate(m, d, c, {-2.24, -9.8, 2}).score, std::exp(-2.0), 1e-12);
   EXPECT_NEAR(solver::evaluate(m, d, c, {-2.24, -9.8, 2}).residual, 2.0, 1e-12);
@@ -118,8 +118,8 @@ TEST(SolverDistance, ThesisPostureDistance) {
 TEST(SolverSubproblems, FingersRelativeToThePalmSplitFromTheArm) {
   const skeleton::Model& m = stdlib_skeleton();
   const KnownPosture known(m, random_posture(m, 8));
-  const skeleton::BoneVectorRef palm = bone_vector_ref(m, "palm(r)");
-  const skeleton::BoneVectorRef index = bone_vector_ref(m, "index(r,1)");
+  const skeleton::BoneAxes palm = bone_axes(m, "palm(r)");
+  const skeleton::BoneAxes index = bone_axes(m, "index(r,1)");
   // The known index direction, in the palm's frame: an expression rigid in the palm.
   const Eigen::Vector3d in_palm =
       kinematics::joint_rotation(known.data, palm.bone).conjugate() * kinematics::bone_direction(known.data, index);

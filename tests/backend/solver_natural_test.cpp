@@ -114,7 +114,7 @@ solver::Problem palm_down_in_front(const skeleton::Model& m) {
   solver::Problem p;
   p.constraints = {
       solver::place(m, site_id(m, "PA(r)"), solver::Target::fixed(chest + Eigen::Vector3d(0, -1, 3)), "palm"),
-      solver::orient_along(solver::Subject::normal(bone_vector_ref(m, "palm(r)")),
+      solver::orient_along(solver::Subject::normal(bone_axes(m, "palm(r)")),
                            solver::Target::fixed({0, -1, 0}), "palm down")};
   return p;
 }

@@ -66,8 +66,8 @@ TEST(HandStages, StagesThatDoNotMeetTheGroupFallBackToTheWholeGroup) {
   const KnownPosture known(m, random_posture(m, 5));
   solver::Problem p = flat_hand(known, true);
   p.constraints.resize(3);  // the palm placed and oriented
-  const skeleton::BoneVectorRef palm = bone_vector_ref(m, "palm(r)");
-  const skeleton::BoneVectorRef index = bone_vector_ref(m, "index(r,1)");
+  const skeleton::BoneAxes palm = bone_axes(m, "palm(r)");
+  const skeleton::BoneAxes index = bone_axes(m, "index(r,1)");
   p.constraints.push_back(solver::orient_along(
       solver::Subject::direction(index), solver::Target::fixed(-kinematics::bone_direction(known.data, palm)),
       "index backwards"));

@@ -85,7 +85,7 @@ void record_figures(FileReport& report, SignReport& sign_report, const ir::Sign&
       f.met += c.met;
       if (report.worst_constraint && c.score >= report.worst_constraint->score) continue;
       const ir::Constraint& ic = sign.constraint(kp.problem.ids[i]);
-      report.worst_constraint = WorstConstraint{c.score, c.residual, c.kind == solver::ConstraintKind::place,
+      report.worst_constraint = WorstConstraint{c.score, c.residual, c.kind == solver::ConstraintKind::Place,
                                                 compile::quote_constraint(sources, ic), where,
                                                 location(sources, ic.range)};
     }

@@ -95,7 +95,7 @@ void print_summary(const ir::Module& module, const compile::SolvedModule& solved
         if (c.met) continue;
         std::cout << fmt::format("    unmet: {} score {:.4f} residual {:.3f} {}\n",
                                  compile::quote_constraint(sources, sign.constraint(k.problem.ids[i])), c.score,
-                                 c.residual, c.kind == solver::ConstraintKind::place ? "cm" : "deg");
+                                 c.residual, c.kind == solver::ConstraintKind::Place ? "cm" : "deg");
       }
     }
   }

@@ -78,7 +78,7 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
   json blocks = json::array();
   for (const skeleton::Block& b : m.blocks.blocks) {
     json j{{"name", b.name}, {"level", b.level}, {"conscious", b.conscious}, {"terminal", b.terminal()}};
-    j["side"] = std::string(skeleton::side_letter(b.side));
+    j["side"] = std::string(ir::side_letter(b.side));
     j["parent"] = b.parent.valid() ? json(m.blocks[b.parent].name) : json(nullptr);
     json children = json::array(), connections = json::array();
     for (BlockId c : b.children) children.push_back(m.blocks[c].name);
@@ -97,7 +97,7 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
     for (BlockId c : b.children) {
       if (!m.blocks[c].terminal()) fingers.push_back(m.blocks[c].name);
     }
-    hands.push_back({{"block", b.name}, {"side", std::string(skeleton::side_letter(b.side))}, {"fingers", fingers}});
+    hands.push_back({{"block", b.name}, {"side", std::string(ir::side_letter(b.side))}, {"fingers", fingers}});
   }
   out["hands"] = hands;
   json bones = json::array();
