@@ -37,31 +37,27 @@ constexpr double kPanelW = 420, kPanelH = 240;
 constexpr double kLeft = 52, kRight = 14, kTop = 30, kBottom = 40;
 constexpr double kYMax = 1.15;  // comfort scale; taller histogram bars are clipped
 
-std::string panel(const DofDensity& d, double x0, double y0) {
-  const double pw = kPanelW - kLeft - kRight, ph = kPanelH - kTop - kBottom;
-  // Show the central part of the grid: where the density exceeds 1e-4.
-  std::size_t lo = 0, hi = d.comfort.size() - 1;
-  while (lo < hi && d.comfort[lo] < 1e-4) ++lo;
-  while (hi > lo && d.comfort[hi] < 1e-4) --hi;
-  double a0 = std::floor(d.grid.centre(lo) / 5.0) * 5.0 - 5.0;
-  double a1 = std::ceil(d.grid.centre(hi) / 5.0) * 5.0 + 5.0;
-  auto X = [&](double deg) { return x0 + kLeft + (deg - a0) / (a1 - a0) * pw; };
-  auto Y = [&](double c) { return y0 + kTop + ph - std::min(c, kYMax) / kYMax * ph; };
-  std::string s;
-  s += fmt::format("<g>\n<text x=\"{:.1f}\" y=\"{:.1f}\" class=\"t\">{} ({})</text>\n", x0 + kLeft,
-                   y0 + kTop - 10, xml_escape(d.dof), xml_escape(d.variable));
-  // Histogram at 1 degree, on the density scale: count / (n * width) / peak.
+// A panel's coordinates: angles a0..a1 across, comfort 0..kYMax up.
+struct PanelScale {
+  double x0, y0, a0, a1;
+  double pw = kPanelW - kLeft - kRight, ph = kPanelH - kTop - kBottom;
+  double x(double deg) const { return x0 + kLeft + (deg - a0) / (a1 - a0) * pw; }
+  double y(double c) const { return y0 + kTop + ph - std::min(c, kYMax) / kYMax * ph; }
+};
+
+// The histogram at 1 degree, on the density scale: count / (n * width) /
+// peak, its bars starting on whole degrees.
+std::string histogram_bars(const DofDensity& d, const PanelScale& at) {
   const double per_bar = 1.0;
   const double n = static_cast<double>(std::max<std::size_t>(d.summary.count, 1));
   std::size_t bins_per_bar = static_cast<std::size_t>(std::lround(per_bar / d.grid.step));
   if (bins_per_bar == 0) bins_per_bar = 1;
-  // Bars start on whole degrees.
   long long first_bar = static_cast<long long>(std::floor(d.grid.start() / per_bar));
   long long last_bar = static_cast<long long>(std::floor(d.grid.end() / per_bar));
   std::string bars;
   for (long long b = first_bar; b <= last_bar; ++b) {
     double left = static_cast<double>(b) * per_bar, right = left + per_bar;
-    if (right <= a0 || left >= a1) continue;
+    if (right <= at.a0 || left >= at.a1) continue;
     std::size_t count = 0;
     for (std::size_t k = 0; k < bins_per_bar; ++k) {
       long long i = static_cast<long long>(std::llround(left / d.grid.step)) + static_cast<long long>(k) - d.grid.first;
@@ -69,31 +65,50 @@ std::string panel(const DofDensity& d, double x0, double y0) {
     }
     if (count == 0) continue;
     double c = static_cast<double>(count) / (n * per_bar) / d.peak_density;
-    bars += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", X(left), Y(c),
-                        X(right) - X(left), Y(0) - Y(c));
+    bars += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", at.x(left), at.y(c),
+                        at.x(right) - at.x(left), at.y(0) - at.y(c));
   }
-  s += "<g class=\"h\">\n" + bars + "</g>\n";
-  // Density.
-  std::string path;
-  for (std::size_t i = lo; i <= hi; ++i) {
-    double a = d.grid.centre(i);
-    path += fmt::format("{}{:.2f},{:.2f}", i == lo ? "M" : " L", X(a), Y(d.comfort[i]));
-  }
-  s += fmt::format("<path class=\"d\" d=\"{}\"/>\n", path);
-  // Axes, ticks, labels.
-  s += fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", X(a0), Y(kYMax), X(a0),
-                   Y(0), X(a1), Y(0));
-  const double step = tick_step(a1 - a0);
-  for (double t = std::ceil(a0 / step) * step; t <= a1 + 1e-9; t += step) {
-    s += fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", X(t), Y(0), X(t), Y(0) + 4);
-    s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"x\">{:.0f}</text>\n", X(t), Y(0) + 16, t == 0 ? 0.0 : t);
+  return "<g class=\"h\">\n" + bars + "</g>\n";
+}
+
+// The axes, their ticks and labels.
+std::string axes(const PanelScale& at) {
+  std::string s = fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", at.x(at.a0),
+                              at.y(kYMax), at.x(at.a0), at.y(0), at.x(at.a1), at.y(0));
+  const double step = tick_step(at.a1 - at.a0);
+  for (double t = std::ceil(at.a0 / step) * step; t <= at.a1 + 1e-9; t += step) {
+    s += fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", at.x(t), at.y(0), at.x(t), at.y(0) + 4);
+    s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"x\">{:.0f}</text>\n", at.x(t), at.y(0) + 16,
+                     t == 0 ? 0.0 : t);
   }
   for (double c : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    s += fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", X(a0) - 4, Y(c), X(a0), Y(c));
-    s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"y\">{:.2f}</text>\n", X(a0) - 6, Y(c) + 4, c);
+    s += fmt::format("<path class=\"a\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f}\"/>\n", at.x(at.a0) - 4, at.y(c), at.x(at.a0),
+                     at.y(c));
+    s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"y\">{:.2f}</text>\n", at.x(at.a0) - 6, at.y(c) + 4, c);
   }
-  s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"x\">angle (degrees)</text>\n", X((a0 + a1) / 2),
-                   Y(0) + 32);
+  s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"x\">angle (degrees)</text>\n", at.x((at.a0 + at.a1) / 2),
+                   at.y(0) + 32);
+  return s;
+}
+
+std::string panel(const DofDensity& d, double x0, double y0) {
+  // Show the central part of the grid: where the density exceeds 1e-4.
+  std::size_t lo = 0, hi = d.comfort.size() - 1;
+  while (lo < hi && d.comfort[lo] < 1e-4) ++lo;
+  while (hi > lo && d.comfort[hi] < 1e-4) --hi;
+  const PanelScale at{x0, y0, std::floor(d.grid.centre(lo) / 5.0) * 5.0 - 5.0,
+                      std::ceil(d.grid.centre(hi) / 5.0) * 5.0 + 5.0};
+  std::string s;
+  s += fmt::format("<g>\n<text x=\"{:.1f}\" y=\"{:.1f}\" class=\"t\">{} ({})</text>\n", x0 + kLeft,
+                   y0 + kTop - 10, xml_escape(d.dof), xml_escape(d.variable));
+  s += histogram_bars(d, at);
+  std::string path;  // the density
+  for (std::size_t i = lo; i <= hi; ++i) {
+    double a = d.grid.centre(i);
+    path += fmt::format("{}{:.2f},{:.2f}", i == lo ? "M" : " L", at.x(a), at.y(d.comfort[i]));
+  }
+  s += fmt::format("<path class=\"d\" d=\"{}\"/>\n", path);
+  s += axes(at);
   s += fmt::format(
       "<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"s\">mode {:.1f} deg, h = {:.2f} deg, 5-95%: {:.1f} .. {:.1f}</text>\n",
       x0 + kPanelW - kRight, y0 + kTop + 4, d.peak_angle, d.bandwidth, d.summary.q05, d.summary.q95);

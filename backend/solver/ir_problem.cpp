@@ -20,6 +20,41 @@ struct Value {
   Eigen::Vector3d vec = Eigen::Vector3d::Zero();
 };
 
+Value negated(const Value& a) {
+  Value v = a;
+  v.scalar = -a.scalar;
+  v.vec = -a.vec;
+  return v;
+}
+
+// `a OP b` for the binary operators: numbers, or vectors (a sum, a
+// difference, a vector scaled by a number).
+Value combined(ir::Op op, const Value& a, const Value& b) {
+  Value v;
+  switch (op) {
+    case ir::Op::Add:
+      v.number = a.number && b.number;
+      v.scalar = a.scalar + b.scalar;
+      v.vec = a.vec + b.vec;
+      break;
+    case ir::Op::Sub:
+      v.number = a.number && b.number;
+      v.scalar = a.scalar - b.scalar;
+      v.vec = a.vec - b.vec;
+      break;
+    case ir::Op::Mul:
+      if (a.number && b.number) {
+        v.number = true;
+        v.scalar = a.scalar * b.scalar;
+      } else {
+        v.vec = a.number ? Eigen::Vector3d(a.scalar * b.vec) : Eigen::Vector3d(a.vec * b.scalar);
+      }
+      break;
+    case ir::Op::Neg: break;
+  }
+  return v;
+}
+
 // Evaluates expressions of one sign on a posture; shared (read-only) by the
 // live targets built from it.
 class Evaluator {
@@ -120,34 +155,7 @@ class Evaluator {
             v.vec = dir.norm() > 0 ? Eigen::Vector3d(dir.normalized() * len) : Eigen::Vector3d::Zero();
           } else if constexpr (std::is_same_v<T, ir::Arith>) {
             const Value a = eval(model, data, n.lhs, depth + 1);
-            if (n.op == ir::Op::Neg) {
-              v = a;
-              v.scalar = -a.scalar;
-              v.vec = -a.vec;
-            } else {
-              const Value b = eval(model, data, n.rhs, depth + 1);
-              switch (n.op) {
-                case ir::Op::Add:
-                  v.number = a.number && b.number;
-                  v.scalar = a.scalar + b.scalar;
-                  v.vec = a.vec + b.vec;
-                  break;
-                case ir::Op::Sub:
-                  v.number = a.number && b.number;
-                  v.scalar = a.scalar - b.scalar;
-                  v.vec = a.vec - b.vec;
-                  break;
-                case ir::Op::Mul:
-                  if (a.number && b.number) {
-                    v.number = true;
-                    v.scalar = a.scalar * b.scalar;
-                  } else {
-                    v.vec = a.number ? Eigen::Vector3d(a.scalar * b.vec) : Eigen::Vector3d(a.vec * b.scalar);
-                  }
-                  break;
-                case ir::Op::Neg: break;
-              }
-            }
+            v = n.op == ir::Op::Neg ? negated(a) : combined(n.op, a, eval(model, data, n.rhs, depth + 1));
           } else if constexpr (std::is_same_v<T, ir::TargetOf>) {
             v = eval(model, data, sign_.constraint(n.constraint).target, depth + 1);
           }

@@ -22,6 +22,49 @@ std::string location(const SourceManager& sm, SourceRange r) {
   return fmt::format("{}:{}:{}", sm.display_name(r.file), lc.line, lc.column);
 }
 
+// The part of a line an echo shows and its underline: bytes [from, to) of
+// `line`, the range [b, e) marked `^~~~`.
+struct Echo {
+  std::string text, marks;
+};
+
+Echo echo_line(std::string_view line, std::uint32_t from, std::uint32_t to, std::uint32_t b, std::uint32_t e,
+               char tilde) {
+  Echo out;
+  std::uint32_t column = 0;  // display column within the echoed text
+  bool started = false;
+  if (from > 0) {
+    out.text += "...";
+    out.marks += "   ";
+    column = 3;
+  }
+  auto mark = [&](std::uint32_t i, std::uint32_t width) {
+    char m = ' ';
+    if (i == b && !started) {
+      m = '^';
+      started = true;
+    } else if (started && i < e) {
+      m = tilde;
+    }
+    for (std::uint32_t k = 0; k < width; ++k) out.marks += (k == 0 ? m : (m == '^' ? tilde : m));
+  };
+  for (std::uint32_t i = from; i < to;) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    std::size_t n = utf8::sequence_length(line, i);
+    const std::uint32_t width = c == '\t' ? kTabStop - column % kTabStop : 1;
+    if (c == '\t') out.text.append(width, ' ');
+    else if (n == 0 || c < 0x20 || c == 0x7F) out.text += "\xEF\xBF\xBD";  // U+FFFD: invalid bytes, control characters
+    else out.text.append(line.substr(i, n));
+    mark(i, width);
+    column += width;
+    i += c == '\t' || n == 0 ? 1 : static_cast<std::uint32_t>(n);
+  }
+  if (to < static_cast<std::uint32_t>(line.size())) out.text += "...";
+  if (!started) out.marks += '^';  // the range starts at the end of the line
+  while (!out.marks.empty() && out.marks.back() == ' ') out.marks.pop_back();
+  return out;
+}
+
 // Echoes the line holding `r.begin` and underlines `r` (to the end of that
 // line if the range spans lines).
 void snippet(std::string& out, const SourceManager& sm, SourceRange r, char tilde) {
@@ -42,53 +85,11 @@ void snippet(std::string& out, const SourceManager& sm, SourceRange r, char tild
   while (from > 0 && is_continuation(from)) --from;
   while (to < len && is_continuation(to)) ++to;
 
-  std::string text, marks;
-  std::uint32_t column = 0;  // display column within the echoed text
-  bool started = false;
-  if (from > 0) {
-    text += "...";
-    marks += "   ";
-    column = 3;
-  }
-  auto mark = [&](std::uint32_t i, std::uint32_t width) {
-    char m = ' ';
-    if (i == b && !started) {
-      m = '^';
-      started = true;
-    } else if (started && i < e) {
-      m = tilde;
-    }
-    for (std::uint32_t k = 0; k < width; ++k) marks += (k == 0 ? m : (m == '^' ? tilde : m));
-  };
-  for (std::uint32_t i = from; i < to;) {
-    unsigned char c = static_cast<unsigned char>(line[i]);
-    std::size_t n = utf8::sequence_length(line, i);
-    if (c == '\t') {
-      std::uint32_t w = kTabStop - column % kTabStop;
-      text.append(w, ' ');
-      mark(i, w);
-      column += w;
-      i += 1;
-      continue;
-    }
-    if (n == 0 || c < 0x20 || c == 0x7F) {
-      text += "\xEF\xBF\xBD";  // U+FFFD for invalid bytes and control characters
-      n = n ? n : 1;
-    } else {
-      text.append(line.substr(i, n));
-    }
-    mark(i, 1);
-    column += 1;
-    i += static_cast<std::uint32_t>(n);
-  }
-  if (to < len) text += "...";
-  if (!started) marks += '^';  // the range starts at the end of the line
-  while (!marks.empty() && marks.back() == ' ') marks.pop_back();
-
+  const Echo echo = echo_line(line, from, to, b, e, tilde);
   std::string number = std::to_string(lc.line);
   std::string gutter(number.size(), ' ');
-  out += fmt::format(" {} | {}\n", number, text);
-  out += fmt::format(" {} | {}\n", gutter, marks);
+  out += fmt::format(" {} | {}\n", number, echo.text);
+  out += fmt::format(" {} | {}\n", gutter, echo.marks);
 }
 
 std::string fixit_message(const FixIt& f) {

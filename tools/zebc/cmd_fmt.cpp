@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,9 @@ diag::Code load_error_code(LoadErrorKind k) {
 }
 
 // Replaces the file `path` names (through symlinks) by `bytes`: a temporary
-// file beside it with the same permissions, renamed over it. Empty on
-// success, else what failed (the file is untouched).
-std::string replace_file(const fs::path& path, const std::string& bytes) {
+// file beside it with the same permissions, renamed over it. What failed
+// (the file untouched), or nullopt.
+std::optional<std::string> replace_file(const fs::path& path, const std::string& bytes) {
   std::error_code ec;
   fs::path target = fs::canonical(path, ec);
   if (ec) return fmt::format("cannot resolve `{}`: {}", path.string(), ec.message());
@@ -71,7 +72,49 @@ std::string replace_file(const fs::path& path, const std::string& bytes) {
     fs::remove(tmp, ignored);
     return fmt::format("cannot replace `{}`: {}", target.string(), ec.message());
   }
-  return {};
+  return std::nullopt;
+}
+
+enum class FmtMode { print, check, in_place };
+
+// What formatting the files found, for the exit code.
+struct FmtOutcome {
+  bool io_failure = false, input_errors = false, unformatted = false;
+};
+
+// One file formatted, and printed, listed or rewritten as `mode` asks.
+void format_one(const std::string& path, FmtMode mode, bool many, SourceManager& sources,
+                diag::DiagnosticEngine& diags, FmtOutcome& outcome) {
+  LoadResult loaded = sources.load_file(path);
+  if (!loaded.file) {
+    const LoadError& e = *loaded.error;
+    diags.report(diag::Diagnostic::make(load_error_code(e.kind), fmt::format("cannot read `{}`: {}", e.path, e.reason)));
+    outcome.io_failure = true;
+    return;
+  }
+  format::Result r = format::format_file(sources, *loaded.file, diags);
+  if (r.status == format::Result::Status::SyntaxErrors) {
+    outcome.input_errors = true;
+    return;
+  }
+  if (r.status == format::Result::Status::Internal) {
+    std::cerr << fmt::format("zebc fmt: internal error: `{}` left as it is: {}\n", path, r.error);
+    outcome.io_failure = true;
+    return;
+  }
+  const bool changed = r.text != sources.contents(*loaded.file);
+  if (mode == FmtMode::print) {
+    if (many) std::cout << "==> " << path << " <==\n";
+    std::cout << r.text;
+  } else if (changed && mode == FmtMode::check) {
+    std::cout << path << "\n";
+    outcome.unformatted = true;
+  } else if (changed) {
+    if (const auto why = replace_file(path, r.text)) {
+      std::cerr << fmt::format("zebc fmt: error: {}\n", *why);
+      outcome.io_failure = true;
+    }
+  }
 }
 
 int run_fmt(std::span<const std::string> args) {
@@ -95,48 +138,13 @@ int run_fmt(std::span<const std::string> args) {
   diag::DiagnosticEngine diags(sources);
   diag::TextRenderer renderer(std::cerr);
   diags.add_consumer(&renderer);
-
-  bool io_failure = false, input_errors = false, unformatted = false;
-  for (const auto& path : files) {
-    LoadResult loaded = sources.load_file(path);
-    if (!loaded.file) {
-      const LoadError& e = *loaded.error;
-      diags.report(diag::Diagnostic::make(load_error_code(e.kind), fmt::format("cannot read `{}`: {}", e.path, e.reason)));
-      io_failure = true;
-      continue;
-    }
-    format::Result r = format::format_file(sources, *loaded.file, diags);
-    if (r.status == format::Result::Status::SyntaxErrors) {
-      input_errors = true;
-      continue;
-    }
-    if (r.status == format::Result::Status::Internal) {
-      std::cerr << fmt::format("zebc fmt: internal error: `{}` left as it is: {}\n", path, r.error);
-      io_failure = true;
-      continue;
-    }
-    bool changed = r.text != sources.contents(*loaded.file);
-    if (check) {
-      if (changed) {
-        std::cout << path << "\n";
-        unformatted = true;
-      }
-    } else if (in_place) {
-      if (changed) {
-        if (std::string e = replace_file(path, r.text); !e.empty()) {
-          std::cerr << fmt::format("zebc fmt: error: {}\n", e);
-          io_failure = true;
-        }
-      }
-    } else {
-      if (files.size() > 1) std::cout << "==> " << path << " <==\n";
-      std::cout << r.text;
-    }
-  }
+  const FmtMode mode = check ? FmtMode::check : in_place ? FmtMode::in_place : FmtMode::print;
+  FmtOutcome outcome;
+  for (const auto& path : files) format_one(path, mode, files.size() > 1, sources, diags, outcome);
   diags.finish();
   std::cout.flush();
-  if (io_failure || !std::cout) return kExitUsage;
-  return input_errors || unformatted ? kExitInputErrors : kExitOk;
+  if (outcome.io_failure || !std::cout) return kExitUsage;
+  return outcome.input_errors || outcome.unformatted ? kExitInputErrors : kExitOk;
 }
 
 const CommandRegistration kRegistration("fmt", "print or rewrite files in the canonical layout", run_fmt);

@@ -69,12 +69,12 @@ void print_text(const Model& m, const kinematics::Data& rest, std::ostream& os) 
   }
 }
 
-nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
-  using nlohmann::json;
-  auto arr = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
-  json out;
-  out["skeleton"] = m.name;
-  out["unit_cm"] = m.unit_cm;
+using nlohmann::json;
+
+json vec_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// The block hierarchy: each block with its parent, children and connections.
+json blocks_json(const Model& m) {
   json blocks = json::array();
   for (const skeleton::Block& b : m.blocks.blocks) {
     json j{{"name", b.name}, {"level", b.level}, {"conscious", b.conscious}, {"terminal", b.terminal()}};
@@ -89,7 +89,11 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
     if (b.exit.valid()) j["exit"] = m.blocks[b.exit].name;
     blocks.push_back(j);
   }
-  out["blocks"] = blocks;
+  return blocks;
+}
+
+// Each hand block with its fingers.
+json hands_json(const Model& m) {
   json hands = json::array();
   for (const skeleton::Block& b : m.blocks.blocks) {
     if (b.level != 1 || b.name.rfind("hand", 0) != 0) continue;
@@ -99,7 +103,10 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
     }
     hands.push_back({{"block", b.name}, {"side", std::string(ir::side_letter(b.side))}, {"fingers", fingers}});
   }
-  out["hands"] = hands;
+  return hands;
+}
+
+json bones_json(const Model& m, const kinematics::Data& rest) {
   json bones = json::array();
   for (int i = 0; i < m.bone_count(); ++i) {
     const auto b = static_cast<std::size_t>(i);
@@ -108,10 +115,14 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
     bones.push_back({{"name", m.bone_name[b]},
                      {"parent", m.bone_parent[b] < 0 ? json(nullptr) : json(m.bone_name[static_cast<std::size_t>(m.bone_parent[b])])},
                      {"length", m.bone_length[b]},
-                     {"rest_position", arr(rest.joint_position[b])},
+                     {"rest_position", vec_json(rest.joint_position[b])},
                      {"dofs", dofs}});
   }
-  out["bones"] = bones;
+  return bones;
+}
+
+// The DOFs, the sites at rest and the rest pose's proportions.
+void add_dofs_sites_measurements(const Model& m, const kinematics::Data& rest, json& out) {
   json dofs = json::array();
   for (const skeleton::Dof& d : m.dofs) {
     dofs.push_back({{"name", d.name}, {"bone", m.bone_name[d.bone.index()]}, {"axis", axis_name(d.axis)},
@@ -122,7 +133,7 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
   for (int s = 0; s < m.site_count(); ++s) {
     const skeleton::Site& site = m.sites[static_cast<std::size_t>(s)];
     sites.push_back({{"name", site.name}, {"bone", m.bone_name[site.bone.index()]},
-                     {"position", arr(kinematics::site_position(m, rest, skeleton::SiteId(s)))}});
+                     {"position", vec_json(kinematics::site_position(m, rest, skeleton::SiteId(s)))}});
   }
   out["sites"] = sites;
   json measurements = json::array();
@@ -131,6 +142,16 @@ nlohmann::json to_json(const Model& m, const kinematics::Data& rest) {
                             {"summary", meas.summary}});
   }
   out["measurements"] = measurements;
+}
+
+json to_json(const Model& m, const kinematics::Data& rest) {
+  json out;
+  out["skeleton"] = m.name;
+  out["unit_cm"] = m.unit_cm;
+  out["blocks"] = blocks_json(m);
+  out["hands"] = hands_json(m);
+  out["bones"] = bones_json(m, rest);
+  add_dofs_sites_measurements(m, rest, out);
   return out;
 }
 
