@@ -11,6 +11,7 @@
 #include "frontend/diagnostics/render.h"
 #include "frontend/source/source_manager.h"
 #include "frontend/source/stdlib_name.h"
+#include "frontend/source/uri.h"
 
 namespace zebc::diag {
 namespace {
@@ -80,20 +81,6 @@ const char* sarif_level(Severity s) {
   return "error";
 }
 
-std::string uri_of(const std::string& path) {
-  std::string out;
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
-      out += static_cast<char>(c);
-    } else {
-      static const char* hex = "0123456789ABCDEF";
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
 
 // A stdlib file (`<stdlib>/REL`) is REL against the base `STDLIB`, which
 // the run's originalUriBaseIds resolves (stdlib_base_uri); other files
@@ -102,8 +89,8 @@ constexpr const char* kStdlibBase = "STDLIB";
 
 json artifact_location(const SourceManager& sm, FileId f) {
   if (auto rel = stdlib_relative(sm.display_name(f)))
-    return {{"uri", uri_of(std::string(*rel))}, {"uriBaseId", kStdlibBase}};
-  return {{"uri", uri_of(sm.name(f))}};
+    return {{"uri", percent_encoded_path(std::string(*rel))}, {"uriBaseId", kStdlibBase}};
+  return {{"uri", percent_encoded_path(sm.name(f))}};
 }
 
 // The stdlib directory as an absolute `file://` URI ending in `/`, from
@@ -118,7 +105,7 @@ std::optional<std::string> stdlib_base_uri(const SourceManager& sm, FileId f) {
   if (ec) return std::nullopt;
   const fs::path below{std::string(*rel)};
   for (auto it = below.begin(); it != below.end(); ++it) root = root.parent_path();
-  std::string uri = "file://" + uri_of(root.generic_string());
+  std::string uri = "file://" + percent_encoded_path(root.generic_string());
   if (uri.back() != '/') uri += '/';
   return uri;
 }
