@@ -12,6 +12,7 @@ packages=(
   libcpp-httplib-dev  # the `zebc view --watch` server
   libpugixml-dev      # reads SiGML (`zebc import-sigml`, `zebc check FILE.sigml`)
   chromium            # the viewer's tests open its pages in headless Chromium
+  neovim              # a real LSP client: tests/nvim/lsp_client.lua drives `zebc lsp` headless
 )
 # The three.js BVH client test runs Node and installs three with npm; a Node
 # already installed otherwise (e.g. NodeSource, which bundles npm) is kept.
