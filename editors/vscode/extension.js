@@ -13,7 +13,11 @@ async function start() {
   const server = { command, args: ['lsp'], transport: TransportKind.stdio };
   try {
     client = new LanguageClient('zebedee', 'Zebedee (zebc lsp)', { run: server, debug: server }, {
-      documentSelector: [{ scheme: 'file', language: 'zebedee' }, { scheme: 'untitled', language: 'zebedee' }],
+      documentSelector: [
+        { scheme: 'file', language: 'zebedee' },
+        { scheme: 'untitled', language: 'zebedee' },
+        { scheme: 'file', pattern: '**/*.sigml' },
+      ],
       synchronize: { fileEvents: watcher },
     });
     await client.start();

@@ -101,6 +101,18 @@ TEST(LspFeatures, AnErrorInAStdlibMacroIsShownAtItsCall) {
   }
 }
 
+// A SiGML document is read through its translation, and its diagnostics
+// point into the XML, as `zebc check`'s do.
+TEST(LspFeatures, ASigmlDocumentsDiagnosticsPointIntoTheXml) {
+  const std::string text = read_file(lsp::source_dir() + "/tests/data/sigml/contradiction.sigml");
+  const auto all = answers("../sigml/contradiction.sigml", text, {});
+  ASSERT_GE(all.size(), 2u);
+  const json& diagnostics = all[1]["params"]["diagnostics"];
+  ASSERT_EQ(diagnostics.size(), 1u) << all[1].dump();
+  EXPECT_EQ(diagnostics[0]["code"], "Z0807");
+  EXPECT_EQ(lsp::offset_of(text, diagnostics[0]["range"]["start"]), text.find("<handconfig"));
+}
+
 std::set<std::string> labels(const json& completion) {
   std::set<std::string> out;
   for (const json& item : completion["items"]) out.insert(item["label"].get<std::string>());
