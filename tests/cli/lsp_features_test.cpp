@@ -6,6 +6,7 @@
 // macro in reach.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -20,7 +21,8 @@ using zebc::testing::read_file;
 // The answers of a session: initialize, `text` opened as NAME, `requests`
 // (each a method and params without textDocument), shutdown and exit.
 std::vector<json> answers(const std::string& name, const std::string& text,
-                          const std::vector<std::pair<std::string, json>>& requests) {
+                          const std::vector<std::pair<std::string, json>>& requests,
+                          const std::vector<std::string>& server_args = {}) {
   std::string input = lsp::initialize();
   input += lsp::frame(lsp::notification(
       "textDocument/didOpen",
@@ -30,7 +32,7 @@ std::vector<json> answers(const std::string& name, const std::string& text,
     params["textDocument"] = {{"uri", lsp::data_uri(name)}};
     input += lsp::frame(lsp::request(id++, method, params));
   }
-  const auto r = lsp::run_session(input + lsp::shutdown_and_exit(99));
+  const auto r = lsp::run_session(input + lsp::shutdown_and_exit(99), server_args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::vector<json> out;
   for (const std::string& body : lsp::unframe(r.out)) out.push_back(json::parse(body));
@@ -111,6 +113,22 @@ TEST(LspFeatures, ASigmlDocumentsDiagnosticsPointIntoTheXml) {
   ASSERT_EQ(diagnostics.size(), 1u) << all[1].dump();
   EXPECT_EQ(diagnostics[0]["code"], "Z0807");
   EXPECT_EQ(lsp::offset_of(text, diagnostics[0]["range"]["start"]), text.find("<handconfig"));
+}
+
+// A DEP's hover says when the server's command line overrides it.
+TEST(LspFeatures, ADepsHoverNamesTheOverrideOfTheCommandLine) {
+  const std::string text = read_file(lsp::source_dir() + "/tests/data/lsp/greeting.zbd");
+  const std::size_t dep = text.find("DEP reach") + 5;
+  const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(dep), '\n'));
+  const std::size_t column = dep - (text.rfind('\n', dep) + 1);
+  const json at = {{"position", {{"line", line}, {"character", column}}}};
+  const auto plain = answers("greeting.zbd", text, {{"textDocument/hover", at}});
+  const std::string before = result_of(plain, 10)["contents"]["value"].get<std::string>();
+  EXPECT_NE(before.find("DEP reach = 4"), std::string::npos) << before;
+  EXPECT_EQ(before.find("overridden"), std::string::npos) << before;
+  const auto overridden = answers("greeting.zbd", text, {{"textDocument/hover", at}}, {"--dep", "reach=6", "--dep", "reach=7"});
+  const std::string after = result_of(overridden, 10)["contents"]["value"].get<std::string>();
+  EXPECT_NE(after.find("overridden by `--dep reach=7`"), std::string::npos) << after;
 }
 
 std::set<std::string> labels(const json& completion) {

@@ -1,5 +1,7 @@
 #include "tools/zebc/lsp_hover.h"
 
+#include <fstream>
+
 #include <fmt/format.h>
 
 #include "tools/zebc/lsp_declarations.h"
@@ -22,14 +24,27 @@ std::string macro_text(SyntaxIndex& index, const MacroDefinition& def) {
   return out;
 }
 
-std::string dep_text(const Document& doc, SyntaxIndex& index, const Occurrence& decl) {
+// Where the server's command line overrides a DEP: `--dep NAME=EXPR` (the
+// last one wins, as in `zebc check`) or the `--deps` file.
+std::string overrides_text(const sema::LowerOptions& lower, const std::string& name) {
+  for (auto o = lower.dep_overrides.rbegin(); o != lower.dep_overrides.rend(); ++o)
+    if (o->first == name) return fmt::format("\noverridden by `--dep {}={}`", name, o->second);
+  if (lower.deps_json_path.empty()) return {};
+  std::ifstream in(lower.deps_json_path, std::ios::binary);
+  const json deps = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (deps.is_object() && deps.contains(name) && deps[name].is_string())
+    return fmt::format("\noverridden by `{}`: `{}`", lower.deps_json_path, deps[name].get<std::string>());
+  return {};
+}
+
+std::string dep_text(const Document& doc, SyntaxIndex& index, const sema::LowerOptions& lower, const Occurrence& decl) {
   const ast::Dep* dep = dep_named_at(index.main(), decl.range);
   if (dep == nullptr) return {};
   std::string out = fmt::format("```zebedee\nDEP {} = {}\n```\n", dep->name, index.text(index.main().expr(dep->value).range));
   const ast::Sequence* seq = sequence_at(index.main(), decl.range.begin);
   const auto type = seq == nullptr ? doc.dep_types.end() : doc.dep_types.find(seq->name + "/" + dep->name);
   if (type != doc.dep_types.end()) out += fmt::format("\ntype: {}", type->second);
-  return out;
+  return out + overrides_text(lower, dep->name);
 }
 
 std::string variable_text(SyntaxIndex& index, const Occurrence& decl) {
@@ -47,8 +62,8 @@ std::string use_text(SyntaxIndex& index, const Occurrence& o) {
   return found ? fmt::format("`USE \"{}\"`: `{}`", o.name, *found) : fmt::format("`{}` is not found", o.name);
 }
 
-std::string occurrence_text(const Document& doc, SyntaxIndex& index, const BodyVocabulary& vocabulary,
-                            const Occurrence& o) {
+std::string occurrence_text(const Document& doc, SyntaxIndex& index, const HoverSources& from, const Occurrence& o) {
+  const BodyVocabulary& vocabulary = from.vocabulary;
   const Occurrence* decl = index.occurrences().declaration_of(o);
   switch (o.kind) {
     case SymbolKind::Site:
@@ -60,7 +75,7 @@ std::string occurrence_text(const Document& doc, SyntaxIndex& index, const BodyV
     case SymbolKind::Macro:
       if (const MacroDefinition* def = index.macro(o.name)) return macro_text(index, *def);
       return {};
-    case SymbolKind::Dep: return decl != nullptr ? dep_text(doc, index, *decl) : std::string();
+    case SymbolKind::Dep: return decl != nullptr ? dep_text(doc, index, from.lower, *decl) : std::string();
     case SymbolKind::Alias:
       if (const ast::Stmt* s = decl != nullptr ? alias_named_at(index.main(), decl->range) : nullptr)
         return fmt::format("```zebedee\n{}\n```\n", index.text(s->range));
@@ -97,12 +112,12 @@ std::string figures_text(const SolvedKeyPosture& k) {
   return fmt::format("IK score {:.3f} · comfort {:.3f}", k.ik_score, k.comfort);
 }
 
-json hover(const Document& doc, SyntaxIndex& index, const BodyVocabulary& vocabulary, Position at) {
+json hover(const Document& doc, SyntaxIndex& index, const HoverSources& from, Position at) {
   const std::uint32_t offset = index.lines().offset(at);
   SourceRange range;
   std::string text;
   if (const Occurrence* o = index.occurrences().at(offset)) {
-    text = occurrence_text(doc, index, vocabulary, *o);
+    text = occurrence_text(doc, index, from, *o);
     range = o->range;
   } else {
     text = key_posture_text(doc, index, offset, range);

@@ -62,7 +62,7 @@ void Server::register_requests() {
   r["textDocument/documentSymbol"] = [this](const json& p) { return document_symbols(index(document(p))); };
   r["textDocument/hover"] = [this](const json& p) {
     const Document doc = document(p);
-    return hover(doc, index(doc), vocabulary_, position_of(p));
+    return hover(doc, index(doc), {vocabulary_, toolchain_.lower}, position_of(p));
   };
   r["textDocument/definition"] = [this](const json& p) { return definition(index(document(p)), position_of(p)); };
   r["textDocument/references"] = [this](const json& p) {
