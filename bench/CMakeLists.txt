@@ -12,6 +12,5 @@ foreach(src ${bench_srcs})
   target_link_libraries(${n} PRIVATE zebc_backend benchmark::benchmark)
   target_compile_definitions(${n} PRIVATE ZEBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ZEBC_SHARED_DIR="${ZEBC_SHARED_DIR}")
 endforeach()
-# lsp_bench drives the language server's own code in process (tools/zebc/lsp_*.cpp).
-file(GLOB lsp_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/zebc/lsp_*.cpp)
-target_sources(lsp_bench PRIVATE ${lsp_srcs})
+# lsp_bench drives the language server's own code in process.
+target_link_libraries(lsp_bench PRIVATE zebc_lsp)

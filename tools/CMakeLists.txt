@@ -1,8 +1,16 @@
+# The language server's code (tools/zebc/lsp_*.cpp), a library of its own:
+# `zebc lsp` (cmd_lsp.cpp) and bench/lsp_bench drive it.
+file(GLOB lsp_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/zebc/lsp_*.cpp)
+add_library(zebc_lsp STATIC ${lsp_srcs})
+target_compile_options(zebc_lsp PRIVATE ${ZEBC_WARNINGS})
+target_link_libraries(zebc_lsp PUBLIC zebc_backend)
+
 # The zebc driver: one file per subcommand under tools/zebc/.
 file(GLOB_RECURSE zebc_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/zebc/*.cpp)
+list(REMOVE_ITEM zebc_srcs ${lsp_srcs})
 add_executable(zebc ${zebc_srcs})
 target_compile_options(zebc PRIVATE ${ZEBC_WARNINGS})
-target_link_libraries(zebc PRIVATE zebc_backend PkgConfig::HTTPLIB)
+target_link_libraries(zebc PRIVATE zebc_lsp zebc_backend PkgConfig::HTTPLIB)
 target_compile_definitions(zebc PRIVATE ZEBC_SOURCE_STDLIB="${PROJECT_SOURCE_DIR}/stdlib"
                                         ZEBC_SOURCE_VIEWER="${PROJECT_SOURCE_DIR}/tools/viewer")
 # The stdlib is found beside the binary unless --stdlib or ZEBC_STDLIB says otherwise.
