@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "frontend/sigml/non_manual.h"
+#include "frontend/source/index.h"
 #include "frontend/source/source_range.h"
 #include "ir/kinds.h"
 
@@ -62,18 +63,8 @@ struct BoneVectorRef {
 
 // ------------------------------------------------------------------ expressions
 
-struct ExprId {
-  std::uint32_t index = UINT32_MAX;
-  constexpr bool valid() const { return index != UINT32_MAX; }
-  friend constexpr bool operator==(ExprId, ExprId) = default;
-};
-
-struct ConstraintId {
-  std::uint32_t index = UINT32_MAX;  // into Sign::constraints
-  constexpr bool valid() const { return index != UINT32_MAX; }
-  friend constexpr bool operator==(ConstraintId, ConstraintId) = default;
-  friend constexpr auto operator<=>(ConstraintId, ConstraintId) = default;
-};
+using ExprId = Index<struct ExprTag>;              // into Sign::exprs
+using ConstraintId = Index<struct ConstraintTag>;  // into Sign::constraints
 
 // A constant: a number, a length in skeleton units (size words already
 // converted: small 0.5, medium 1, large 2), a unit direction, a vector.

@@ -35,18 +35,13 @@
 #include <variant>
 #include <vector>
 
+#include "frontend/source/index.h"
 #include "frontend/source/source_range.h"
 
 namespace zebc::ast {
 
-struct ExprId {
-  std::uint32_t index = 0;
-  friend constexpr bool operator==(ExprId, ExprId) = default;
-};
-struct StmtId {
-  std::uint32_t index = 0;
-  friend constexpr bool operator==(StmtId, StmtId) = default;
-};
+using ExprId = Index<struct ExprTag>;  // into File::exprs
+using StmtId = Index<struct StmtTag>;  // into File::stmts
 
 // ---------------------------------------------------------------- expressions
 
