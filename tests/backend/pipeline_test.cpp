@@ -11,6 +11,7 @@
 #include "backend/compile/solve_module.h"
 #include "backend/pipeline/compilation_unit.h"
 #include "ir/passes/lower_and_check.h"
+#include "solver_fixture.h"
 
 namespace zebc::testing {
 namespace {
@@ -27,18 +28,12 @@ const pipeline::Toolchain& toolchain() {
 }
 
 // Two signs, the second one's palm asked where no arm turns it.
-const char* kTwoSigns =
-    "SEQUENCE \"reach\"\n"
-    "  KEY_POSTURE(0) {\n"
-    "    Place @I_TIP(s) at @ST + <FWD | 3>\n"
-    "  }\n"
-    "End \"reach\"\n"
-    "SEQUENCE \"bent_back\"\n"
-    "  KEY_POSTURE(0) {\n"
-    "    Orient DIR!index(s, 1)   along\n"
-    "           -NRM!palm(s)\n"
-    "  }\n"
-    "End \"bent_back\"\n";
+const std::string kTwoSigns = std::string("SEQUENCE \"reach\"\n"
+                                          "  KEY_POSTURE(0) {\n"
+                                          "    Place @I_TIP(s) at @ST + <FWD | 3>\n"
+                                          "  }\n"
+                                          "End \"reach\"\n") +
+                              kBentBackSign;
 
 TEST(Pipeline, ThePhasesGiveWhatTheStagesGiveOneByOne) {
   pipeline::CompilationUnit unit("two.zbd", toolchain());

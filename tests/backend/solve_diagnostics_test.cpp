@@ -41,13 +41,7 @@ solver::SolverParams params() {
   return p;
 }
 
-const char* kBentBack =
-    "SEQUENCE \"bent_back\"\n"
-    "  KEY_POSTURE(0) {\n"
-    "    Orient DIR!index(s, 1)   along\n"
-    "           -NRM!palm(s)\n"
-    "  }\n"
-    "End \"bent_back\"\n";
+const char* const kBentBack = kBentBackSign;
 
 TEST(SolveDiagnostics, AJointOnItsLimitIsNamedWithTheConstraintPullingIt) {
   Lowered l;

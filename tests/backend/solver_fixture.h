@@ -14,6 +14,17 @@
 
 namespace zebc::testing {
 
+// A sign no arm meets as written, the index along the back of its own palm
+// (a joint held on its limit by the constraint), for the tests of the
+// solving diagnostics.
+inline constexpr const char* kBentBackSign =
+    "SEQUENCE \"bent_back\"\n"
+    "  KEY_POSTURE(0) {\n"
+    "    Orient DIR!index(s, 1)   along\n"
+    "           -NRM!palm(s)\n"
+    "  }\n"
+    "End \"bent_back\"\n";
+
 inline const skeleton::Model& kdl_arm() {
   static const skeleton::Model model = skeleton::load_model(std::string(ZEBC_SOURCE_DIR) + "/bench/kdl/arm9.json");
   return model;
