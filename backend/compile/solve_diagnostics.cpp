@@ -10,6 +10,7 @@
 #include "backend/compile/solve_figures.h"
 #include "backend/compile/unnatural.h"
 #include "backend/solver/collision.h"
+#include "frontend/diagnostics/messages.h"
 #include "ir/passes/names.h"
 #include "ir/passes/notes.h"
 
@@ -34,16 +35,15 @@ constexpr double kReportedCollisionCm = solver::kCapsuleErrorCm;
 bool is_place(solver::ConstraintKind k) { return k == solver::ConstraintKind::Place; }
 
 std::string residual_text(const solver::ConstraintResult& r) {
-  return is_place(r.kind) ? fmt::format("{:.2f} cm", r.residual) : fmt::format("{:.2f}\u00b0", r.residual);
+  return is_place(r.kind) ? diag::msg::LengthCm(r.residual) : diag::msg::AngleDegrees(r.residual);
 }
 
 // "1.3 cm from its target" / "12.40° off its direction".
 std::string miss_text(const solver::ConstraintResult& r) {
-  return is_place(r.kind) ? fmt::format("{} from its target", residual_text(r))
-                          : fmt::format("{} off its direction", residual_text(r));
+  return is_place(r.kind) ? diag::msg::FromItsTarget(residual_text(r)) : diag::msg::OffItsDirection(residual_text(r));
 }
 
-std::string degrees(double v) { return fmt::format("{:.1f}\u00b0", v); }
+std::string degrees(double v) { return diag::msg::JointDegrees(v); }
 
 // What one key posture's diagnostics need at hand.
 struct PostureContext {
@@ -58,26 +58,21 @@ struct PostureContext {
   std::string quote(std::size_t i) const { return quote_constraint(sources, constraint(i)); }
 };
 
-diag::Diagnostic at_constraint(diag::Code code, std::string message, const ir::Constraint& c) {
-  diag::Diagnostic d = diag::Diagnostic::make(code, std::move(message), c.range.valid() ? std::optional(c.range) : std::nullopt);
-  return d;
+// Where a diagnostic about `c` points: its range, if it has one.
+std::optional<SourceRange> at(const ir::Constraint& c) {
+  return c.range.valid() ? std::optional(c.range) : std::nullopt;
 }
 
 diag::Diagnostic out_of_reach(const PostureContext& p, std::size_t i) {
   const solver::ConstraintResult& r = p.solved.solution.constraints[i];
   const ir::Constraint& c = p.constraint(i);
-  diag::Diagnostic d = at_constraint(
-      diag::Code::TargetOutOfReach,
-      fmt::format("{} is out of reach by {:.1f} cm in {}", p.quote(i), r.out_of_reach_cm, p.where), c);
+  diag::Diagnostic d = diag::msg::OutOfReachBy(at(c), p.quote(i), r.out_of_reach_cm, p.where);
   const Reach reach = reach_of(p.model, p.solved.problem.problem, p.solved.solution, p.params, i);
   const std::string site = ir::describe(c.subject);
   if (reach.valid) {
     const std::string& root = p.model.bone_name[reach.root.index()];
-    d.note(fmt::format("the chain from `{}` to `{}` reaches {:.1f} cm; the target is {:.1f} cm from `{}`", root,
-                       site, reach.length_cm, reach.root_to_target_cm, root));
-    d.note(fmt::format("suggestion: bring the target at least {:.1f} cm closer to `{}`, or place a site of "
-                       "the body nearer to it",
-                       r.out_of_reach_cm, root));
+    d.note(diag::msg::ChainReaches(root, site, reach.length_cm, reach.root_to_target_cm, root));
+    d.note(diag::msg::BringTargetCloser(r.out_of_reach_cm, root));
   }
   ir::add_context_notes(d, c);
   return d;
@@ -86,11 +81,8 @@ diag::Diagnostic out_of_reach(const PostureContext& p, std::size_t i) {
 diag::Diagnostic approximate(const PostureContext& p, std::size_t i) {
   const solver::ConstraintResult& r = p.solved.solution.constraints[i];
   const ir::Constraint& c = p.constraint(i);
-  diag::Diagnostic d = at_constraint(
-      diag::Code::ConstraintApproximate,
-      fmt::format("{} is met only approximately in {}: score {} (acceptance {}), {}", p.quote(i), p.where,
-                  format_score(r.score, p.params.acceptance), p.params.acceptance, miss_text(r)),
-      c);
+  diag::Diagnostic d = diag::msg::MetApproximately(at(c), p.quote(i), p.where, format_score(r.score, p.params.acceptance),
+                                                   p.params.acceptance, miss_text(r));
   ir::add_context_notes(d, c);
   return d;
 }
@@ -98,7 +90,7 @@ diag::Diagnostic approximate(const PostureContext& p, std::size_t i) {
 // "its maximum (145.0°)" or "the maximum of its dynamic range (112.3°, set by `wrist_r.flexion`)".
 std::string bound_text(const skeleton::Model& model, const HeldJoint& h) {
   const char* which = h.bound == Bound::min ? "minimum" : "maximum";
-  if (!h.dynamic) return fmt::format("its {} ({})", which, degrees(h.value_deg));
+  if (!h.dynamic) return diag::msg::ItsBound(which, degrees(h.value_deg));
   std::vector<std::string> drivers;
   for (int k : model.range_of_dof[h.dof.index()]) {
     const std::string& name = model.dof(model.dynamic_ranges[static_cast<std::size_t>(k)].driver).name;
@@ -106,24 +98,19 @@ std::string bound_text(const skeleton::Model& model, const HeldJoint& h) {
   }
   std::string by;
   for (std::size_t k = 0; k < drivers.size(); ++k) by += fmt::format("{}`{}`", k ? ", " : "", drivers[k]);
-  return fmt::format("the {} of its dynamic range ({}{})", which, degrees(h.value_deg),
-                     by.empty() ? "" : ", set by " + by);
+  return diag::msg::BoundOfDynamicRange(which, degrees(h.value_deg), by.empty() ? "" : diag::msg::SetBy(by));
 }
 
 diag::Diagnostic joint_at_limit(const PostureContext& p, const HeldJoint& h) {
   const skeleton::Dof& dof = p.model.dof(h.dof);
   const std::size_t first = h.pulled_by.front();
   const ir::Constraint& c = p.constraint(first);
-  diag::Diagnostic d = at_constraint(diag::Code::JointAtLimit,
-                                     fmt::format("joint `{}` is held at {} in {}, pulled past it by {}", dof.name,
-                                                 bound_text(p.model, h), p.where, p.quote(first)),
-                                     c);
-  d.note(fmt::format("`{}`: {}; simple range {} to {}", dof.name, dof.summary.empty() ? dof.movement : dof.summary,
-                     degrees(dof.min_deg), degrees(dof.max_deg)));
+  diag::Diagnostic d = diag::msg::HeldAtBound(at(c), dof.name, bound_text(p.model, h), p.where, p.quote(first));
+  d.note(diag::msg::JointRange(dof.name, dof.summary.empty() ? dof.movement : dof.summary, degrees(dof.min_deg),
+                               degrees(dof.max_deg)));
   for (std::size_t k = 1; k < h.pulled_by.size(); ++k) {
     const ir::Constraint& other = p.constraint(h.pulled_by[k]);
-    d.note(fmt::format("also pulled past it by {}", p.quote(h.pulled_by[k])),
-           other.range.valid() ? std::optional(other.range) : std::nullopt);
+    d.note(diag::msg::AlsoPulledBy(p.quote(h.pulled_by[k])), at(other));
   }
   ir::add_context_notes(d, c);
   return d;
@@ -132,11 +119,9 @@ diag::Diagnostic joint_at_limit(const PostureContext& p, const HeldJoint& h) {
 diag::Diagnostic below_threshold(const PostureContext& p, const ir::KeyPosture& key,
                                  const std::vector<HeldJoint>& unreported) {
   const solver::Solution& s = p.solved.solution;
-  diag::Diagnostic d = diag::Diagnostic::make(
-      diag::Code::PostureBelowThreshold,
-      fmt::format("the best IK score of {} is {}, under the acceptance threshold {}", p.where,
-                  format_score(s.ik_score, p.params.acceptance), p.params.acceptance),
-      key.range.valid() ? std::optional(key.range) : std::nullopt);
+  diag::Diagnostic d =
+      diag::msg::BestScoreUnder(key.range.valid() ? std::optional(key.range) : std::nullopt, p.where,
+                                format_score(s.ik_score, p.params.acceptance), p.params.acceptance);
   // The worst constraints, lowest score first (ties in problem order).
   std::vector<std::size_t> order(s.constraints.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -149,71 +134,54 @@ diag::Diagnostic below_threshold(const PostureContext& p, const ir::KeyPosture& 
     const std::size_t i = order[k];
     const solver::ConstraintResult& r = s.constraints[i];
     const ir::Constraint& c = p.constraint(i);
-    d.note(fmt::format("{} {}: score {}, {}", k == 0 ? "worst" : "then", p.quote(i),
-                       format_score(r.score, p.params.acceptance), miss_text(r)),
-           c.range.valid() ? std::optional(c.range) : std::nullopt);
+    const std::string score = format_score(r.score, p.params.acceptance);
+    d.note(k == 0 ? diag::msg::WorstConstraint(p.quote(i), score, miss_text(r))
+                  : diag::msg::ThenConstraint(p.quote(i), score, miss_text(r)),
+           at(c));
   }
-  if (unmet > listed) d.note(fmt::format("{} more constraints are not met", unmet - listed));
-  if (unmet == 0)
-    d.note("every constraint is met on its own: the product of their scores is what falls under the threshold");
+  if (unmet > listed) d.note(diag::msg::MoreNotMet(unmet - listed));
+  if (unmet == 0) d.note(diag::msg::ProductFallsUnder());
   if (!unreported.empty()) {
     std::string names;
     for (std::size_t k = 0; k < unreported.size(); ++k)
       names += fmt::format("{}`{}`", k ? ", " : "", p.model.dof(unreported[k].dof).name);
-    d.note(fmt::format("also held at a limit by unmet constraints: {}", names));
+    d.note(diag::msg::AlsoHeldAtLimit(names));
   }
   return d;
 }
 
 diag::Diagnostic body_collision(const PostureContext& p, const ir::KeyPosture& key,
                                 const solver::CollisionResult& c) {
-  diag::Diagnostic d = diag::Diagnostic::make(
-      diag::Code::BodyCollision,
-      fmt::format("`{}` and `{}` interpenetrate by {:.1f} cm in {}", c.first, c.second, c.depth_cm, p.where),
-      key.range.valid() ? std::optional(key.range) : std::nullopt);
-  d.note(fmt::format("the body is approximated by capsules (docs/solver.md, \"Collisions\"); overlaps up to "
-                     "{:.1f} cm beyond the soft tissue's {:.1f} cm are not reported, nor the contacts a `Place` "
-                     "on the body asks for",
-                     kReportedCollisionCm, solver::kSoftTissueCm));
-  d.note(fmt::format("suggestion: move the targets that bring `{}` and `{}` together out of the body, or check "
-                     "the sides (`s`, `w`) of the sites placed",
-                     c.first, c.second));
+  diag::Diagnostic d = diag::msg::Interpenetrate(key.range.valid() ? std::optional(key.range) : std::nullopt, c.first,
+                                                 c.second, c.depth_cm, p.where);
+  d.note(diag::msg::CapsuleApproximation(kReportedCollisionCm, solver::kSoftTissueCm));
+  d.note(diag::msg::MoveTargetsOutOfBody(c.first, c.second));
   return d;
 }
 
 // Z0607: what the description forces on the signer, and by how much.
-std::string unnatural_message(const PostureContext& p, const Unnatural& u) {
+diag::Diagnostic unnatural_message(const PostureContext& p, const Unnatural& u, std::optional<SourceRange> at) {
   const std::string forced = u.constraint >= 0 ? p.quote(static_cast<std::size_t>(u.constraint)) : "";
   switch (u.kind) {
     case UnnaturalKind::trunk:
-      if (u.constraint < 0)
-        return fmt::format("the trunk bends and twists by {} in {}: with the trunk upright the arms pass through the "
-                           "body", degrees(u.amount), p.where);
-      return fmt::format("the trunk bends and twists by {} in {} to meet {}, which the arms alone miss by {}",
-                         degrees(u.amount), p.where, forced,
-                         is_place(p.solved.problem.problem.constraints[static_cast<std::size_t>(u.constraint)].kind)
-                             ? fmt::format("{:.1f} cm", u.upright_residual)
-                             : degrees(u.upright_residual));
-    case UnnaturalKind::elbow_up:
-      return fmt::format("the elbow rises {:.1f} cm above its shoulder in {}, the hand below the head, to meet {}",
-                         u.amount, p.where, forced);
-    case UnnaturalKind::at_limit:
-      return fmt::format("joint `{}` is held at its {} ({}) in {} to meet {}", p.model.dof(u.dof).name,
-                         u.at_max ? "maximum" : "minimum", degrees(u.amount), p.where, forced);
+      if (u.constraint < 0) return diag::msg::TrunkBendsArmsThroughBody(at, degrees(u.amount), p.where);
+      return diag::msg::TrunkBendsToMeet(
+          at, degrees(u.amount), p.where, forced,
+          is_place(p.solved.problem.problem.constraints[static_cast<std::size_t>(u.constraint)].kind)
+              ? diag::msg::ResidualCm(u.upright_residual)
+              : degrees(u.upright_residual));
+    case UnnaturalKind::elbow_up: return diag::msg::ElbowRises(at, u.amount, p.where, forced);
+    case UnnaturalKind::at_limit: break;
   }
-  return {};
+  return diag::msg::JointHeldAtStop(at, p.model.dof(u.dof).name, u.at_max ? "maximum" : "minimum", degrees(u.amount),
+                                    p.where, forced);
 }
 
 diag::Diagnostic unnatural_posture(const PostureContext& p, const ir::KeyPosture& key, const Unnatural& u) {
   const bool at = u.constraint >= 0 && static_cast<std::size_t>(u.constraint) < p.solved.problem.ids.size();
   const SourceRange range = at ? p.constraint(static_cast<std::size_t>(u.constraint)).range : key.range;
-  diag::Diagnostic d = diag::Diagnostic::make(diag::Code::UnnaturalPosture, unnatural_message(p, u),
-                                              range.valid() ? std::optional(range) : std::nullopt);
-  d.note(u.kind == UnnaturalKind::trunk
-             ? "suggestion: bring the target nearer the signer, in front of the body, so that the arm reaches it "
-               "with the trunk upright"
-             : "suggestion: describe the sign as it is made: a signer keeps the elbow low and the joints away "
-               "from their stops (a nearer target, the orientation the hand takes there)");
+  diag::Diagnostic d = unnatural_message(p, u, range.valid() ? std::optional(range) : std::nullopt);
+  d.note(u.kind == UnnaturalKind::trunk ? diag::msg::KeepTrunkUpright() : diag::msg::DescribeAsMade());
   if (at) ir::add_context_notes(d, p.constraint(static_cast<std::size_t>(u.constraint)));
   return d;
 }
@@ -275,11 +243,7 @@ std::vector<diag::Diagnostic> sign_diagnostics(const skeleton::Model& model, con
     PostureContext p{model, sign, kp, params, sources, ir::posture_label(sign, kp.key_posture)};
     for (const solver::IrMappingError& e : kp.problem.errors) {
       const ir::Constraint& c = sign.constraint(e.constraint);
-      diag::Diagnostic d = at_constraint(
-          diag::Code::ConstraintNotSolvable,
-          fmt::format("{} cannot be solved: {}; it was left out of {}", quote_constraint(sources, c), e.message,
-                      p.where),
-          c);
+      diag::Diagnostic d = diag::msg::LeftOut(at(c), quote_constraint(sources, c), e.message, p.where);
       ir::add_context_notes(d, c);
       out.push_back(std::move(d));
     }
@@ -310,7 +274,8 @@ std::vector<diag::Diagnostic> sign_diagnostics(const skeleton::Model& model, con
       } else if (!on_stop) {
         on_stop = unnatural_posture(p, key, u);
       } else {
-        on_stop->note("also: " + unnatural_message(p, u));
+        on_stop->note(diag::msg::AlsoUnnatural(unnatural_message(p, u, std::nullopt).message));
+
       }
     }
     if (on_stop) out.push_back(std::move(*on_stop));

@@ -10,7 +10,21 @@ namespace {
 constexpr CodeInfo kCatalogue[] = {
 #define ZEBC_DIAGNOSTIC(name, code, severity, summary, explanation) \
   {Code::name, #name, code, Severity::severity, summary, explanation},
+#define ZEBC_MESSAGE(name, code, format, ...)
+#define ZEBC_NOTE(name, code, format, ...)
 #include "frontend/diagnostics/catalogue.def"
+#undef ZEBC_NOTE
+#undef ZEBC_MESSAGE
+#undef ZEBC_DIAGNOSTIC
+};
+
+constexpr WordsInfo kWords[] = {
+#define ZEBC_DIAGNOSTIC(name, code, severity, summary, explanation)
+#define ZEBC_MESSAGE(name, code, format, ...) {#name, Code::code, false, format},
+#define ZEBC_NOTE(name, code, format, ...) {#name, Code::code, true, format},
+#include "frontend/diagnostics/catalogue.def"
+#undef ZEBC_NOTE
+#undef ZEBC_MESSAGE
 #undef ZEBC_DIAGNOSTIC
 };
 
@@ -37,6 +51,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::span<const CodeInfo> catalogue() { return kCatalogue; }
+
+std::span<const WordsInfo> words() { return kWords; }
 
 const CodeInfo& info(Code code) { return kCatalogue[static_cast<std::size_t>(code)]; }
 

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "frontend/diagnostics/messages.h"
 #include "frontend/parse/parser.h"
 #include "frontend/source/stdlib_name.h"
 
@@ -106,22 +107,18 @@ class Loader {
     if (is_file(relative)) found = canonical_path(shown = relative);
     else if (is_file(in_stdlib)) found = canonical_path(shown = in_stdlib);
     if (found.empty()) {
-      auto d = diag::Diagnostic::make(diag::Code::UseNotFound,
-                                      fmt::format("cannot find `{}` used here", use.path), use.path_range);
-      d.note(fmt::format("looked for `{}` and `{}`", relative.string(), shown_name(in_stdlib.string())));
+      auto d = diag::msg::UseNotFoundHere(use.path_range, use.path);
+      d.note(diag::msg::LookedForPaths(relative.string(), shown_name(in_stdlib.string())));
       diags_.report(std::move(d));
       return;
     }
     stack_.back().use = use.range;
     auto active = std::find_if(stack_.begin(), stack_.end(), [&](const Active& a) { return a.path == found; });
     if (active != stack_.end()) {
-      auto d = diag::Diagnostic::make(
-          diag::Code::UseCycle,
-          fmt::format("`USE` of `{}` closes a cycle", fs::path(found).filename().string()), use.range);
+      auto d = diag::msg::UseClosesCycle(use.range, fs::path(found).filename().string());
       for (auto it = active; it != stack_.end(); ++it) {
         std::string next = it + 1 == stack_.end() ? found : (it + 1)->path;
-        d.note(fmt::format("`{}` uses `{}` here", fs::path(it->path).filename().string(),
-                           fs::path(next).filename().string()),
+        d.note(diag::msg::FileUsesFileHere(fs::path(it->path).filename().string(), fs::path(next).filename().string()),
                it->use);
       }
       diags_.report(std::move(d));
@@ -130,9 +127,7 @@ class Loader {
     if (done_.count(found) != 0 || found == deferred_) return;  // the main file comes last anyway
     LoadResult r = sources_.load_file(shown.string());
     if (!r.file) {
-      diags_.report(diag::Diagnostic::make(diag::Code::UseNotFound,
-                                           fmt::format("cannot read `{}`: {}", use.path, r.error->reason),
-                                           use.path_range));
+      diags_.report(diag::msg::UsedFileUnreadable(use.path_range, use.path, r.error->reason));
       return;
     }
     name_for_display(*r.file);
@@ -175,9 +170,7 @@ std::optional<Program> load_program(FileId main, const std::string& stdlib_dir, 
                                     diag::DiagnosticEngine& diags) {
   std::error_code ec;
   if (stdlib_dir.empty() || !fs::is_directory(stdlib_dir, ec)) {
-    diags.report(diag::Diagnostic::make(
-        diag::Code::StdlibUnavailable,
-        fmt::format("standard library directory `{}` not found", stdlib_dir)));
+    diags.report(diag::msg::StdlibDirectoryNotFound(std::nullopt, stdlib_dir));
     return std::nullopt;
   }
   std::vector<fs::path> prelude;
@@ -194,8 +187,8 @@ std::optional<Program> load_program(FileId main, const std::string& stdlib_dir, 
     if (loader.claimed(path) || path == main_path) continue;
     LoadResult r = sources.load_file(p.string());
     if (!r.file) {
-      diags.report(diag::Diagnostic::make(diag::Code::StdlibUnavailable,
-                                          fmt::format("cannot read `{}`: {}", p.string(), r.error->reason)));
+      diags.report(diag::msg::StdlibFileUnreadable(std::nullopt, p.string(), r.error->reason));
+
       return std::nullopt;
     }
     loader.name_for_display(*r.file);

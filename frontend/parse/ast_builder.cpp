@@ -236,9 +236,8 @@ class Builder {
   }
 
   void late_declaration(SourceRange at, const char* what) {
-    auto d = diag::Diagnostic::make(diag::Code::DeclarationAfterTimeline,
-                                    fmt::format("{} declared after the timeline started", what), at);
-    d.note("declarations go before the first `KEY_POSTURE`");
+    auto d = diag::msg::DeclaredAfterTimeline(at, what);
+    d.note(diag::msg::DeclarationsGoFirst());
     r_.report(std::move(d));
   }
 
@@ -326,23 +325,18 @@ class Builder {
   }
 
   void not_allowed(SourceRange at, const char* what, Block block) {
-    std::string msg = block == Block::Transition
-                          ? fmt::format("{} is not allowed in a `TRANSITION`", what)
-                          : fmt::format("{} is only allowed in a `TRANSITION`, not in a `KEY_POSTURE`", what);
-    auto d = diag::Diagnostic::make(diag::Code::StatementNotAllowedHere, std::move(msg), at);
-    d.note(block == Block::Transition ? "a transition holds `Accel`, `Arc`, macro calls and `For`"
-                                      : "a key posture holds `Place`, `Orient`, macro calls, `For` and aliases");
+    auto d = block == Block::Transition ? diag::msg::NotAllowedInTransition(at, what)
+                                        : diag::msg::OnlyInTransition(at, what);
+    d.note(block == Block::Transition ? diag::msg::TransitionHolds() : diag::msg::KeyPostureHolds());
     r_.report(std::move(d));
   }
 
   // A section label is parsed anywhere a statement is, to say where it goes.
   void misplaced_label(P::LabelStmtContext* l, SourceRange at, Block block, bool top_of_key_posture) {
     bool keep = l->sectionLabel() && l->sectionLabel()->KEEP();
-    auto d = diag::Diagnostic::make(diag::Code::LabelOutsideKeyPosture,
-                                    fmt::format("section label `{}:` outside a key posture", keep ? "KEEP" : "HERE"), at);
-    d.note(top_of_key_posture || block != Block::KeyPosture
-               ? "`KEEP:` and `HERE:` go directly inside `KEY_POSTURE(...) { ... }`"
-               : "a label cannot be inside a `For`; put the `For` under the label");
+    auto d = diag::msg::LabelOutside(at, keep ? "KEEP" : "HERE");
+    d.note(top_of_key_posture || block != Block::KeyPosture ? diag::msg::LabelsGoInKeyPosture()
+                                                            : diag::msg::LabelNotInFor());
     r_.report(std::move(d));
   }
 
@@ -440,10 +434,7 @@ class Builder {
     SourceRange at = file_.expr(id).range;
     if (!reported_depth_) {
       reported_depth_ = true;
-      r_.report(diag::Diagnostic::make(
-          diag::Code::NestingTooDeep,
-          fmt::format("expression nests deeper than {} levels (a chain of {} operators)", max_depth_, depth(id) - 1),
-          r_.range(at.begin, at.begin + 1)));
+      r_.report(diag::msg::ExpressionTooDeep(r_.range(at.begin, at.begin + 1), max_depth_, depth(id) - 1));
     }
     return add(at, ast::ErrorExpr{}, 1);
   }
@@ -522,10 +513,9 @@ class Builder {
     std::vector<ast::ExprId> xs;
     for (auto* e : c->expr()) xs.push_back(expr(e, at.end));
     if (xs.size() != 3 && c->GT() != nullptr && c->exception == nullptr) {
-      auto d = diag::Diagnostic::make(
-          diag::Code::VectorArity,
-          fmt::format("vector has {} component{}, expected 3", xs.size(), xs.size() == 1 ? "" : "s"), at);
-      d.note("write `<x, y, z>`, or `<V | L>` for V scaled to length L");
+      auto d = diag::msg::VectorComponents(at, xs.size(), xs.size() == 1 ? "" : "s");
+      d.note(diag::msg::WriteVector());
+
       r_.report(std::move(d));
     }
     while (xs.size() < 3) xs.push_back(error_expr(at.end));

@@ -14,6 +14,7 @@
 #include "frontend/parse/antlr.h"
 #include "frontend/ast/ast.h"
 #include "frontend/diagnostics/engine.h"
+#include "frontend/diagnostics/messages.h"
 #include "frontend/parse/parser.h"
 #include "frontend/source/source_manager.h"
 

@@ -25,12 +25,9 @@ void report_invalid_utf8(Reporter& r) {
   for (std::size_t i = utf8::first_invalid(text); i < text.size(); i = utf8::first_invalid(text, i)) {
     std::size_t end = i + 1;
     while (end < text.size() && utf8::sequence_length(text, end) == 0) ++end;
-    auto d = diag::Diagnostic::make(
-        diag::Code::InvalidUtf8,
-        end - i == 1 ? fmt::format("invalid UTF-8 byte 0x{:02X}", static_cast<unsigned char>(text[i]))
-                     : fmt::format("{} bytes of invalid UTF-8", end - i),
-        r.range(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(end)));
-    r.report(std::move(d));
+    const SourceRange at = r.range(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(end));
+    r.report(end - i == 1 ? diag::msg::InvalidUtf8Byte(at, static_cast<unsigned char>(text[i]))
+                          : diag::msg::InvalidUtf8Bytes(at, end - i));
     i = end;
   }
 }
@@ -56,17 +53,14 @@ std::size_t report_bad_characters(std::vector<std::unique_ptr<antlr4::Token>>& r
     else
       shown += static_cast<char>(c);
   }
-  auto d = diag::Diagnostic::make(
-      diag::Code::BadCharacter,
-      fmt::format("unexpected character{} `{}`", utf8::count_chars(chars) > 1 ? "s" : "", excerpt(shown)), all);
+  auto d = diag::msg::UnexpectedCharacters(all, utf8::count_chars(chars) > 1 ? "s" : "", excerpt(shown));
   if (chars == "@" || chars == "#" || chars == "$") {
-    d.note(fmt::format("`{}` must be followed by a name, as in `{}`", chars,
-                       chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
+    d.note(diag::msg::SigilNeedsName(chars, chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
     auto* token = static_cast<antlr4::CommonToken*>(raw[j].get());
     token->setType(chars == "@" ? ZebedeeLexer::SITE : chars == "#" ? ZebedeeLexer::MACRO_CALL : ZebedeeLexer::VAR);
     out.push_back(std::move(raw[j]));
   } else if (chars == ";")
-    d.fixit({diag::FixIt::Kind::Remove, all, "", "statements need no `;`: remove it"});
+    d.fixit({diag::FixIt::Kind::Remove, all, "", diag::msg::NoSemicolons()});
   r.report(std::move(d));
   return j;
 }
@@ -79,20 +73,19 @@ void report_bad_token(std::unique_ptr<antlr4::Token>& t, Reporter& r, std::optio
   const std::string_view tok = r.text().substr(range.begin, range.size());
   auto* token = static_cast<antlr4::CommonToken*>(t.get());
   if (t->getType() == ZebedeeLexer::BAD_NUMBER) {
-    r.report(diag::Diagnostic::make(diag::Code::BadNumber, fmt::format("bad number `{}`", excerpt(tok)), range));
+    r.report(diag::msg::BadNumberText(range, excerpt(tok)));
     token->setType(ZebedeeLexer::NUMBER);
     out.push_back(std::move(t));
   } else if (t->getType() == ZebedeeLexer::UNTERMINATED_STRING) {
-    auto d = diag::Diagnostic::make(diag::Code::UnterminatedString, "unterminated string", range);
-    d.note("a string must end with `\"` on the line where it starts");
-    d.fixit({diag::FixIt::Kind::Insert, r.range(range.end, range.end), "\"", "insert `\"`"});
+    auto d = diag::msg::StringUnterminated(range);
+    d.note(diag::msg::StringEndsOnItsLine());
+    d.fixit({diag::FixIt::Kind::Insert, r.range(range.end, range.end), "\"", diag::msg::InsertQuote()});
     r.report(std::move(d));
     token->setType(ZebedeeLexer::STRING);
     out.push_back(std::move(t));
   } else {  // UNCLOSED_COMMENT
-    auto d = diag::Diagnostic::make(diag::Code::UnclosedComment, "unclosed block comment",
-                                    r.range(range.begin, range.begin + 2));
-    d.note("the comment runs to the end of the file; close it with `*/`");
+    auto d = diag::msg::CommentUnclosed(r.range(range.begin, range.begin + 2));
+    d.note(diag::msg::CommentRunsToEnd());
     unclosed_comment = range.begin;
     r.report(std::move(d));
   }
@@ -151,9 +144,8 @@ bool check_depth(const std::vector<std::unique_ptr<antlr4::Token>>& tokens, std:
     }
     minus_run = type == ZebedeeLexer::MINUS ? minus_run + 1 : 0;
     if (depth + minus_run > max_depth) {
-      r.report(diag::Diagnostic::make(
-          diag::Code::NestingTooDeep,
-          fmt::format("nesting deeper than {} levels; the file is not parsed", max_depth), r.range(t.get())));
+      r.report(diag::msg::FileNestsTooDeep(r.range(t.get()), max_depth));
+
       return false;
     }
   }

@@ -49,7 +49,7 @@ std::optional<ast::ExprId> the_expression(const ast::File& ast, detail::Reporter
              std::holds_alternative<ast::Dep>(seq->decls[0].node);
   if (one) return std::get<ast::Dep>(seq->decls[0].node).value;
   if (reporter.errors() == 0)
-    reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected one expression, found more text", whole));
+    reporter.report(diag::msg::ExpectedOneExpression(whole));
   return std::nullopt;
 }
 
@@ -68,8 +68,7 @@ ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail:
   std::optional<std::uint32_t> unclosed_comment;
   auto body = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
   if (body.empty()) {
-    reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
-                                           SourceRange{file, 0, size}));
+    reporter.report(diag::msg::ExpectedAnExpression(SourceRange{file, 0, size}));
     return out;
   }
   if (!check_depth(body, options.max_depth, reporter)) return out;
@@ -111,8 +110,8 @@ ParsedExpression parse_expression(const SourceManager& sources, FileId file, dia
   } catch (const std::exception& e) {
     // Not the text's fault: an internal error (Z0005), as in parse_file.
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::InternalError, fmt::format("the parser gave up: {}", e.what()),
-                                        SourceRange{file, 0, size}));
+    diags.report(diag::msg::ParserGaveUpWith(SourceRange{file, 0, size}, e.what()));
+
   }
   ParsedExpression failed;
   failed.file.file = file;

@@ -30,9 +30,7 @@ void Reporter::flush() {
   for (auto& d : pending_) diags_.report(std::move(d));
   pending_.clear();
   if (too_many_) {
-    diags_.report(diag::Diagnostic::make(
-        diag::Code::TooManyErrors,
-        fmt::format("too many errors in `{}`, stopped after {}", sm_.display_name(file_), max_errors_)));
+    diags_.report(diag::msg::TooManyErrorsIn(std::nullopt, sm_.display_name(file_), max_errors_));
     too_many_ = false;
   }
 }
@@ -174,9 +172,10 @@ ast::File parse_file(const SourceManager& sources, FileId file, diag::Diagnostic
   ast::File empty;
   empty.file = file;
   empty.range = {file, 0, size};
-  auto internal = [&](std::string message) {
+  // `internal` is one of the InternalError messages, to report at the file's start.
+  auto internal = [&](const auto& message, auto... args) {
     reporter.flush();
-    diags.report(diag::Diagnostic::make(diag::Code::InternalError, std::move(message), SourceRange{file, 0, 0}));
+    diags.report(message(SourceRange{file, 0, 0}, args...));
     return empty;
   };
   // One ANTLR parse at a time (internal.h). Parsing is a small part of a
@@ -190,12 +189,13 @@ ast::File parse_file(const SourceManager& sources, FileId file, diag::Diagnostic
     reporter.flush();
     return empty;
   } catch (const std::bad_alloc&) {
-    return internal("out of memory while parsing this file");
+    return internal(diag::msg::OutOfMemoryParsing);
   } catch (const std::exception& e) {
     // An ANTLR failure we did not foresee: still a diagnostic, not a crash.
-    return internal(fmt::format("the parser gave up: {}", e.what()));
+    return internal(diag::msg::ParserGaveUpWith, std::string_view(e.what()));
   } catch (...) {
-    return internal("the parser gave up on this file");
+    return internal(diag::msg::ParserGaveUp);
+
   }
 }
 

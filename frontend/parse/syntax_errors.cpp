@@ -206,10 +206,8 @@ void ErrorStrategy::expected_but_found(antlr4::Parser* p, antlr4::Token* found,
     for (auto* c = ctx; c; c = dynamic_cast<antlr4::ParserRuleContext*>(c->parent))
       if (dynamic_cast<P::KeyPostureContext*>(c)) in_kp = true;
     if (!in_kp) {
-      auto d = diag::Diagnostic::make(
-          diag::Code::LabelOutsideKeyPosture,
-          fmt::format("section label `{}:` outside a key posture", type == P::KEEP ? "KEEP" : "HERE"), at);
-      d.note("`KEEP:` and `HERE:` go directly inside `KEY_POSTURE(...) { ... }`");
+      auto d = diag::msg::LabelOutside(at, type == P::KEEP ? "KEEP" : "HERE");
+      d.note(diag::msg::LabelsGoInKeyPosture());
       reporter_.report(std::move(d));
       return;
     }
@@ -218,20 +216,15 @@ void ErrorStrategy::expected_but_found(antlr4::Parser* p, antlr4::Token* found,
   if (ends_something(type)) {
     for (const Opener& o : open_constructs(ctx)) {
       if (!expected.contains(static_cast<std::size_t>(o.closer))) continue;
-      auto d = diag::Diagnostic::make(diag::Code::UnclosedBlock,
-                                      fmt::format("expected {} to close `{}`, found {}", token_kind_name(o.closer),
-                                                  o.name, found_text(found, text)),
-                                      at);
-      d.note(fmt::format("`{}` started here", o.name), reporter_.range(o.token, at.begin));
+      auto d = diag::msg::ExpectedToClose(at, token_kind_name(o.closer), o.name, found_text(found, text));
+      d.note(diag::msg::StartedHere(o.name), reporter_.range(o.token, at.begin));
       reporter_.report(std::move(d));
       return;
     }
   }
-  auto d = diag::Diagnostic::make(
-      diag::Code::UnexpectedToken,
-      fmt::format("expected {}, found {}", describe(expected), found_text(found, text)), at);
+  auto d = diag::msg::ExpectedFound(at, describe(expected), found_text(found, text));
   if (type == P::STRING && !expected.contains(static_cast<std::size_t>(P::STRING)))
-    d.note("only the `End` of a `SEQUENCE` takes the sign's name; strings are not expressions");
+    d.note(diag::msg::StringsAreNotExpressions());
   reporter_.report(std::move(d));
 }
 
@@ -267,12 +260,9 @@ void ErrorStrategy::reportUnwantedToken(antlr4::Parser* p) {
     expected_but_found(p, t, expected, p->getContext());
     return;
   }
-  auto d = diag::Diagnostic::make(diag::Code::UnexpectedToken,
-                                  fmt::format("unexpected {}, expected {}", found_text(t, reporter_.text()),
-                                              describe(expected)),
-                                  at);
-  if (type == P::STRING) d.note("only the `End` of a `SEQUENCE` takes the sign's name; strings are not expressions");
-  d.fixit({diag::FixIt::Kind::Remove, at, "", "remove it"});
+  auto d = diag::msg::UnexpectedExpected(at, found_text(t, reporter_.text()), describe(expected));
+  if (type == P::STRING) d.note(diag::msg::StringsAreNotExpressions());
+  d.fixit({diag::FixIt::Kind::Remove, at, "", diag::msg::RemoveIt()});
   reporter_.report(std::move(d));
 }
 
@@ -291,15 +281,14 @@ void ErrorStrategy::reportMissingToken(antlr4::Parser* p) {
     }
   }
   SourceRange at = token_range(t);
-  auto d = diag::Diagnostic::make(
-      diag::Code::UnexpectedToken,
-      fmt::format("expected {}, found {}", describe(expected), found_text(t, reporter_.text())), at);
+  auto d = diag::msg::ExpectedFound(at, describe(expected), found_text(t, reporter_.text()));
   if (expected.size() == 1) {
     std::size_t want = static_cast<std::size_t>(expected.getMinElement());
     std::string lit = token_kind_name(want);
     if (lit.size() > 2 && lit.front() == '`')
       d.fixit({diag::FixIt::Kind::Insert, reporter_.range(at.begin, at.begin), lit.substr(1, lit.size() - 2) + " ",
-               fmt::format("insert {}", lit)});
+               diag::msg::InsertToken(lit)});
+
   }
   reporter_.report(std::move(d));
 }

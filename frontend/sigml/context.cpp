@@ -46,8 +46,7 @@ bool Translator::first_report(pugi::xml_node e, std::string_view attribute) {
 void Translator::unsupported(pugi::xml_node e, std::string_view attribute, std::string what) {
   if (!first_report(e, attribute)) return;
   const SourceRange at = attribute.empty() ? element_range(e) : attribute_range(e, attribute);
-  diags_.report(diag::Diagnostic::make(diag::Code::SigmlNotTranslated,
-                                       fmt::format("{} is not translated; the sign is written without it", what), at));
+  diags_.report(diag::msg::NotTranslated(at, what));
   sign_->missing.push_back(what);
   sign_->coverage = Coverage::Partial;
 }
@@ -55,10 +54,8 @@ void Translator::unsupported(pugi::xml_node e, std::string_view attribute, std::
 void Translator::invalid_value(pugi::xml_node e, std::string_view attribute, std::string_view expected) {
   if (!first_report(e, attribute)) return;
   const std::string value = e.attribute(std::string(attribute).c_str()).value();
-  auto d = diag::Diagnostic::make(diag::Code::SigmlInvalidValue,
-                                  fmt::format("`{}=\"{}\"` is not a value of `{}`", attribute, value, e.name()),
-                                  attribute_range(e, attribute));
-  d.note(fmt::format("`{}` takes {}", attribute, expected));
+  auto d = diag::msg::NotAValueOf(attribute_range(e, attribute), attribute, value, e.name());
+  d.note(diag::msg::AttributeTakes(attribute, expected));
   diags_.report(std::move(d));
   sign_->missing.push_back(fmt::format("value `{}=\"{}\"`", attribute, value));
   sign_->coverage = Coverage::Partial;
@@ -66,25 +63,19 @@ void Translator::invalid_value(pugi::xml_node e, std::string_view attribute, std
 
 void Translator::missing_attribute(pugi::xml_node e, std::string_view attribute) {
   if (!first_report(e, attribute)) return;
-  diags_.report(diag::Diagnostic::make(diag::Code::SigmlInvalidValue,
-                                       fmt::format("`{}` has no `{}`; it is left out", e.name(), attribute),
-                                       element_range(e)));
+  diags_.report(diag::msg::AttributeMissing(element_range(e), e.name(), attribute));
   sign_->missing.push_back(fmt::format("`{}` without `{}`", e.name(), attribute));
   sign_->coverage = Coverage::Partial;
 }
 
 void Translator::unknown_element(pugi::xml_node e, std::string_view parent_kind) {
-  auto d = diag::Diagnostic::make(diag::Code::SigmlUnknownElement,
-                                  fmt::format("`<{}>` is not a SiGML element of {}; it is left out", e.name(), parent_kind),
-                                  element_range(e));
-  diags_.report(std::move(d));
+  diags_.report(diag::msg::NotAnElementOf(element_range(e), e.name(), parent_kind));
   sign_->missing.push_back(fmt::format("element `{}`", e.name()));
   sign_->coverage = Coverage::Partial;
 }
 
-void Translator::contradiction(pugi::xml_node e, std::string message, std::string note) {
-  auto d = diag::Diagnostic::make(diag::Code::SigmlContradiction, std::move(message), element_range(e));
-  d.note(std::move(note));
+void Translator::contradiction(pugi::xml_node e, diag::Diagnostic d) {
+  d.range = element_range(e);
   diags_.report(std::move(d));
   sign_->missing.push_back(fmt::format("contradiction in `{}`", e.name()));
   sign_->coverage = Coverage::Partial;
@@ -99,13 +90,12 @@ void Translator::check_attributes(pugi::xml_node e, const std::vector<std::strin
       continue;
     }
     if (std::find(known.begin(), known.end(), name) != known.end() || !first_report(e, name)) continue;
-    auto d = diag::Diagnostic::make(diag::Code::SigmlUnknownAttribute,
-                                    fmt::format("`{}` is not an attribute of `{}`; it is ignored", name, e.name()),
-                                    attribute_range(e, name));
+    auto d = diag::msg::NotAnAttributeOf(attribute_range(e, name), name, e.name());
     std::vector<std::string_view> all(known.begin(), known.end());
     all.insert(all.end(), not_translated.begin(), not_translated.end());
-    d.note(all.empty() ? fmt::format("`{}` takes no attribute", e.name())
-                       : fmt::format("`{}` takes {}", e.name(), fmt::join(all, ", ")));
+    d.note(all.empty() ? diag::msg::ElementTakesNoAttribute(e.name())
+                       : diag::msg::ElementTakesAttributes(e.name(), fmt::format("{}", fmt::join(all, ", "))));
+
     diags_.report(std::move(d));
     sign_->missing.push_back(fmt::format("attribute `{}`", name));
     sign_->coverage = Coverage::Partial;

@@ -25,17 +25,14 @@ bool read_document(const SourceManager& sources, FileId file, pugi::xml_document
   const std::string_view text = sources.contents(file);
   const pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (r) return true;
-  diags.report(diag::Diagnostic::make(diag::Code::SigmlMalformed,
-                                      fmt::format("the file is not well-formed XML: {}", r.description()),
-                                      point_at(file, r.offset, text.size())));
+  diags.report(diag::msg::NotWellFormedXml(point_at(file, r.offset, text.size()), r.description()));
   return false;
 }
 
-void not_gestural(const SourceManager& sources, FileId file, pugi::xml_node at, std::string message,
-                  diag::DiagnosticEngine& diags) {
+// Where a diagnostic about element `at` (or the file, for none) points.
+SourceRange element_point(const SourceManager& sources, FileId file, pugi::xml_node at) {
   const std::ptrdiff_t offset = at ? at.offset_debug() - 1 : 0;
-  diags.report(diag::Diagnostic::make(diag::Code::SigmlNotGestural, std::move(message),
-                                      point_at(file, offset, sources.contents(file).size())));
+  return point_at(file, offset, sources.contents(file).size());
 }
 
 std::vector<std::string_view> lines_of(std::string_view text) {
@@ -77,11 +74,7 @@ void lay_out(ImportedSign& sign, diag::DiagnosticEngine& diags) {
     sign.zebedee = r.text;
     return;
   }
-  auto d = diag::Diagnostic::make(diag::Code::InternalError,
-                                  fmt::format("the translation of `{}` is not valid Zebedee (an importer bug){}",
-                                              sign.gloss, r.error.empty() ? "" : ": " + r.error),
-                                  sign.range);
-  diags.report(std::move(d));
+  diags.report(diag::msg::TranslationInvalid(sign.range, sign.gloss, r.error.empty() ? "" : ": " + r.error));
   sign.coverage = Coverage::None;
   sign.zebedee.clear();
 }
@@ -139,7 +132,7 @@ ImportedFile import_file(const SourceManager& sources, FileId file, diag::Diagno
   }
   const pugi::xml_node root = doc.document_element();
   if (std::string_view(root.name()) != "sigml") {
-    not_gestural(sources, file, root, fmt::format("the root element is `<{}>`, not `<sigml>`", root.name()), diags);
+    diags.report(diag::msg::RootNotSigml(element_point(sources, file, root), root.name()));
     out.malformed = true;
     return out;
   }
@@ -147,9 +140,7 @@ ImportedFile import_file(const SourceManager& sources, FileId file, diag::Diagno
   for (pugi::xml_node sign : root.children()) {
     if (sign.type() != pugi::node_element) continue;
     if (std::string_view(sign.name()) != "hamgestural_sign") {
-      not_gestural(sources, file, sign,
-                   fmt::format("`<{}>` is not a gestural sign (`<hamgestural_sign>`); it is left out", sign.name()),
-                   diags);
+      diags.report(diag::msg::NotAGesturalSign(element_point(sources, file, sign), sign.name()));
       continue;
     }
     ImportedSign imported = translator.translate(sign);
@@ -157,7 +148,8 @@ ImportedFile import_file(const SourceManager& sources, FileId file, diag::Diagno
     out.signs.push_back(std::move(imported));
   }
   if (out.signs.empty()) {
-    not_gestural(sources, file, root, "the file holds no `<hamgestural_sign>`", diags);
+    diags.report(diag::msg::NoGesturalSign(element_point(sources, file, root)));
+
     out.malformed = true;
   }
   return out;

@@ -125,10 +125,9 @@ struct HandconfigReader {
       t.invalid_value(e, "second_palmor", "a palm orientation that is not the opposite of `palmor`");
     if (!p) return std::nullopt;
     if (p->x == 0 && p->y == 0) {
-      t.contradiction(e,
-                      fmt::format("`palmor=\"{}\"` faces along the extended fingers", value("palmor")),
-                      "HamNoSys gives the palm orientation as if the fingers pointed out, so it faces up, down, "
-                      "left, right or between them (u, d, l, r, ul, ur, dl, dr); `o` and `i` are along the fingers");
+      t.contradiction(e, diag::msg::PalmFacesAlongFingers(std::nullopt, value("palmor"))
+                             .note(diag::msg::PalmorIsAsIfFingersOut()));
+
       return std::nullopt;
     }
     if (p->z != 0)

@@ -51,11 +51,7 @@ void Translator::nonmanual(pugi::xml_node n) {
   }
   if (features.empty()) return;
   sign_->non_manual = std::move(features);
-  auto d = diag::Diagnostic::make(diag::Code::SigmlNonManual,
-                                  fmt::format("the non-manual features of `{}` are kept as a comment, not animated",
-                                              sign_->gloss),
-                                  element_range(n));
-  diags_.report(std::move(d));
+  diags_.report(diag::msg::NonManualKeptAsComment(element_range(n), sign_->gloss));
 }
 
 std::vector<std::string> Translator::header(const ImportedSign& sign) const {
@@ -200,9 +196,8 @@ ImportedSign Translator::translate(pugi::xml_node sign) {
   }
   if (!any_manual || (!started_ && !current.is_active(Hand::Strong) && !current.is_active(Hand::Weak)) ||
       (!started_ && current.hand(Hand::Strong).shape.base.empty() && !current.hand(Hand::Strong).place)) {
-    diags_.report(diag::Diagnostic::make(diag::Code::SigmlNoManual,
-                                         fmt::format("sign `{}` has no manual part; no Zebedee sign is written", out.gloss),
-                                         out.range));
+    diags_.report(diag::msg::NoManualPart(out.range, out.gloss));
+
     out.coverage = Coverage::None;
     sign_ = nullptr;
     return out;

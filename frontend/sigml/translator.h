@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "frontend/diagnostics/engine.h"
+#include "frontend/diagnostics/messages.h"
 #include "frontend/sigml/import.h"
 #include "frontend/sigml/sign_model.h"
 #include "frontend/sigml/tables.h"
@@ -39,7 +40,8 @@ class Translator {
   // read for both hands is reported once).
   bool first_report(pugi::xml_node e, std::string_view attribute);
   void unknown_element(pugi::xml_node e, std::string_view parent_kind);
-  void contradiction(pugi::xml_node e, std::string message, std::string note);
+  // Reports `d`, a contradiction message with its note, at `e`.
+  void contradiction(pugi::xml_node e, diag::Diagnostic d);
   // Reports every attribute of `e` not in `known` (unknown: an error) or in
   // `unsupported` (known to HamNoSys, not translated: a warning).
   void check_attributes(pugi::xml_node e, const std::vector<std::string_view>& known,

@@ -58,29 +58,21 @@ diag::Diagnostic report(const Sign& sign, std::size_t k, const Constraint& first
   diag::Diagnostic d;
   if (verdict == Verdict::Repeated) {
     bool place = second.kind == ConstraintKind::Place;
-    d = diag::Diagnostic::make(
-        diag::Code::RepeatedConstraint,
-        place ? fmt::format("`{}` is placed twice at the same point in {}", subject, where)
-              : fmt::format("`{}` is oriented twice the same way in {}", subject, where),
-        second.range);
+    d = place ? diag::msg::PlacedTwiceSame(second.range, subject, where)
+              : diag::msg::OrientedTwiceSame(second.range, subject, where);
   } else if (second.kind == ConstraintKind::Place) {
-    d = diag::Diagnostic::make(diag::Code::ConflictingPlacements,
-                               fmt::format("`{}` is placed at two different points in {}", subject, where),
-                               second.range);
+    d = diag::msg::PlacedAtTwoPoints(second.range, subject, where);
   } else if (first.kind == second.kind) {
-    d = diag::Diagnostic::make(diag::Code::ConflictingOrientations,
-                               fmt::format("`{}` is oriented along two different directions in {}", subject, where),
-                               second.range);
+    d = diag::msg::OrientedAlongTwo(second.range, subject, where);
   } else {
-    d = diag::Diagnostic::make(
-        diag::Code::ConflictingOrientations,
-        fmt::format("`{}` is oriented both along a direction and perpendicular to another in {}", subject, where),
-        second.range);
+    d = diag::msg::OrientedAlongAndPerpendicular(second.range, subject, where);
   }
   add_context_notes(d, second);
-  std::string first_what = first.kind == ConstraintKind::Place ? "first placed here" : "first oriented here";
+  std::string first_what =
+      first.kind == ConstraintKind::Place ? diag::msg::FirstPlacedHere() : diag::msg::FirstOrientedHere();
   d.note(first_what, first.range.valid() ? std::optional<SourceRange>(first.range) : std::nullopt);
-  add_context_notes(d, first, "first one: ");
+  add_context_notes(d, first, diag::msg::FirstOne());
+
   return d;
 }
 

@@ -160,27 +160,23 @@ diag::Diagnostic report_cycle(const Sign& sign, std::size_t k, const PostureGrap
   constexpr std::size_t kNamed = 5;
   for (std::size_t i = 0; i < members.size() && i < kNamed; ++i)
     list += (i ? ", `" : "`") + describe(sign.constraint(g.ids[members[i]])) + "`";
-  if (members.size() > kNamed) list += fmt::format(" and {} more", members.size() - kNamed);
+  if (members.size() > kNamed) list += diag::msg::AndMore(members.size() - kNamed);
   const Constraint& first = sign.constraint(g.ids[members.front()]);
-  std::string message =
-      members.size() == 1
-          ? fmt::format("constraint dependency cycle in {}: {} reads its own subject", posture_label(sign, k), list)
-          : fmt::format("constraint dependency cycle in {} between {} constraints: {}", posture_label(sign, k),
-                        members.size(), list);
-  auto d = diag::Diagnostic::make(diag::Code::DependencyCycle, message,
-                                  first.range.valid() ? std::optional<SourceRange>(first.range) : std::nullopt);
+  const auto at = first.range.valid() ? std::optional<SourceRange>(first.range) : std::nullopt;
+  auto d = members.size() == 1 ? diag::msg::CycleThroughItself(at, posture_label(sign, k), list)
+                               : diag::msg::CycleBetween(at, posture_label(sign, k), members.size(), list);
   for (std::size_t p : members) {
     const Constraint& c = sign.constraint(g.ids[p]);
     std::string reads;
     for (const auto& [q, key] : g.read_what[p]) {
       if (!in_cycle.count(q)) continue;
       std::string determined_by = "`" + describe(sign.constraint(g.ids[q])) + "`";
-      if (q == p) determined_by = "itself";
+      if (q == p) determined_by = diag::msg::Itself();
       reads += (reads.empty() ? "" : "; ") +
-               (key.empty() ? fmt::format("reads the target of {}", determined_by)
-                            : fmt::format("reads `{}`, determined by {}", key, determined_by));
+               (key.empty() ? diag::msg::ReadsTargetOf(determined_by) : diag::msg::ReadsDeterminedBy(key, determined_by));
     }
-    d.note(fmt::format("`{}` {}", describe(c), reads),
+    d.note(diag::msg::ConstraintReads(describe(c), reads),
+
            c.range.valid() ? std::optional<SourceRange>(c.range) : std::nullopt);
     add_context_notes(d, c, "  ");
   }

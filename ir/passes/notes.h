@@ -5,6 +5,7 @@
 #include <string>
 
 #include "frontend/diagnostics/diagnostic.h"
+#include "frontend/diagnostics/messages.h"
 #include "ir/ir.h"
 
 namespace zebc::ir {

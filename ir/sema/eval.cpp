@@ -160,8 +160,7 @@ std::optional<Value> Lowerer::coerce(Value v, Type expected, const std::string& 
     if (const auto* c = as_vector(v.expr)) {
       double n = norm(c->value);
       if (n < 1e-12) {
-        report(diag::Diagnostic::make(diag::Code::ZeroDirection,
-                                      fmt::format("{} is the zero vector, which has no direction", what), v.range));
+        report(diag::msg::ZeroVectorDirection(v.range, what));
         return std::nullopt;
       }
       auto& value = std::get<ir::ConstVector>(sign_.exprs[v.expr.index].node).value;
@@ -169,27 +168,23 @@ std::optional<Value> Lowerer::coerce(Value v, Type expected, const std::string& 
     }
     return retag(Type::Direction);
   }
-  auto d = diag::Diagnostic::make(diag::Code::TypeMismatch,
-                                  fmt::format("{} must be {}, found {}", what, an(expected), an(found)), v.range);
-  if (expected == Type::Site && found == Type::Point)
-    d.note("only a body site `@NAME(...)` can be placed; a point is where it goes");
-  if (expected == Type::BoneVector && is_vector(found))
-    d.note("only a bone vector `DIR!bone(...)` or `NRM!bone(...)` can be oriented");
+  auto d = diag::msg::MustBeFound(v.range, what, an(expected), an(found));
+  if (expected == Type::Site && found == Type::Point) d.note(diag::msg::OnlySitesArePlaced());
+  if (expected == Type::BoneVector && is_vector(found)) d.note(diag::msg::OnlyBoneVectorsAreOriented());
   report(std::move(d));
   return std::nullopt;
 }
 
 std::optional<double> Lowerer::constant_number(const Value& v, const std::string& what) {
   if (!is_numeric(v.type)) {
-    report(diag::Diagnostic::make(diag::Code::TypeMismatch,
-                                  fmt::format("{} must be a number, found {}", what, an(v.type)), v.range));
+    report(diag::msg::MustBeANumber(v.range, what, an(v.type)));
     return std::nullopt;
   }
   if (const auto* c = as_number(v.expr)) return c->value;
   // Unreachable in the language as it stands (every number folds to a
   // constant: numbers have no non-constant source), kept as a type error
   // should a non-constant number source ever be added.
-  report(diag::Diagnostic::make(diag::Code::TypeMismatch, fmt::format("{} must be a constant number", what), v.range));
+  report(diag::msg::MustBeAConstantNumber(v.range, what));
   return std::nullopt;
 }
 
@@ -217,7 +212,7 @@ std::optional<Value> Lowerer::eval(ast::ExprId id) {
           return eval_dep_ref(n, at);
         } else if constexpr (std::is_same_v<N, ast::VarRefExpr>) {
           if (const Value* v = lookup_variable(n.name)) return fresh(*v, at);
-          unknown(diag::Code::UnknownVariable, "variable", n.name, at, names_in_scope(true), "$");
+          unknown(diag::msg::UnknownVariableNamed(at, n.name), n.name, names_in_scope(true), "$");
           return std::nullopt;
         } else if constexpr (std::is_same_v<N, ast::BinaryExpr>) {
           return eval_binary(n, at);
@@ -242,10 +237,7 @@ std::optional<Value> Lowerer::eval_vector(const ast::VectorExpr& n, SourceRange 
   for (int i = 0; i < 3; ++i) {
     if (!parts[i]) return std::nullopt;
     if (!is_numeric(parts[i]->type)) {
-      report(diag::Diagnostic::make(
-          diag::Code::TypeMismatch,
-          fmt::format("the {} component of a vector must be a number, found {}", axis[i], an(parts[i]->type)),
-          parts[i]->range));
+      report(diag::msg::ComponentMustBeANumber(parts[i]->range, axis[i], an(parts[i]->type)));
       return std::nullopt;
     }
   }
@@ -264,13 +256,11 @@ std::optional<Value> Lowerer::eval_scaled(const ast::ScaledVectorExpr& n, Source
   auto l = eval(n.length);
   if (!v || !l) return std::nullopt;
   if (!is_vector(v->type)) {
-    report(diag::Diagnostic::make(
-        diag::Code::TypeMismatch,
-        fmt::format("the vector of `<V | L>` must be a vector or a direction, found {}", an(v->type)), v->range));
+    report(diag::msg::ScaledVectorMustBeAVector(v->range, an(v->type)));
     return std::nullopt;
   }
-  v = coerce(*v, Type::Direction, "the vector of `<V | L>`");
-  l = l ? coerce(*l, Type::Length, "the length of `<V | L>`") : l;
+  v = coerce(*v, Type::Direction, diag::msg::VectorOfScaled());
+  l = l ? coerce(*l, Type::Length, diag::msg::LengthOfScaled()) : l;
   if (!v || !l) return std::nullopt;
   const auto* cv = as_vector(v->expr);
   const auto* cl = as_number(l->expr);
@@ -289,7 +279,7 @@ std::optional<Value> Lowerer::eval_dep_ref(const ast::DepRefExpr& n, SourceRange
   if (it == dep_index_.end()) {
     std::vector<std::string> names;
     for (const auto& [k, i] : dep_index_) names.push_back(k);
-    unknown(diag::Code::UnknownDep, "dependency", n.name, n.name_range, names, "");
+    unknown(diag::msg::UnknownDepNamed(n.name_range, n.name), n.name, names, "");
     return std::nullopt;
   }
   ir::DepBinding& dep = sign_.deps[it->second];
@@ -310,7 +300,7 @@ std::optional<Value> Lowerer::eval_ident(const ast::IdentExpr& e, SourceRange at
   if (e.name == "r") return Value{Type::Hand, {}, ir::Side::Right, at};
   if (const Value* v = lookup_alias(e.name)) return fresh(*v, at);
   if (alias_poisoned(e.name)) return std::nullopt;  // its error is already reported
-  unknown(diag::Code::UnknownName, "name", e.name, at, names_in_scope(false), "");
+  unknown(diag::msg::UnknownNameNamed(at, e.name), e.name, names_in_scope(false), "");
   return std::nullopt;
 }
 
@@ -320,11 +310,7 @@ bool Lowerer::eval_body_args(const std::vector<ast::ExprId>& args, const vocabul
   if (form == nullptr) {
     std::string forms;
     for (const auto& f : entry.forms) forms += (forms.empty() ? "`" : ", `") + vocabulary::usage(shown, f) + "`";
-    report(diag::Diagnostic::make(
-        diag::Code::WrongArgumentCount,
-        fmt::format("`{}` does not take {} argument{}; it is written {}", shown, args.size(), args.size() == 1 ? "" : "s",
-                    forms),
-        at));
+    report(diag::msg::FormArgumentCount(at, shown, args.size(), args.size() == 1 ? "" : "s", forms));
     return false;
   }
   side = ir::Side::None;
@@ -333,9 +319,7 @@ bool Lowerer::eval_body_args(const std::vector<ast::ExprId>& args, const vocabul
     auto hand = eval(args[0]);
     if (!hand) return false;
     if (hand->type != Type::Hand) {
-      report(diag::Diagnostic::make(diag::Code::TypeMismatch,
-                                    fmt::format("the first argument of `{}` must be a hand, found {}", shown, an(hand->type)),
-                                    hand->range));
+      report(diag::msg::FirstArgumentMustBeAHand(hand->range, shown, an(hand->type)));
       return false;
     }
     side = hand->side;
@@ -343,13 +327,10 @@ bool Lowerer::eval_body_args(const std::vector<ast::ExprId>& args, const vocabul
   if (args.size() == 2) {
     auto n = eval(args[1]);
     if (!n) return false;
-    auto value = constant_number(*n, fmt::format("the phalanx of `{}`", shown));
+    auto value = constant_number(*n, diag::msg::PhalanxOf(shown));
     if (!value) return false;
     if (*value != std::floor(*value) || *value < form->phalanx_min || *value > form->phalanx_max) {
-      report(diag::Diagnostic::make(diag::Code::PhalanxOutOfRange,
-                                    fmt::format("phalanx {} of `{}` is out of range: it must be a whole number from {} to {}",
-                                                *value, shown, form->phalanx_min, form->phalanx_max),
-                                    n->range));
+      report(diag::msg::PhalanxRange(n->range, *value, shown, form->phalanx_min, form->phalanx_max));
       return false;
     }
     phalanx = static_cast<std::uint8_t>(*value);
@@ -360,7 +341,7 @@ bool Lowerer::eval_body_args(const std::vector<ast::ExprId>& args, const vocabul
 std::optional<Value> Lowerer::eval_site(const ast::SiteExpr& e, SourceRange at) {
   const vocabulary::Entry* entry = vocab_.site(e.name);
   if (entry == nullptr) {
-    unknown(diag::Code::UnknownSite, "site", e.name, e.name_range, vocab_.site_names(), "@");
+    unknown(diag::msg::UnknownSiteNamed(e.name_range, e.name), e.name, vocab_.site_names(), "@");
     return std::nullopt;
   }
   ir::SiteRef ref{e.name, ir::Side::None, 0};
@@ -372,7 +353,8 @@ std::optional<Value> Lowerer::eval_bone(const ast::BoneVectorExpr& e, SourceRang
   const vocabulary::Entry* entry = vocab_.bone(e.bone);
   const char* prefix = e.kind == ast::BoneVectorKind::Nrm ? "NRM!" : e.kind == ast::BoneVectorKind::Dir ? "DIR!" : "!";
   if (entry == nullptr) {
-    unknown(diag::Code::UnknownBone, "bone", e.bone, e.bone_range, vocab_.bone_names(), "");
+    unknown(diag::msg::UnknownBoneNamed(e.bone_range, e.bone), e.bone, vocab_.bone_names(), "");
+
     return std::nullopt;
   }
   ir::BoneVectorRef ref{e.kind == ast::BoneVectorKind::Nrm ? ir::VectorKind::Nrm : ir::VectorKind::Dir, e.bone,
@@ -406,10 +388,9 @@ std::optional<Value> Lowerer::eval_binary(const ast::BinaryExpr& e, SourceRange 
       break;
   }
   if (!result) {
-    auto d = diag::Diagnostic::make(diag::Code::InvalidOperands,
-                                    fmt::format("cannot {} {} and {}", op_verb(e.op), an(a), an(b)), at);
-    d.label(l->range, fmt::format("this is {}", an(a)));
-    d.label(r->range, fmt::format("this is {}", an(b)));
+    auto d = diag::msg::CannotCombine(at, op_verb(e.op), an(a), an(b));
+    d.label(l->range, diag::msg::ThisIs(an(a)));
+    d.label(r->range, diag::msg::ThisIs(an(b)));
     report(std::move(d));
     return std::nullopt;
   }
@@ -446,8 +427,9 @@ std::optional<Value> Lowerer::eval_neg(const ast::NegExpr& e, SourceRange at) {
   auto v = eval(e.operand);
   if (!v) return std::nullopt;
   if (!is_numeric(v->type) && !is_vector(v->type)) {
-    auto d = diag::Diagnostic::make(diag::Code::InvalidOperands, fmt::format("cannot negate {}", an(v->type)), at);
-    d.label(v->range, fmt::format("this is {}", an(v->type)));
+    auto d = diag::msg::CannotNegate(at, an(v->type));
+    d.label(v->range, diag::msg::ThisIs(an(v->type)));
+
     report(std::move(d));
     return std::nullopt;
   }

@@ -38,13 +38,9 @@ bool Lowerer::count_statement(SourceRange at, bool constraint) {
   std::size_t cap = options_.max_constraints_per_key_posture;
   if (constraints_in_block_ > cap || statements_in_block_ > cap * kStatementsPerConstraint) {
     block_aborted_ = true;
-    report(diag::Diagnostic::make(
-        diag::Code::ExpansionTooLarge,
-        fmt::format("this {} expands to more than {} {}; expansion stopped here",
-                    block_ == Block::KeyPosture ? "key posture" : "transition",
-                    constraints_in_block_ > cap ? cap : cap * kStatementsPerConstraint,
-                    constraints_in_block_ > cap ? "constraints" : "statements"),
-        at));
+    report(diag::msg::ExpansionStopped(at, block_ == Block::KeyPosture ? "key posture" : "transition",
+                                       constraints_in_block_ > cap ? cap : cap * kStatementsPerConstraint,
+                                       constraints_in_block_ > cap ? "constraints" : "statements"));
     return false;
   }
   return true;
@@ -52,11 +48,10 @@ bool Lowerer::count_statement(SourceRange at, bool constraint) {
 
 bool Lowerer::in_block(Block wanted, const char* what, SourceRange at) {
   if (block_ == wanted) return true;
-  report(diag::Diagnostic::make(
-      diag::Code::StatementNotAllowedHere,
-      fmt::format("`{}` is not allowed in a {}: {}", what, block_ == Block::KeyPosture ? "key posture" : "transition",
-                  wanted == Block::Transition ? "it belongs in a `TRANSITION`" : "it belongs in a `KEY_POSTURE`"),
-      at));
+  // Two kinds of block: a statement is in the wrong one.
+  report(wanted == Block::Transition ? diag::msg::BelongsInTransition(at, what)
+                                     : diag::msg::BelongsInKeyPosture(at, what));
+
   return false;
 }
 
@@ -83,24 +78,24 @@ void Lowerer::expand_stmt(ast::StmtId id, ir::Scope scope) {
             if (!in_block(Block::KeyPosture, "Place", at) || !count_statement(at, true)) return;
             auto site = eval(s.site);
             auto point = eval(s.point);
-            if (site) site = coerce(*site, ir::Type::Site, "the subject of `Place`");
-            if (point) point = coerce(*point, ir::Type::Point, "the target of `Place`");
+            if (site) site = coerce(*site, ir::Type::Site, diag::msg::SubjectOfPlace());
+            if (point) point = coerce(*point, ir::Type::Point, diag::msg::TargetOfPlace());
             if (site && point) add_constraint(ir::ConstraintKind::Place, scope, *site, *point, at);
           },
           [&](const ast::OrientAlongStmt& s) {
             if (!in_block(Block::KeyPosture, "Orient", at) || !count_statement(at, true)) return;
             auto v = eval(s.vector);
             auto d = eval(s.direction);
-            if (v) v = coerce(*v, ir::Type::BoneVector, "the subject of `Orient`");
-            if (d) d = coerce(*d, ir::Type::Direction, "the direction of `Orient ... along`");
+            if (v) v = coerce(*v, ir::Type::BoneVector, diag::msg::SubjectOfOrient());
+            if (d) d = coerce(*d, ir::Type::Direction, diag::msg::DirectionOfOrientAlong());
             if (v && d) add_constraint(ir::ConstraintKind::OrientAlong, scope, *v, *d, at);
           },
           [&](const ast::OrientPerpStmt& s) {
             if (!in_block(Block::KeyPosture, "Orient", at) || !count_statement(at, true)) return;
             auto v = eval(s.vector);
             auto d = eval(s.direction);
-            if (v) v = coerce(*v, ir::Type::BoneVector, "the subject of `Orient`");
-            if (d) d = coerce(*d, ir::Type::Direction, "the direction of `Orient ... _|_`");
+            if (v) v = coerce(*v, ir::Type::BoneVector, diag::msg::SubjectOfOrient());
+            if (d) d = coerce(*d, ir::Type::Direction, diag::msg::DirectionOfOrientPerpendicular());
             if (v && d) add_constraint(ir::ConstraintKind::OrientPerp, scope, *v, *d, at);
           },
           [&](const ast::CallStmt& s) {
@@ -117,14 +112,14 @@ void Lowerer::expand_stmt(ast::StmtId id, ir::Scope scope) {
             if (!in_block(Block::Transition, "Accel", at) || !count_statement(at, false)) return;
             auto v = eval(s.value);
             if (!v) return;
-            if (auto k = constant_number(*v, "the value of `Accel`")) transition_->accel = *k;
+            if (auto k = constant_number(*v, diag::msg::ValueOfAccel())) transition_->accel = *k;
           },
           [&](const ast::ArcStmt& s) {
             if (!in_block(Block::Transition, "Arc", at) || !count_statement(at, true)) return;
             auto site = eval(s.site);
             auto bulge = eval(s.bulge);
-            if (site) site = coerce(*site, ir::Type::Site, "the subject of `Arc`");
-            if (bulge) bulge = coerce(*bulge, ir::Type::Vector, "the bulge of `Arc`");
+            if (site) site = coerce(*site, ir::Type::Site, diag::msg::SubjectOfArc());
+            if (bulge) bulge = coerce(*bulge, ir::Type::Vector, diag::msg::BulgeOfArc());
             if (!site || !bulge) return;
             ir::Arc arc;
             arc.site = std::get<ir::SiteValue>(sign_.exprs[site->expr.index].node).site;
@@ -141,25 +136,19 @@ void Lowerer::expand_call(const ast::CallStmt& call, SourceRange at, ir::Scope s
   if (it == macros_.end()) {
     std::vector<std::string> names;
     for (const auto& [k, v] : macros_) names.push_back(k);
-    unknown(diag::Code::UnknownMacro, "macro", call.macro, call.name_range, names, "#");
+    unknown(diag::msg::UnknownMacroNamed(call.name_range, call.macro), call.macro, names, "#");
     return;
   }
   const ast::Macro& m = *it->second.macro;
   if (call.args.size() != m.params.size()) {
-    auto d = diag::Diagnostic::make(
-        diag::Code::WrongArgumentCount,
-        fmt::format("macro `#{}` takes {} argument{}, found {}", m.name, m.params.size(),
-                    m.params.size() == 1 ? "" : "s", call.args.size()),
-        at);
-    d.note(fmt::format("`#{}` is defined here", m.name), m.name_range);
+    auto d = diag::msg::MacroArgumentCount(at, m.name, m.params.size(), m.params.size() == 1 ? "" : "s",
+                                           call.args.size());
+    d.note(diag::msg::MacroDefinedHere(m.name), m.name_range);
     report(std::move(d));
     return;
   }
   if (macro_depth_ >= options_.max_macro_depth) {
-    report(diag::Diagnostic::make(
-        diag::Code::MacroRecursion,
-        fmt::format("expanding `#{}` here exceeds the macro depth limit of {}", m.name, options_.max_macro_depth),
-        call.name_range));
+    report(diag::msg::MacroDepthExceeded(call.name_range, m.name, options_.max_macro_depth));
     block_aborted_ = true;  // every sibling call would recurse the same way
     return;
   }

@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "frontend/diagnostics/load_error.h"
 #include "frontend/load/loader.h"
+
 #include "frontend/parse/parse_expression.h"
 #include "frontend/sigml/import.h"
 #include "frontend/vocabulary/vocabulary.h"
@@ -31,22 +33,19 @@ bool read_deps_json(const std::string& path, std::vector<std::pair<std::string, 
                     diag::DiagnosticEngine& diags) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diags.report(diag::Diagnostic::make(diag::Code::FileNotFound, fmt::format("cannot read `{}`", path)));
+    diags.report(diag::msg::DepsFileUnreadable(std::nullopt, path));
     return false;
   }
   std::ostringstream text;
   text << in.rdbuf();
   nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded() || !doc.is_object()) {
-    diags.report(diag::Diagnostic::make(diag::Code::DepsFileInvalid,
-                                        fmt::format("`{}` is not a JSON object of dependency overrides", path)));
+    diags.report(diag::msg::DepsFileNotAnObject(std::nullopt, path));
     return false;
   }
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (!it.value().is_string()) {
-      diags.report(diag::Diagnostic::make(
-          diag::Code::DepsFileInvalid,
-          fmt::format("`{}`: the override of `{}` must be a string holding a Zebedee expression", path, it.key())));
+      diags.report(diag::msg::DepsOverrideNotAString(std::nullopt, path, it.key()));
       return false;
     }
     out.emplace_back(it.key(), it.value().get<std::string>());
@@ -70,8 +69,7 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
   std::string error;
   auto vocab = vocabulary::Vocabulary::load(options.stdlib_dir + "/skeleton.json", error);
   if (!vocab) {
-    diags.report(diag::Diagnostic::make(diag::Code::StdlibUnavailable,
-                                        fmt::format("cannot read the skeleton vocabulary: {}", error)));
+    diags.report(diag::msg::VocabularyUnreadable(std::nullopt, error));
     return std::nullopt;
   }
 
@@ -112,11 +110,8 @@ std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options,
   for (std::size_t i = 0; i < lowerer.overrides.size(); ++i) {
     const Override& o = lowerer.overrides[i];
     if (o.matched || !reported.insert(o.name).second) continue;
-    auto d = diag::Diagnostic::make(diag::Code::UnknownDepOverride,
-                                    fmt::format("`{}` overrides `{}`, which no sequence of `{}` declares", o.source,
-                                                o.name, sources.display_name(file)),
-                                    o.file->range);
-    if (auto best = closest(o.name, declared)) d.message += fmt::format("; did you mean `{}`?", *best);
+    auto d = diag::msg::OverridesUndeclared(o.file->range, o.source, o.name, sources.display_name(file));
+    if (auto best = closest(o.name, declared)) d.message += diag::msg::DidYouMean(*best);
     diags.report(std::move(d));
   }
   return module;
@@ -156,11 +151,7 @@ std::optional<ir::Module> lower_file(const std::string& path, const LowerOptions
                                      diag::DiagnosticEngine& diags) {
   LoadResult r = sources.load_file(path);
   if (!r.file) {
-    const LoadError& e = *r.error;
-    diag::Code code = e.kind == LoadErrorKind::NotFound      ? diag::Code::FileNotFound
-                      : e.kind == LoadErrorKind::IsDirectory ? diag::Code::FileIsDirectory
-                                                             : diag::Code::FileUnreadable;
-    diags.report(diag::Diagnostic::make(code, fmt::format("cannot read `{}`: {}", e.path, e.reason)));
+    diags.report(diag::cannot_read(*r.error));
     return std::nullopt;
   }
   return lower_registered(*r.file, options, sources, diags);

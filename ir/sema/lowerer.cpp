@@ -33,22 +33,21 @@ void Lowerer::report(diag::Diagnostic d) {
     bool elided = macros.size() > kNotesShown && i >= kNotesShown / 2 && i < macros.size() - kNotesShown / 2;
     if (elided) {
       if (i == kNotesShown / 2)
-        notes.push_back({fmt::format("... {} more levels of expansion ...", macros.size() - kNotesShown), {}});
+        notes.push_back({diag::msg::MoreLevelsOfExpansion(macros.size() - kNotesShown), {}});
       continue;
     }
-    notes.push_back({fmt::format("in expansion of macro `#{}` called here", macros[i]->macro), macros[i]->call});
+    notes.push_back({diag::msg::InExpansionOfMacro(macros[i]->macro), macros[i]->call});
   }
   d.notes.insert(d.notes.begin(), notes.begin(), notes.end());
   if (!reported_.insert(key(d)).second) return;
   diags_.report(std::move(d));
 }
 
-void Lowerer::unknown(diag::Code code, std::string what, const std::string& written, SourceRange at,
-                      const std::vector<std::string>& candidates, const std::string& sigil) {
-  auto d = diag::Diagnostic::make(code, fmt::format("unknown {} `{}{}`", what, sigil, written), at);
+void Lowerer::unknown(diag::Diagnostic d, const std::string& written, const std::vector<std::string>& candidates,
+                      const std::string& sigil) {
   if (auto best = closest(written, candidates)) {
-    d.message += fmt::format("; did you mean `{}{}`?", sigil, *best);
-    d.fixit({diag::FixIt::Kind::Replace, at, sigil + *best, fmt::format("replace with `{}{}`", sigil, *best)});
+    d.message += diag::msg::DidYouMean(sigil + *best);
+    d.fixit({diag::FixIt::Kind::Replace, *d.range, sigil + *best, diag::msg::ReplaceWith(sigil + *best)});
   }
   report(std::move(d));
 }
@@ -61,17 +60,14 @@ void Lowerer::collect_macros(const load::Program& program) {
       std::set<std::string> params;
       for (const ast::Param& p : m->params) {
         if (!params.insert(p.name).second) {
-          auto d = diag::Diagnostic::make(diag::Code::DuplicateParameter,
-                                          fmt::format("parameter `${}` of macro `#{}` declared twice", p.name, m->name),
-                                          p.range);
-          diags_.report(std::move(d));
+          diags_.report(diag::msg::ParameterTwice(p.range, p.name, m->name));
         }
       }
       auto [it, inserted] = macros_.emplace(m->name, MacroDef{&f.ast, m});
       if (!inserted) {
-        auto d = diag::Diagnostic::make(diag::Code::DuplicateMacro,
-                                        fmt::format("macro `#{}` is already defined", m->name), m->name_range);
-        d.note("first defined here", it->second.macro->name_range);
+        auto d = diag::msg::MacroAlreadyDefined(m->name_range, m->name);
+        d.note(diag::msg::FirstDefinedHere(), it->second.macro->name_range);
+
         diags_.report(std::move(d));
       }
     }

@@ -13,6 +13,8 @@
 
 #include "frontend/ast/ast.h"
 #include "frontend/diagnostics/engine.h"
+#include "frontend/diagnostics/messages.h"
+
 #include "frontend/load/loader.h"
 #include "frontend/vocabulary/vocabulary.h"
 #include "ir/ir.h"
@@ -74,8 +76,10 @@ class Lowerer {
   // Reports `d` with one note per macro level of the expansion stack;
   // identical diagnostics (a For body repeated) are reported once.
   void report(diag::Diagnostic d);
-  void unknown(diag::Code code, std::string what, const std::string& written, SourceRange at,
-               const std::vector<std::string>& candidates, const std::string& sigil);
+  // Reports `d`, an unknown-name message at the name, adding the closest of
+  // `candidates` (written with `sigil`) as a suggestion and a fix-it.
+  void unknown(diag::Diagnostic d, const std::string& written, const std::vector<std::string>& candidates,
+               const std::string& sigil);
 
   // ---------------------------------------------------------- expressions (eval.cpp)
   std::optional<Value> eval(ast::ExprId id);

@@ -12,19 +12,15 @@ namespace zebc::sema {
 
 void Lowerer::check_end_name(const ast::Sequence& seq) {
   if (!seq.end_name) {
-    auto d = diag::Diagnostic::make(diag::Code::EndNameMissing,
-                                    fmt::format("`End` of sequence \"{}\" does not repeat its name", seq.name),
-                                    SourceRange{seq.range.file, seq.range.end, seq.range.end});
-    d.fixit({diag::FixIt::Kind::Insert, SourceRange{seq.range.file, seq.range.end, seq.range.end},
-             fmt::format(" \"{}\"", seq.name), "insert the sequence name"});
+    const SourceRange end{seq.range.file, seq.range.end, seq.range.end};
+    auto d = diag::msg::EndOmitsName(end, seq.name);
+    d.fixit({diag::FixIt::Kind::Insert, end, fmt::format(" \"{}\"", seq.name), diag::msg::InsertSequenceName()});
     report(std::move(d));
   } else if (*seq.end_name != seq.name) {
-    auto d = diag::Diagnostic::make(
-        diag::Code::EndNameMismatch,
-        fmt::format("`End \"{}\"` closes sequence \"{}\"", *seq.end_name, seq.name), seq.end_name_range);
-    d.note("the sequence is named here", seq.name_range);
+    auto d = diag::msg::EndClosesOther(seq.end_name_range, *seq.end_name, seq.name);
+    d.note(diag::msg::SequenceNamedHere(), seq.name_range);
     d.fixit({diag::FixIt::Kind::Replace, seq.end_name_range, fmt::format("\"{}\"", seq.name),
-             "replace with the sequence name"});
+             diag::msg::ReplaceWithSequenceName()});
     report(std::move(d));
   }
 }
@@ -35,8 +31,7 @@ bool Lowerer::check_timeline(const ast::Sequence& seq) {
   };
   bool ok = true;
   if (seq.timeline.empty()) {
-    report(diag::Diagnostic::make(diag::Code::TimelineNotAlternating,
-                                  fmt::format("sequence \"{}\" has no key posture", seq.name), seq.name_range));
+    report(diag::msg::NoKeyPosture(seq.name_range, seq.name));
     return false;
   }
   for (std::size_t i = 0; i < seq.timeline.size(); ++i) {
@@ -44,20 +39,16 @@ bool Lowerer::check_timeline(const ast::Sequence& seq) {
     bool want_key = i % 2 == 0;
     if (key == want_key) continue;
     ok = false;
-    auto d = diag::Diagnostic::make(
-        diag::Code::TimelineNotAlternating,
-        i == 0 ? std::string("the timeline starts with a transition; it must start with a key posture")
-        : key  ? std::string("two key postures in a row; a `TRANSITION` must join them")
-               : std::string("two transitions in a row; a `KEY_POSTURE` must stand between them"),
-        range_of(seq.timeline[i]));
-    if (i > 0) d.label(range_of(seq.timeline[i - 1]), "after this one");
+    const SourceRange at = range_of(seq.timeline[i]);
+    auto d = i == 0 ? diag::msg::StartsWithTransition(at)
+             : key  ? diag::msg::TwoKeyPostures(at)
+                    : diag::msg::TwoTransitions(at);
+    if (i > 0) d.label(range_of(seq.timeline[i - 1]), diag::msg::AfterThisOne());
     report(std::move(d));
     return false;  // once out of step, every later element would be reported
   }
   if (ok && std::holds_alternative<ast::Transition>(seq.timeline.back())) {
-    report(diag::Diagnostic::make(diag::Code::TimelineNotAlternating,
-                                  "the timeline ends with a transition; it must end with a key posture",
-                                  range_of(seq.timeline.back())));
+    report(diag::msg::EndsWithTransition(range_of(seq.timeline.back())));
     ok = false;
   }
   return ok;
@@ -67,10 +58,10 @@ std::optional<double> Lowerer::duration(ast::ExprId id, SourceRange element) {
   (void)element;
   auto v = eval(id);
   if (!v) return std::nullopt;
-  auto d = constant_number(*v, "a duration");
+  auto d = constant_number(*v, diag::msg::ADuration());
   if (!d) return std::nullopt;
   if (*d < 0) {
-    report(diag::Diagnostic::make(diag::Code::NegativeDuration, fmt::format("duration {} is negative", *d), v->range));
+    report(diag::msg::DurationNegative(v->range, *d));
     return std::nullopt;
   }
   return d;
@@ -108,14 +99,10 @@ void Lowerer::apply_overrides(const ast::Dep& dep, ir::DepBinding& binding) {
                       (ov->type == ir::Type::Direction || ov->type == ir::Type::BoneVector)) ||
                      (binding.type == ir::Type::Direction &&
                       (ov->type == ir::Type::Vector || ov->type == ir::Type::BoneVector));
-      converted = allowed ? coerce(*ov, binding.type, "the override") : std::nullopt;
+      converted = allowed ? coerce(*ov, binding.type, diag::msg::TheOverride()) : std::nullopt;
       if (!allowed) {
-        auto d = diag::Diagnostic::make(diag::Code::DepOverrideType,
-                                        fmt::format("override of `{}` is {}, but the dependency is {}", dep.name,
-                                                    ir::type_name(ov->type), ir::type_name(binding.type)),
-                                        ov->range);
-        d.note(fmt::format("`{}` is declared here with a default of type {}", dep.name, ir::type_name(binding.type)),
-               dep.name_range);
+        auto d = diag::msg::OverrideOfType(ov->range, dep.name, ir::type_name(ov->type), ir::type_name(binding.type));
+        d.note(diag::msg::DepDeclaredWithType(dep.name, ir::type_name(binding.type)), dep.name_range);
         report(std::move(d));
       }
     }
@@ -130,9 +117,8 @@ void Lowerer::apply_overrides(const ast::Dep& dep, ir::DepBinding& binding) {
 // One `DEP`: its default (a bare site is a point), then its overrides.
 void Lowerer::declare_dep(const ast::Dep& dep) {
   if (auto it = dep_index_.find(dep.name); it != dep_index_.end()) {
-    auto d = diag::Diagnostic::make(diag::Code::DuplicateDep,
-                                    fmt::format("dependency `{}` is already declared", dep.name), dep.name_range);
-    d.note("first declared here", sign_.deps[it->second].declared);
+    auto d = diag::msg::DepAlreadyDeclared(dep.name_range, dep.name);
+    d.note(diag::msg::FirstDeclaredHere(), sign_.deps[it->second].declared);
     report(std::move(d));
     return;
   }
@@ -211,9 +197,8 @@ std::optional<ir::Sign> Lowerer::lower_sequence(const ast::File& file, const ast
   check_end_name(seq);  // after the body, so diagnostics come in source order
   for (const ir::DepBinding& dep : sign_.deps) {
     if (dep.used) continue;
-    report(diag::Diagnostic::make(diag::Code::UnusedDep,
-                                  fmt::format("dependency `{}` is never read in sequence \"{}\"", dep.name, seq.name),
-                                  dep.declared));
+    report(diag::msg::DepNeverRead(dep.declared, dep.name, seq.name));
+
   }
   if (!timeline_ok || diags_.error_count() > errors_before) return std::nullopt;
   compact();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "frontend/diagnostics/catalogue.h"
+#include "frontend/diagnostics/messages.h"
 
 using namespace zebc::diag;
 namespace fs = std::filesystem;
@@ -48,38 +49,109 @@ TEST(Catalogue, FindAndClosest) {
   EXPECT_EQ(closest_code("Z0110x").id, "Z0110");
 }
 
-// Every code must be referenced as `Code::Name` somewhere in the source tree
-// outside the catalogue itself, the docs and the tests.
+namespace {
+
+// The C++ sources outside the catalogue, the docs and the tests.
+const std::string& source_tree() {
+  static const std::string all = [] {
+    std::string text;
+    for (const char* dir : {"frontend", "ir", "backend", "tools"}) {
+      fs::path root = fs::path(ZEBC_SOURCE_DIR) / dir;
+      if (!fs::exists(root)) continue;
+      for (const auto& e : fs::recursive_directory_iterator(root)) {
+        if (!e.is_regular_file() || e.path().filename() == "catalogue.def") continue;
+        auto ext = e.path().extension();
+        if (ext != ".cpp" && ext != ".h") continue;
+        std::ifstream in(e.path());
+        std::stringstream ss;
+        ss << in.rdbuf();
+        text += ss.str();
+      }
+    }
+    return text;
+  }();
+  return all;
+}
+
+// Whether `ref` occurs as a whole name (not the prefix of a longer one).
+bool used(const std::string& ref) {
+  const std::string& all = source_tree();
+  for (std::size_t at = all.find(ref); at != std::string::npos; at = all.find(ref, at + 1)) {
+    char next = at + ref.size() < all.size() ? all[at + ref.size()] : ' ';
+    if (!std::isalnum(static_cast<unsigned char>(next)) && next != '_') return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// Every code is emitted somewhere: through one of its messages, or named as
+// `Code::Name` (the tests of the renderers make diagnostics directly).
 TEST(Catalogue, EveryCodeIsUsedInTheSourceTree) {
-  std::string all;
+  ASSERT_FALSE(source_tree().empty());
+  for (const auto& c : catalogue()) {
+    bool found = used("Code::" + std::string(c.name));
+    for (const auto& w : words())
+      if (w.code == c.code && !w.note) found = found || used("msg::" + std::string(w.name));
+    EXPECT_TRUE(found) << c.id << " (" << c.name << ") is never used outside the catalogue";
+  }
+}
+
+TEST(Catalogue, EveryMessageAndNoteIsUsed) {
+  for (const auto& w : words())
+    EXPECT_TRUE(used("msg::" + std::string(w.name))) << w.name << " is never used outside the catalogue";
+}
+
+// A diagnostic's message is made only from the catalogue's words: no stage
+// calls `Diagnostic::make` with words of its own (messages.h does, for them).
+TEST(Catalogue, NoStageWritesItsOwnMessages) {
   for (const char* dir : {"frontend", "ir", "backend", "tools"}) {
-    fs::path root = fs::path(ZEBC_SOURCE_DIR) / dir;
-    if (!fs::exists(root)) continue;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-      if (!e.is_regular_file()) continue;
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(ZEBC_SOURCE_DIR) / dir)) {
       auto ext = e.path().extension();
-      if (ext != ".cpp" && ext != ".h") continue;
+      if (!e.is_regular_file() || (ext != ".cpp" && ext != ".h") || e.path().filename() == "messages.h") continue;
       std::ifstream in(e.path());
       std::stringstream ss;
       ss << in.rdbuf();
-      all += ss.str();
+      EXPECT_EQ(ss.str().find("Diagnostic::make("), std::string::npos)
+          << e.path().string() << " makes a diagnostic outside the catalogue's messages";
     }
   }
-  ASSERT_FALSE(all.empty());
-  for (const auto& c : catalogue()) {
-    std::string ref = "Code::" + std::string(c.name);
-    std::size_t at = all.find(ref);
-    bool found = false;
-    while (at != std::string::npos) {
-      char next = at + ref.size() < all.size() ? all[at + ref.size()] : ' ';
-      if (!std::isalnum(static_cast<unsigned char>(next)) && next != '_') {
-        found = true;
-        break;
-      }
-      at = all.find(ref, at + 1);
-    }
-    EXPECT_TRUE(found) << c.id << " (" << c.name << ") is never used outside the catalogue";
+}
+
+TEST(Catalogue, WordsAreUniqueAndBesideTheirCode) {
+  std::set<std::string_view> names;
+  std::size_t previous = 0;
+  for (const auto& w : words()) {
+    EXPECT_TRUE(names.insert(w.name).second) << "duplicated message name " << w.name;
+    EXPECT_FALSE(w.format.empty()) << w.name;
+    const auto code = static_cast<std::size_t>(w.code);
+    EXPECT_LE(previous, code) << w.name << " is not written beside its code " << info(w.code).id;
+    previous = code;
   }
+}
+
+// Carbon's style: a message starts in lower case (or with a name in
+// backticks, or an argument) and has no final period.
+TEST(Catalogue, MessagesFollowTheHouseStyle) {
+  for (const auto& w : words()) {
+    if (w.note) continue;
+    EXPECT_FALSE(std::isupper(static_cast<unsigned char>(w.format.front()))) << w.name << ": " << w.format;
+    EXPECT_NE(w.format.back(), '.') << w.name << ": " << w.format;
+  }
+}
+
+TEST(Catalogue, AMessageMakesItsDiagnostic) {
+  const zebc::SourceRange at{zebc::FileId{0}, 3, 7};
+  Diagnostic d = msg::ExpectedFound(at, "`End`", "`Place`");
+  EXPECT_EQ(d.code, Code::UnexpectedToken);
+  EXPECT_EQ(d.severity, info(Code::UnexpectedToken).default_severity);
+  EXPECT_EQ(d.message, "expected `End`, found `Place`");
+  ASSERT_TRUE(d.range.has_value());
+  EXPECT_EQ(d.range->begin, 3u);
+  EXPECT_EQ(msg::DurationNegative(std::nullopt, -0.5).message, "duration -0.5 is negative");
+  EXPECT_FALSE(msg::DurationNegative(std::nullopt, -0.5).range.has_value());
+  EXPECT_EQ(msg::LabelsGoInKeyPosture(), "`KEEP:` and `HERE:` go directly inside `KEY_POSTURE(...) { ... }`");
+  EXPECT_EQ(msg::JointDegrees(12.345), "12.3\u00b0");
 }
 
 TEST(Catalogue, EveryCodeIsDocumented) {

@@ -144,6 +144,14 @@ TEST(CliExplain, KnownCodePrintsItsExplanation) {
   EXPECT_EQ(lower.exit_code, 0);
 }
 
+TEST(CliExplain, ListsTheMessagesOfTheCodeWithEllipsesForArguments) {
+  auto r = run_zebc({"explain", "Z0102"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("\nMessages:\n  expected \u2026 to close `\u2026`, found \u2026\n"), std::string::npos) << r.out;
+  // A note is context, not one of the code's messages.
+  EXPECT_EQ(r.out.find("started here"), std::string::npos) << r.out;
+}
+
 TEST(CliExplain, UnknownCodeSuggestsTheClosest) {
   auto r = run_zebc({"explain", "Z0199"});
   EXPECT_EQ(r.exit_code, 2);

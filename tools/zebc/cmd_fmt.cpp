@@ -24,6 +24,7 @@
 
 #include <fmt/format.h>
 
+#include "frontend/diagnostics/load_error.h"
 #include "frontend/diagnostics/render.h"
 #include "frontend/format/format.h"
 #include "frontend/source/source_manager.h"
@@ -34,16 +35,6 @@ namespace zebc::driver {
 namespace {
 
 namespace fs = std::filesystem;
-
-diag::Code load_error_code(LoadErrorKind k) {
-  switch (k) {
-    case LoadErrorKind::NotFound: return diag::Code::FileNotFound;
-    case LoadErrorKind::IsDirectory: return diag::Code::FileIsDirectory;
-    case LoadErrorKind::Unreadable:
-    case LoadErrorKind::TooLarge: return diag::Code::FileUnreadable;
-  }
-  return diag::Code::FileUnreadable;
-}
 
 // Replaces the file `path` names (through symlinks) by `bytes`: a temporary
 // file beside it with the same permissions, renamed over it. What failed
@@ -88,7 +79,7 @@ void format_one(const std::string& path, FmtMode mode, bool many, SourceManager&
   LoadResult loaded = sources.load_file(path);
   if (!loaded.file) {
     const LoadError& e = *loaded.error;
-    diags.report(diag::Diagnostic::make(load_error_code(e.kind), fmt::format("cannot read `{}`: {}", e.path, e.reason)));
+    diags.report(diag::cannot_read(e));
     outcome.io_failure = true;
     return;
   }

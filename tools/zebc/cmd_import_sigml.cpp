@@ -17,7 +17,9 @@
 #include <fmt/format.h>
 
 #include "backend/emit/output_files.h"
+#include "frontend/diagnostics/load_error.h"
 #include "frontend/diagnostics/render.h"
+
 #include "frontend/sigml/import.h"
 #include "tools/zebc/args.h"
 #include "tools/zebc/command.h"
@@ -112,8 +114,7 @@ int run_import_sigml(std::span<const std::string> args) {
   for (const std::string& path : collect_files(paths, {".sigml"}, diags, io_failure)) {
     LoadResult loaded = sources.load_file(path);
     if (!loaded.file) {
-      diags.report(diag::Diagnostic::make(diag::Code::FileUnreadable,
-                                          fmt::format("cannot read `{}`: {}", path, loaded.error->reason)));
+      diags.report(diag::cannot_read(*loaded.error));
       io_failure = true;
       continue;
     }

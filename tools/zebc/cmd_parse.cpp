@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "frontend/ast/dump.h"
+#include "frontend/diagnostics/load_error.h"
 #include "frontend/diagnostics/render.h"
 #include "frontend/parse/parser.h"
 #include "frontend/source/source_manager.h"
@@ -19,16 +20,6 @@
 
 namespace zebc::driver {
 namespace {
-
-diag::Code load_error_code(LoadErrorKind k) {
-  switch (k) {
-    case LoadErrorKind::NotFound: return diag::Code::FileNotFound;
-    case LoadErrorKind::IsDirectory: return diag::Code::FileIsDirectory;
-    case LoadErrorKind::Unreadable:
-    case LoadErrorKind::TooLarge: return diag::Code::FileUnreadable;
-  }
-  return diag::Code::FileUnreadable;
-}
 
 int run_parse(std::span<const std::string> args) {
   std::vector<std::string> files;
@@ -61,7 +52,7 @@ int run_parse(std::span<const std::string> args) {
     LoadResult loaded = sources.load_file(path);
     if (!loaded.file) {
       const LoadError& e = *loaded.error;
-      diags.report(diag::Diagnostic::make(load_error_code(e.kind), fmt::format("cannot read `{}`: {}", e.path, e.reason)));
+      diags.report(diag::cannot_read(e));
       io_failure = true;
       continue;
     }

@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "frontend/diagnostics/load_error.h"
+#include "frontend/diagnostics/messages.h"
+
 namespace zebc::driver {
 
 namespace fs = std::filesystem;
@@ -29,7 +32,7 @@ std::vector<std::string> collect_files(const std::vector<std::string>& paths,
     std::error_code ec;
     fs::file_status status = fs::status(path, ec);
     if (ec || !fs::exists(status)) {
-      diags.report(diag::Diagnostic::make(diag::Code::FileNotFound, fmt::format("cannot read `{}`: no such file or directory", path)));
+      diags.report(diag::cannot_read({LoadErrorKind::NotFound, path, "no such file or directory"}));
       io_failure = true;
       continue;
     }
@@ -42,7 +45,8 @@ std::vector<std::string> collect_files(const std::vector<std::string>& paths,
     for (; !ec && it != end; it.increment(ec))
       if (has_extension(it->path(), extensions) && it->is_regular_file(ec)) found.push_back(it->path().generic_string());
     if (ec) {
-      diags.report(diag::Diagnostic::make(diag::Code::FileUnreadable, fmt::format("cannot list `{}`: {}", path, ec.message())));
+      diags.report(diag::msg::DirectoryUnlistable(std::nullopt, path, ec.message()));
+
       io_failure = true;
     }
     std::sort(found.begin(), found.end());
