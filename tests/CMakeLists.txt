@@ -20,6 +20,11 @@ function(zebc_test_suite name dir)
 endfunction()
 
 zebc_test_suite(zebc_frontend_tests frontend zebc_frontend)
+# tests/frontend/lexer_test.cpp compares the hand-written lexer with the
+# generated one, which only the parser's implementation otherwise sees.
+if(TARGET zebc_frontend_tests)
+  target_link_libraries(zebc_frontend_tests PRIVATE zebc_grammar)
+endif()
 zebc_test_suite(zebc_ir_tests ir zebc_ir)
 zebc_test_suite(zebc_backend_tests backend zebc_backend)
 zebc_test_suite(zebc_cli_tests cli zebc_backend PkgConfig::HTTPLIB)

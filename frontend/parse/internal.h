@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "frontend/parse/antlr.h"
@@ -112,6 +113,16 @@ class ByteStream : public antlr4::ANTLRInputStream {
     p = 0;
   }
 };
+
+// The token source and input stream a token names (ANTLR's error recovery
+// reads them when it conjures a missing token): the generated lexer and its
+// input, though the tokens come from lex_tokens.
+using TokenOrigin = std::pair<antlr4::TokenSource*, antlr4::CharStream*>;
+
+// The tokens of `text` (every byte one ANTLR character) exactly as the
+// generated lexer's getAllTokens() gives them: types, offsets, lines and
+// columns, the skipped rules left out, error tokens for malformed input.
+std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenOrigin origin);
 
 // Lexical checks on the raw tokens: reports invalid UTF-8, bad characters,
 // bad numbers, unterminated strings and unclosed comments, and returns the

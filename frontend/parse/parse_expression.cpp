@@ -64,9 +64,8 @@ ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail:
   out.file.range = {file, 0, size};
   ByteStream input(sources.contents(file));
   ZebedeeLexer lexer(&input);
-  lexer.removeErrorListeners();
   std::optional<std::uint32_t> unclosed_comment;
-  auto body = check_tokens(lexer.getAllTokens(), reporter, unclosed_comment);
+  auto body = check_tokens(lex_tokens(sources.contents(file), {&lexer, &input}), reporter, unclosed_comment);
   if (body.empty()) {
     reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
                                            SourceRange{file, 0, size}));
