@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "frontend/parse/internal.h"
+#include "frontend/parse/parse_tree.h"
 
 namespace zebc::parse::detail {
 namespace {
@@ -27,9 +28,9 @@ class Builder {
 
   void add(P::ItemContext* item) {
     if (item == nullptr) return;
-    if (auto* u = item->useDecl()) file_.items.push_back(use(u));
-    else if (auto* s = item->sequence()) file_.items.push_back(sequence(s));
-    else if (auto* m = item->macro()) file_.items.push_back(macro(m));
+    if (auto* u = child<P::UseDeclContext>(item)) file_.items.push_back(use(u));
+    else if (auto* s = child<P::SequenceContext>(item)) file_.items.push_back(sequence(s));
+    else if (auto* m = child<P::MacroContext>(item)) file_.items.push_back(macro(m));
   }
 
   ast::File finish() { return std::move(file_); }
@@ -98,9 +99,10 @@ class Builder {
     if (ctx->children.size() == 1) {
       guess = ExprAlt::Primary;
     } else if (ctx->children.size() == 3) {
-      auto* op = dynamic_cast<antlr4::tree::TerminalNode*>(ctx->children[1]);
-      if (op != nullptr && op->getSymbol() != nullptr)
-        guess = op->getSymbol()->getType() == P::STAR ? ExprAlt::Mul : ExprAlt::Add;
+      antlr4::tree::ParseTree* op = ctx->children[1];
+      if (is_token(op))
+        guess = static_cast<antlr4::tree::TerminalNode*>(op)->getSymbol()->getType() == P::STAR ? ExprAlt::Mul
+                                                                                                 : ExprAlt::Add;
     } else if (start_type(ctx) == P::MINUS) {
       guess = ExprAlt::Neg;
     }
@@ -197,15 +199,15 @@ class Builder {
   ast::Use use(P::UseDeclContext* ctx) {
     ast::Use u;
     u.range = range(ctx);
-    u.path = string_value(ctx->STRING());
-    u.path_range = range(ctx->STRING(), u.range.end);
+    u.path = string_value(token(ctx, P::STRING));
+    u.path_range = range(token(ctx, P::STRING), u.range.end);
     return u;
   }
 
   ast::Sequence sequence(P::SequenceContext* ctx) {
     ast::Sequence s;
     s.range = range(ctx);
-    auto strings = ctx->STRING();
+    auto strings = tokens(ctx, P::STRING);
     if (!strings.empty()) {
       s.name = string_value(strings[0]);
       s.name_range = range(strings[0], s.range.begin);
@@ -214,21 +216,21 @@ class Builder {
       s.end_name = string_value(strings[1]);
       s.end_name_range = range(strings[1], s.range.end);
     }
-    for (auto* item : ctx->seqItem()) {
+    for (auto* item : children<P::SeqItemContext>(ctx)) {
       if (item == nullptr) continue;
-      if (auto* d = item->depDecl()) {
+      if (auto* d = child<P::DepDeclContext>(item)) {
         if (!s.timeline.empty()) late_declaration(range(d), "`DEP`");
         ast::Decl decl;
         decl.node.emplace<ast::Dep>(dep(d));
         s.decls.push_back(std::move(decl));
-      } else if (auto* a = item->alias()) {
+      } else if (auto* a = child<P::AliasContext>(item)) {
         if (!s.timeline.empty()) late_declaration(range(a), "alias");
         ast::Decl decl;
         decl.node.emplace<ast::StmtId>(alias(a));
         s.decls.push_back(std::move(decl));
-      } else if (auto* k = item->keyPosture()) {
+      } else if (auto* k = child<P::KeyPostureContext>(item)) {
         s.timeline.emplace_back(key_posture(k));
-      } else if (auto* t = item->transition()) {
+      } else if (auto* t = child<P::TransitionContext>(item)) {
         s.timeline.emplace_back(transition(t));
       }
     }
@@ -245,29 +247,29 @@ class Builder {
   ast::Macro macro(P::MacroContext* ctx) {
     ast::Macro m;
     m.range = range(ctx);
-    m.name = text(ctx->IDENT());
-    m.name_range = range(ctx->IDENT(), m.range.begin);
-    if (auto* ps = ctx->params())
-      for (auto* v : ps->VAR()) m.params.push_back({sigil_name(v), range(v, m.range.begin)});
-    m.body = stmts(ctx->stmt(), Block::Macro, false);
+    m.name = text(token(ctx, P::IDENT));
+    m.name_range = range(token(ctx, P::IDENT), m.range.begin);
+    if (auto* ps = child<P::ParamsContext>(ctx))
+      for (auto* v : tokens(ps, P::VAR)) m.params.push_back({sigil_name(v), range(v, m.range.begin)});
+    m.body = stmts(children<P::StmtContext>(ctx), Block::Macro, false);
     return m;
   }
 
   ast::Dep dep(P::DepDeclContext* ctx) {
     ast::Dep d;
     d.range = range(ctx);
-    d.name = text(ctx->IDENT());
-    d.name_range = range(ctx->IDENT(), d.range.begin);
-    d.value = expr(ctx->expr(), d.range.end);
+    d.name = text(token(ctx, P::IDENT));
+    d.name_range = range(token(ctx, P::IDENT), d.range.begin);
+    d.value = expr(child<P::ExprContext>(ctx), d.range.end);
     return d;
   }
 
   ast::StmtId alias(P::AliasContext* ctx) {
     ast::AliasStmt a;
     SourceRange at = range(ctx);
-    a.name = text(ctx->IDENT());
-    a.name_range = range(ctx->IDENT(), at.begin);
-    a.value = expr(ctx->expr(), at.end);
+    a.name = text(token(ctx, P::IDENT));
+    a.name_range = range(token(ctx, P::IDENT), at.begin);
+    a.value = expr(child<P::ExprContext>(ctx), at.end);
     return file_.add(ast::Stmt{at, std::move(a)});
   }
 
@@ -276,7 +278,7 @@ class Builder {
   ast::KeyPosture key_posture(P::KeyPostureContext* ctx) {
     ast::KeyPosture k;
     k.range = range(ctx);
-    k.duration = expr(ctx->expr(), k.range.begin);
+    k.duration = expr(child<P::ExprContext>(ctx), k.range.begin);
     ast::Section current;
     bool any = false;
     auto close = [&] {
@@ -284,12 +286,12 @@ class Builder {
       current = ast::Section{};
       any = false;
     };
-    for (auto* st : ctx->stmt()) {
+    for (auto* st : children<P::StmtContext>(ctx)) {
       if (st != nullptr && stmt_alt(st) == StmtAlt::Label) {
         auto* l = static_cast<P::LabelStmtContext*>(st);
         close();
-        auto* label = l->sectionLabel();
-        current.label = (label && label->KEEP()) ? ast::SectionLabel::Keep : ast::SectionLabel::Here;
+        auto* label = child<P::SectionLabelContext>(l);
+        current.label = (label && token(label, P::KEEP)) ? ast::SectionLabel::Keep : ast::SectionLabel::Here;
         current.label_range = range(label);
         current.range = current.label_range;
         any = true;
@@ -311,8 +313,8 @@ class Builder {
   ast::Transition transition(P::TransitionContext* ctx) {
     ast::Transition t;
     t.range = range(ctx);
-    t.duration = expr(ctx->expr(), t.range.begin);
-    t.stmts = stmts(ctx->stmt(), Block::Transition, false);
+    t.duration = expr(child<P::ExprContext>(ctx), t.range.begin);
+    t.stmts = stmts(children<P::StmtContext>(ctx), Block::Transition, false);
     return t;
   }
 
@@ -337,7 +339,8 @@ class Builder {
 
   // A section label is parsed anywhere a statement is, to say where it goes.
   void misplaced_label(P::LabelStmtContext* l, SourceRange at, Block block, bool top_of_key_posture) {
-    bool keep = l->sectionLabel() && l->sectionLabel()->KEEP();
+    auto* label = child<P::SectionLabelContext>(l);
+    bool keep = label && token(label, P::KEEP);
     auto d = diag::Diagnostic::make(diag::Code::LabelOutsideKeyPosture,
                                     fmt::format("section label `{}:` outside a key posture", keep ? "KEEP" : "HERE"), at);
     d.note(top_of_key_posture || block != Block::KeyPosture
@@ -348,18 +351,18 @@ class Builder {
 
   ast::StmtId call_stmt(P::CallStmtContext* c, SourceRange at) {
     ast::CallStmt s;
-    s.macro = sigil_name(c->MACRO_CALL());
-    s.name_range = range(c->MACRO_CALL(), at.begin);
-    s.args = args(c->args());
+    s.macro = sigil_name(token(c, P::MACRO_CALL));
+    s.name_range = range(token(c, P::MACRO_CALL), at.begin);
+    s.args = args(child<P::ArgsContext>(c));
     return file_.add(ast::Stmt{at, std::move(s)});
   }
 
   ast::StmtId for_stmt(P::ForStmtContext* c, SourceRange at, Block block) {
     ast::ForStmt s;
-    s.var = sigil_name(c->VAR());
-    s.var_range = range(c->VAR(), at.begin);
-    for (auto* e : c->expr()) s.values.push_back(expr(e, at.end));
-    s.body = stmts(c->stmt(), block, false);
+    s.var = sigil_name(token(c, P::VAR));
+    s.var_range = range(token(c, P::VAR), at.begin);
+    for (auto* e : children<P::ExprContext>(c)) s.values.push_back(expr(e, at.end));
+    s.body = stmts(children<P::StmtContext>(c), block, false);
     return file_.add(ast::Stmt{at, std::move(s)});
   }
 
@@ -367,8 +370,8 @@ class Builder {
     if (ctx == nullptr) return std::nullopt;
     SourceRange at = range(ctx);
     auto two = [&](auto* c, ast::ExprId& a, ast::ExprId& b) {
-      a = expr(c->expr(0), at.end);
-      b = expr(c->expr(1), at.end);
+      a = expr(child<P::ExprContext>(c, 0), at.end);
+      b = expr(child<P::ExprContext>(c, 1), at.end);
     };
     const StmtAlt alt = stmt_alt(ctx);
     if (alt == StmtAlt::Label) {
@@ -396,13 +399,14 @@ class Builder {
     if (alt == StmtAlt::Alias) {
       auto* c = static_cast<P::AliasStmtContext*>(ctx);
       if (block == Block::Transition) not_allowed(at, "an alias", block);
-      if (c->alias() == nullptr) return std::nullopt;
-      return alias(c->alias());
+      auto* a = child<P::AliasContext>(c);
+      if (a == nullptr) return std::nullopt;
+      return alias(a);
     }
     if (alt == StmtAlt::Accel) {
       auto* c = static_cast<P::AccelStmtContext*>(ctx);
       if (block == Block::KeyPosture) not_allowed(at, "`Accel`", block);
-      return file_.add(ast::Stmt{at, ast::AccelStmt{expr(c->expr(), at.end)}});
+      return file_.add(ast::Stmt{at, ast::AccelStmt{expr(child<P::ExprContext>(c), at.end)}});
     }
     if (alt == StmtAlt::Arc) {
       auto* c = static_cast<P::ArcStmtContext*>(ctx);
@@ -420,7 +424,7 @@ class Builder {
     std::vector<ast::ExprId> out;
     if (ctx == nullptr) return out;
     SourceRange at = range(ctx);
-    for (auto* e : ctx->expr()) out.push_back(expr(e, at.end));
+    for (auto* e : children<P::ExprContext>(ctx)) out.push_back(expr(e, at.end));
     return out;
   }
 
@@ -460,7 +464,7 @@ class Builder {
     while (leftmost_alt == ExprAlt::Add || leftmost_alt == ExprAlt::Mul) {
       spine.push_back(leftmost);
       spine_alts.push_back(leftmost_alt);
-      leftmost = leftmost->getRuleContext<P::ExprContext>(0);
+      leftmost = child<P::ExprContext>(leftmost, 0);
       if (leftmost == nullptr) break;
       leftmost_alt = expr_alt(leftmost);
     }
@@ -473,7 +477,7 @@ class Builder {
         auto* a = static_cast<P::AddExprContext*>(node);
         op = (a->op && a->op->getType() == P::MINUS) ? ast::BinaryOp::Sub : ast::BinaryOp::Add;
       }
-      ast::ExprId rhs = expr(node->getRuleContext<P::ExprContext>(1), at.end);
+      ast::ExprId rhs = expr(child<P::ExprContext>(node, 1), at.end);
       std::size_t d = std::max(depth(acc), depth(rhs)) + 1;
       acc = add(at, ast::BinaryExpr{op, acc, rhs}, d);
     }
@@ -483,10 +487,10 @@ class Builder {
   ast::ExprId unary(P::ExprContext* ctx, ExprAlt alt, std::uint32_t fallback) {
     SourceRange at = range(ctx);
     if (alt == ExprAlt::Neg) {
-      ast::ExprId operand = expr(static_cast<P::NegExprContext*>(ctx)->expr(), at.end);
+      ast::ExprId operand = expr(child<P::ExprContext>(ctx), at.end);
       return add(at, ast::NegExpr{operand}, depth(operand) + 1);
     }
-    if (alt == ExprAlt::Primary) return primary(static_cast<P::PrimaryExprContext*>(ctx)->primary(), fallback);
+    if (alt == ExprAlt::Primary) return primary(child<P::PrimaryContext>(ctx), fallback);
     if (alt == ExprAlt::Add || alt == ExprAlt::Mul) return expr(ctx, fallback);
     return error_expr(at.begin);
   }
@@ -504,10 +508,10 @@ class Builder {
     b.kind = k == P::DIR_BANG ? ast::BoneVectorKind::Dir
              : k == P::NRM_BANG ? ast::BoneVectorKind::Nrm
                                 : ast::BoneVectorKind::Plain;
-    b.bone = text(c->IDENT());
-    b.bone_range = range(c->IDENT(), at.end);
-    b.has_args = c->LPAREN() != nullptr;
-    b.args = args(c->args());
+    b.bone = text(token(c, P::IDENT));
+    b.bone_range = range(token(c, P::IDENT), at.end);
+    b.has_args = token(c, P::LPAREN) != nullptr;
+    b.args = args(child<P::ArgsContext>(c));
     std::size_t d = max_depth_of(b.args) + 1;
     return add(at, std::move(b), d);
   }
@@ -515,13 +519,13 @@ class Builder {
   // `<V | L>`, or `<x, y, z>` (a vector of another arity is reported and
   // padded, so that lowering sees three components).
   ast::ExprId vector(P::VectorExprContext* c, SourceRange at) {
-    if (c->PIPE() != nullptr) {
-      ast::ExprId v = expr(c->expr(0), at.end), l = expr(c->expr(1), at.end);
+    if (token(c, P::PIPE) != nullptr) {
+      ast::ExprId v = expr(child<P::ExprContext>(c, 0), at.end), l = expr(child<P::ExprContext>(c, 1), at.end);
       return add(at, ast::ScaledVectorExpr{v, l}, std::max(depth(v), depth(l)) + 1);
     }
     std::vector<ast::ExprId> xs;
-    for (auto* e : c->expr()) xs.push_back(expr(e, at.end));
-    if (xs.size() != 3 && c->GT() != nullptr && c->exception == nullptr) {
+    for (auto* e : children<P::ExprContext>(c)) xs.push_back(expr(e, at.end));
+    if (xs.size() != 3 && token(c, P::GT) != nullptr && c->exception == nullptr) {
       auto d = diag::Diagnostic::make(
           diag::Code::VectorArity,
           fmt::format("vector has {} component{}, expected 3", xs.size(), xs.size() == 1 ? "" : "s"), at);
@@ -538,20 +542,20 @@ class Builder {
     const PrimaryAlt alt = primary_alt(ctx);
     if (alt == PrimaryAlt::Number) {
       auto* c = static_cast<P::NumberExprContext*>(ctx);
-      std::string_view t = text(range(c->NUMBER(), at.begin));
+      std::string_view t = text(range(token(c, P::NUMBER), at.begin));
       double v = 0;
       std::from_chars(t.data(), t.data() + t.size(), v);
       return add(at, ast::NumberExpr{v}, 1);
     }
     if (alt == PrimaryAlt::Ident)
-      return add(at, ast::IdentExpr{text(static_cast<P::IdentExprContext*>(ctx)->IDENT())}, 1);
+      return add(at, ast::IdentExpr{text(token(ctx, P::IDENT))}, 1);
     if (alt == PrimaryAlt::Site) {
       auto* c = static_cast<P::SiteExprContext*>(ctx);
       ast::SiteExpr s;
-      s.name = sigil_name(c->SITE());
-      s.name_range = range(c->SITE(), at.begin);
-      s.has_args = c->LPAREN() != nullptr;
-      s.args = args(c->args());
+      s.name = sigil_name(token(c, P::SITE));
+      s.name_range = range(token(c, P::SITE), at.begin);
+      s.has_args = token(c, P::LPAREN) != nullptr;
+      s.args = args(child<P::ArgsContext>(c));
       std::size_t d = max_depth_of(s.args) + 1;
       return add(at, std::move(s), d);
     }
@@ -559,13 +563,13 @@ class Builder {
     if (alt == PrimaryAlt::Vector) return vector(static_cast<P::VectorExprContext*>(ctx), at);
     if (alt == PrimaryAlt::DepRef) {
       auto* c = static_cast<P::DepRefExprContext*>(ctx);
-      return add(at, ast::DepRefExpr{text(c->IDENT()), range(c->IDENT(), at.begin)}, 1);
+      return add(at, ast::DepRefExpr{text(token(c, P::IDENT)), range(token(c, P::IDENT), at.begin)}, 1);
     }
     if (alt == PrimaryAlt::VarRef)
-      return add(at, ast::VarRefExpr{sigil_name(static_cast<P::VarRefExprContext*>(ctx)->VAR())}, 1);
+      return add(at, ast::VarRefExpr{sigil_name(token(ctx, P::VAR))}, 1);
     if (alt == PrimaryAlt::Paren) {
       auto* c = static_cast<P::ParenExprContext*>(ctx);
-      ast::ExprId inner = expr(c->expr(), at.end);
+      ast::ExprId inner = expr(child<P::ExprContext>(c), at.end);
       return add(at, ast::ParenExpr{inner}, depth(inner) + 1);
     }
     return error_expr(at.begin);
@@ -587,7 +591,7 @@ ast::File AstBuilder::finish() { return builder_->finish(); }
 ast::File build_ast(ZebedeeParser::FileContext* tree, Reporter& reporter, std::size_t max_depth) {
   AstBuilder b(reporter, max_depth);
   if (tree != nullptr)
-    for (auto* item : tree->item()) b.add(item);
+    for (auto* item : children<P::ItemContext>(tree)) b.add(item);
   return b.finish();
 }
 

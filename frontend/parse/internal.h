@@ -115,14 +115,45 @@ class ByteStream : public antlr4::ANTLRInputStream {
 };
 
 // The token source and input stream a token names (ANTLR's error recovery
-// reads them when it conjures a missing token): the generated lexer and its
-// input, though the tokens come from lex_tokens.
+// reads them when it conjures a missing token).
 using TokenOrigin = std::pair<antlr4::TokenSource*, antlr4::CharStream*>;
 
 // The tokens of `text` (every byte one ANTLR character) exactly as the
 // generated lexer's getAllTokens() gives them: types, offsets, lines and
 // columns, the skipped rules left out, error tokens for malformed input.
 std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenOrigin origin);
+
+// The parser's token source: a list of tokens ending with the end-of-file
+// token, then end-of-file tokens for ever (as ANTLR's ListTokenSource).
+// The tokens name it as their source.
+class TokenList : public antlr4::TokenSource {
+ public:
+  explicit TokenList(ByteStream& input) : input_(input) {}
+  TokenOrigin origin() { return {this, &input_}; }
+  void set(std::vector<std::unique_ptr<antlr4::Token>> tokens);
+
+  std::unique_ptr<antlr4::Token> nextToken() override;
+  std::size_t getLine() const override;
+  std::size_t getCharPositionInLine() override;
+  antlr4::CharStream* getInputStream() override { return &input_; }
+  std::string getSourceName() override;
+  antlr4::TokenFactory<antlr4::CommonToken>* getTokenFactory() override;
+
+ private:
+  ByteStream& input_;
+  std::vector<std::unique_ptr<antlr4::Token>> tokens_;
+  std::size_t next_ = 0;
+};
+
+// The parser's token stream, over a TokenList (whose tokens are all
+// CommonTokens).
+class TokenBuffer : public antlr4::CommonTokenStream {
+ public:
+  explicit TokenBuffer(TokenList& tokens) : antlr4::CommonTokenStream(&tokens) {}
+
+ protected:
+  std::size_t fetch(std::size_t n) override;
+};
 
 // Lexical checks on the raw tokens: reports invalid UTF-8, bad characters,
 // bad numbers, unterminated strings and unclosed comments, and returns the

@@ -15,28 +15,29 @@ namespace zebc::parse {
 namespace {
 
 // An empty token at `at` (stop = start - 1): ranges computed from it are
-// points. It names the real lexer and input as its source, which ANTLR's
-// error recovery reads when it conjures a missing token next to it.
-std::unique_ptr<antlr4::Token> synthetic(antlr4::TokenSource* lexer, antlr4::CharStream* input, std::size_t type,
-                                         const char* text, std::size_t at) {
-  auto t = std::make_unique<antlr4::CommonToken>(std::make_pair(lexer, input), type, antlr4::Token::DEFAULT_CHANNEL,
-                                                 at, at - 1);
+// points.
+std::unique_ptr<antlr4::Token> synthetic(detail::TokenOrigin origin, std::size_t type, const char* text,
+                                         std::size_t at) {
+  auto t = std::make_unique<antlr4::CommonToken>(origin, type, antlr4::Token::DEFAULT_CHANNEL, at, at - 1);
   t->setText(text);
   return t;
 }
 
-// The expression's tokens framed as the value of a DEP of a nameless sign.
-std::vector<std::unique_ptr<antlr4::Token>> framed(antlr4::TokenSource* lexer, antlr4::CharStream* input,
+// The expression's tokens framed as the value of a DEP of a nameless sign,
+// then the end of the file.
+std::vector<std::unique_ptr<antlr4::Token>> framed(detail::TokenOrigin origin,
                                                    std::vector<std::unique_ptr<antlr4::Token>> body, std::size_t size) {
   using detail::ZebedeeLexer;
   std::vector<std::unique_ptr<antlr4::Token>> tokens;
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::SEQUENCE, "SEQUENCE", 0));
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::STRING, "\"\"", 0));
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::DEP, "DEP", 0));
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::IDENT, "_", 0));
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::EQ, "=", 0));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::SEQUENCE, "SEQUENCE", 0));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::STRING, "\"\"", 0));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::DEP, "DEP", 0));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::IDENT, "_", 0));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::EQ, "=", 0));
   for (auto& t : body) tokens.push_back(std::move(t));
-  tokens.push_back(synthetic(lexer, input, ZebedeeLexer::END, "End", size));
+  tokens.push_back(synthetic(origin, ZebedeeLexer::END, "End", size));
+  tokens.push_back(std::make_unique<antlr4::CommonToken>(origin, antlr4::Token::EOF, antlr4::Token::DEFAULT_CHANNEL,
+                                                         size, size - 1));
   return tokens;
 }
 
@@ -63,17 +64,17 @@ ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail:
   out.file.file = file;
   out.file.range = {file, 0, size};
   ByteStream input(sources.contents(file));
-  ZebedeeLexer lexer(&input);
+  TokenList source(input);
   std::optional<std::uint32_t> unclosed_comment;
-  auto body = check_tokens(lex_tokens(sources.contents(file), {&lexer, &input}), reporter, unclosed_comment);
+  auto body = check_tokens(lex_tokens(sources.contents(file), source.origin()), reporter, unclosed_comment);
   if (body.empty()) {
     reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
                                            SourceRange{file, 0, size}));
     return out;
   }
   if (!check_depth(body, options.max_depth, reporter)) return out;
-  antlr4::ListTokenSource source(framed(&lexer, &input, std::move(body), size));
-  antlr4::CommonTokenStream stream(&source);
+  source.set(framed(source.origin(), std::move(body), size));
+  TokenBuffer stream(source);
   ZebedeeParser parser(&stream);
   parser.removeErrorListeners();
   auto strategy = std::make_shared<ErrorStrategy>(reporter);

@@ -67,7 +67,7 @@ namespace {
 using namespace detail;
 
 // The tokens the parser reads, ending with an explicit end-of-file token
-// (ListTokenSource refuses an empty list); nothing after a NestingTooDeep.
+// (the end of a TokenList); nothing after a NestingTooDeep.
 struct Lexed {
   std::vector<std::unique_ptr<antlr4::Token>> tokens;
   // Where errors at the end of the file point: just after the last token,
@@ -75,17 +75,16 @@ struct Lexed {
   std::uint32_t end_offset = 0;
 };
 
-std::optional<Lexed> lex(ByteStream& input, ZebedeeLexer& lexer, std::uint32_t size, Reporter& reporter,
-                         std::size_t max_depth) {
+std::optional<Lexed> lex(TokenList& source, std::uint32_t size, Reporter& reporter, std::size_t max_depth) {
   std::optional<std::uint32_t> unclosed_comment;
   Lexed out;
-  out.tokens = check_tokens(lex_tokens(reporter.text(), {&lexer, &input}), reporter, unclosed_comment);
+  out.tokens = check_tokens(lex_tokens(reporter.text(), source.origin()), reporter, unclosed_comment);
   if (!check_depth(out.tokens, max_depth, reporter)) return std::nullopt;
   if (!out.tokens.empty()) out.end_offset = static_cast<std::uint32_t>(out.tokens.back()->getStopIndex() + 1);
   if (unclosed_comment) out.end_offset = *unclosed_comment;
-  out.tokens.push_back(std::make_unique<antlr4::CommonToken>(
-      std::pair<antlr4::TokenSource*, antlr4::CharStream*>(&lexer, &input), antlr4::Token::EOF,
-      antlr4::Token::DEFAULT_CHANNEL, size, size == 0 ? 0 : size - 1));
+  out.tokens.push_back(std::make_unique<antlr4::CommonToken>(source.origin(), antlr4::Token::EOF,
+                                                             antlr4::Token::DEFAULT_CHANNEL, size,
+                                                             size == 0 ? 0 : size - 1));
   return out;
 }
 
@@ -100,7 +99,7 @@ void use_sll(ZebedeeParser& parser) {
 // predicts within a rule only, so an item is parsed as it would be inside
 // the file. Nothing, with what it reported taken back, at the first syntax
 // error or at the error limit: the file is then parsed whole.
-std::optional<ast::File> parse_items(antlr4::CommonTokenStream& stream, ZebedeeParser& parser, Reporter& reporter,
+std::optional<ast::File> parse_items(TokenBuffer& stream, ZebedeeParser& parser, Reporter& reporter,
                                      std::size_t max_depth) {
   const Reporter::Mark before = reporter.mark();
   try {
@@ -127,7 +126,7 @@ std::optional<ast::File> parse_items(antlr4::CommonTokenStream& stream, ZebedeeP
 // start, with full LL and the recovering strategy. The grammar has no
 // ambiguity, so a successful SLL parse builds the same tree as LL, and a
 // failing file gets exactly the diagnostics of a single LL parse.
-ast::File parse_whole(antlr4::CommonTokenStream& stream, ZebedeeParser& parser, Reporter& reporter,
+ast::File parse_whole(TokenBuffer& stream, ZebedeeParser& parser, Reporter& reporter,
                       std::uint32_t end_offset, std::size_t max_depth) {
   use_sll(parser);
   ZebedeeParser::FileContext* tree = nullptr;
@@ -151,11 +150,11 @@ ast::File parse_whole(antlr4::CommonTokenStream& stream, ZebedeeParser& parser, 
 ast::File parse_tokens(const SourceManager& sources, FileId file, Reporter& reporter, const ParseOptions& options,
                        const ast::File& empty) {
   ByteStream input(sources.contents(file));
-  ZebedeeLexer lexer(&input);
-  std::optional<Lexed> lexed = lex(input, lexer, empty.range.end, reporter, options.max_depth);
+  TokenList source(input);
+  std::optional<Lexed> lexed = lex(source, empty.range.end, reporter, options.max_depth);
   if (!lexed) return empty;
-  antlr4::ListTokenSource source(std::move(lexed->tokens));
-  antlr4::CommonTokenStream stream(&source);
+  source.set(std::move(lexed->tokens));
+  TokenBuffer stream(source);
   ZebedeeParser parser(&stream);
   parser.removeErrorListeners();
   if (std::optional<ast::File> ast = parse_items(stream, parser, reporter, options.max_depth)) return std::move(*ast);
