@@ -155,6 +155,19 @@ class TokenBuffer : public antlr4::CommonTokenStream {
   std::size_t fetch(std::size_t n) override;
 };
 
+// The generated parser, with the two tree-building steps of the runtime that
+// cast every rule context's parent with dynamic_cast (6% of a parse,
+// callgrind) done with a static_cast: a rule context's parent is always a
+// ParserRuleContext. Otherwise the same steps as ANTLR 4.9's Parser.
+class Parser : public ZebedeeParser {
+ public:
+  using ZebedeeParser::ZebedeeParser;
+  void enterOuterAlt(antlr4::ParserRuleContext* localctx, std::size_t alt) override;
+
+ protected:
+  void addContextToParseTree() override;
+};
+
 // Lexical checks on the raw tokens: reports invalid UTF-8, bad characters,
 // bad numbers, unterminated strings and unclosed comments, and returns the
 // tokens the parser should see (error tokens repaired or dropped). Sets

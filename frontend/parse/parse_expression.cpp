@@ -75,7 +75,7 @@ ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail:
   if (!check_depth(body, options.max_depth, reporter)) return out;
   source.set(framed(source.origin(), std::move(body), size));
   TokenBuffer stream(source);
-  ZebedeeParser parser(&stream);
+  Parser parser(&stream);
   parser.removeErrorListeners();
   auto strategy = std::make_shared<ErrorStrategy>(reporter);
   strategy->set_end_offset(size);

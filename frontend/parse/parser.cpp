@@ -155,7 +155,7 @@ ast::File parse_tokens(const SourceManager& sources, FileId file, Reporter& repo
   if (!lexed) return empty;
   source.set(std::move(lexed->tokens));
   TokenBuffer stream(source);
-  ZebedeeParser parser(&stream);
+  Parser parser(&stream);
   parser.removeErrorListeners();
   if (std::optional<ast::File> ast = parse_items(stream, parser, reporter, options.max_depth)) return std::move(*ast);
   return parse_whole(stream, parser, reporter, lexed->end_offset, options.max_depth);

@@ -1,7 +1,8 @@
-// The token source and the token stream the parser reads: the tokens of
-// lex_tokens, without the runtime's per-token dynamic_casts (measured with
-// callgrind: asking the generated lexer for a line when creating a token,
-// and the stream's cast to WritableToken, were 6% of a parse).
+// The token source, the token stream and the parser that reads them,
+// without the runtime's dynamic_casts per token and per rule context
+// (measured with callgrind: asking the generated lexer for a line when
+// creating a token, and the stream's cast to WritableToken, were 6% of a
+// parse; casting each rule context's parent another 6%).
 #include "frontend/parse/internal.h"
 
 namespace zebc::parse::detail {
@@ -44,6 +45,21 @@ std::size_t TokenBuffer::fetch(std::size_t n) {
     ++fetched;
   }
   return fetched;
+}
+
+void Parser::addContextToParseTree() {
+  if (_ctx->parent != nullptr) static_cast<antlr4::ParserRuleContext*>(_ctx->parent)->addChild(_ctx);
+}
+
+// A labelled alternative's context replaces the rule's in its parent.
+void Parser::enterOuterAlt(antlr4::ParserRuleContext* localctx, std::size_t alt) {
+  localctx->setAltNumber(alt);
+  if (_buildParseTrees && _ctx != localctx && _ctx->parent != nullptr) {
+    auto* parent = static_cast<antlr4::ParserRuleContext*>(_ctx->parent);
+    parent->removeLastChild();
+    parent->addChild(localctx);
+  }
+  _ctx = localctx;
 }
 
 }  // namespace zebc::parse::detail
