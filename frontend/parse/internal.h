@@ -118,19 +118,61 @@ class ByteStream : public antlr4::ANTLRInputStream {
 // reads them when it conjures a missing token).
 using TokenOrigin = std::pair<antlr4::TokenSource*, antlr4::CharStream*>;
 
-// The tokens of `text` (every byte one ANTLR character) exactly as the
-// generated lexer's getAllTokens() gives them: types, offsets, lines and
-// columns, the skipped rules left out, error tokens for malformed input.
-std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenOrigin origin);
+class TokenList;
+
+// A token of lex_tokens: what a CommonToken holds but a text of its own (its
+// text is always the input's bytes), in half the size and in its
+// TokenList's arena rather than one allocation each (the tokens'
+// allocation and freeing were 8% of a parse, callgrind). Deleting one (the
+// token stream owns its tokens through unique_ptr) runs its destructor and
+// frees nothing: the arena frees them all at once.
+class LexedToken : public antlr4::WritableToken {
+ public:
+  LexedToken(TokenList* source, std::size_t type, std::size_t start, std::size_t stop, std::size_t line,
+             std::size_t column)
+      : source_(source), type_(type), start_(start), stop_(stop), line_(line), column_(column) {}
+  static void* operator new(std::size_t, void* at) noexcept { return at; }
+  static void operator delete(void*, void*) noexcept {}
+  static void operator delete(void*) noexcept {}
+
+  std::string getText() const override;
+  std::size_t getType() const override { return type_; }
+  std::size_t getLine() const override { return line_; }
+  std::size_t getCharPositionInLine() const override { return column_; }
+  std::size_t getChannel() const override { return channel_; }
+  std::size_t getTokenIndex() const override { return index_; }
+  std::size_t getStartIndex() const override { return start_; }
+  std::size_t getStopIndex() const override { return stop_; }
+  antlr4::TokenSource* getTokenSource() const override;
+  antlr4::CharStream* getInputStream() const override;
+  std::string toString() const override;
+
+  // Throws std::logic_error: the text is the input's.
+  void setText(const std::string& text) override;
+  void setType(std::size_t type) override { type_ = type; }
+  void setLine(std::size_t line) override { line_ = line; }
+  void setCharPositionInLine(std::size_t column) override { column_ = column; }
+  void setChannel(std::size_t channel) override { channel_ = channel; }
+  void setTokenIndex(std::size_t index) override { index_ = index; }
+
+ private:
+  TokenList* source_;
+  std::size_t type_, start_, stop_, line_, column_;
+  std::size_t channel_ = antlr4::Token::DEFAULT_CHANNEL;
+  std::size_t index_ = INVALID_INDEX;
+};
 
 // The parser's token source: a list of tokens ending with the end-of-file
 // token, then end-of-file tokens for ever (as ANTLR's ListTokenSource).
-// The tokens name it as their source.
+// The tokens name it as their source; it owns the LexedTokens' memory, so
+// it outlives every unique_ptr to one of them.
 class TokenList : public antlr4::TokenSource {
  public:
   explicit TokenList(ByteStream& input) : input_(input) {}
   TokenOrigin origin() { return {this, &input_}; }
   void set(std::vector<std::unique_ptr<antlr4::Token>> tokens);
+  std::unique_ptr<antlr4::Token> make(std::size_t type, std::size_t start, std::size_t stop, std::size_t line,
+                                      std::size_t column);
 
   std::unique_ptr<antlr4::Token> nextToken() override;
   std::size_t getLine() const override;
@@ -141,12 +183,24 @@ class TokenList : public antlr4::TokenSource {
 
  private:
   ByteStream& input_;
+  // The arena comes first: it is destroyed after the tokens not handed out.
+  struct alignas(LexedToken) Slot {
+    unsigned char bytes[sizeof(LexedToken)];
+  };
+  static constexpr std::size_t kSlotsPerChunk = 4096;
+  std::vector<std::unique_ptr<Slot[]>> chunks_;
+  std::size_t used_ = kSlotsPerChunk;  // of the last chunk
   std::vector<std::unique_ptr<antlr4::Token>> tokens_;
   std::size_t next_ = 0;
 };
 
-// The parser's token stream, over a TokenList (whose tokens are all
-// CommonTokens).
+// The tokens of `text` (every byte one ANTLR character) exactly as the
+// generated lexer's getAllTokens() gives them: types, offsets, lines and
+// columns, the skipped rules left out, error tokens for malformed input;
+// LexedTokens of `list`.
+std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenList& list);
+
+// The parser's token stream, over a TokenList.
 class TokenBuffer : public antlr4::CommonTokenStream {
  public:
   explicit TokenBuffer(TokenList& tokens) : antlr4::CommonTokenStream(&tokens) {}

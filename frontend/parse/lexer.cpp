@@ -162,7 +162,7 @@ class Scanner {
 
 }  // namespace
 
-std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenOrigin origin) {
+std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, TokenList& list) {
   std::vector<std::unique_ptr<antlr4::Token>> tokens;
   tokens.reserve(text.size() / 4);
   const Scanner scanner(text);
@@ -170,12 +170,7 @@ std::vector<std::unique_ptr<antlr4::Token>> lex_tokens(std::string_view text, To
   std::size_t line = 1, column = 0;
   for (std::size_t p = 0; p < text.size();) {
     const Match m = scanner.at(p);
-    if (m.type != kSkip) {
-      auto token = std::make_unique<antlr4::CommonToken>(origin, m.type, antlr4::Token::DEFAULT_CHANNEL, p, m.end - 1);
-      token->setLine(line);
-      token->setCharPositionInLine(column);
-      tokens.push_back(std::move(token));
-    }
+    if (m.type != kSkip) tokens.push_back(list.make(m.type, p, m.end - 1, line, column));
     for (; p < m.end; ++p) {
       if (text[p] == '\n') {
         ++line;

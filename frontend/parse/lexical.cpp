@@ -62,7 +62,7 @@ std::size_t report_bad_characters(std::vector<std::unique_ptr<antlr4::Token>>& r
   if (chars == "@" || chars == "#" || chars == "$") {
     d.note(fmt::format("`{}` must be followed by a name, as in `{}`", chars,
                        chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
-    auto* token = static_cast<antlr4::CommonToken*>(raw[j].get());
+    auto* token = static_cast<antlr4::WritableToken*>(raw[j].get());
     token->setType(chars == "@" ? ZebedeeLexer::SITE : chars == "#" ? ZebedeeLexer::MACRO_CALL : ZebedeeLexer::VAR);
     out.push_back(std::move(raw[j]));
   } else if (chars == ";")
@@ -77,7 +77,7 @@ void report_bad_token(std::unique_ptr<antlr4::Token>& t, Reporter& r, std::optio
                       std::vector<std::unique_ptr<antlr4::Token>>& out) {
   const SourceRange range = r.range(t.get());
   const std::string_view tok = r.text().substr(range.begin, range.size());
-  auto* token = static_cast<antlr4::CommonToken*>(t.get());
+  auto* token = static_cast<antlr4::WritableToken*>(t.get());
   if (t->getType() == ZebedeeLexer::BAD_NUMBER) {
     r.report(diag::Diagnostic::make(diag::Code::BadNumber, fmt::format("bad number `{}`", excerpt(tok)), range));
     token->setType(ZebedeeLexer::NUMBER);

@@ -66,7 +66,7 @@ ParsedExpression parse_locked(const SourceManager& sources, FileId file, detail:
   ByteStream input(sources.contents(file));
   TokenList source(input);
   std::optional<std::uint32_t> unclosed_comment;
-  auto body = check_tokens(lex_tokens(sources.contents(file), source.origin()), reporter, unclosed_comment);
+  auto body = check_tokens(lex_tokens(sources.contents(file), source), reporter, unclosed_comment);
   if (body.empty()) {
     reporter.report(diag::Diagnostic::make(diag::Code::UnexpectedToken, "expected an expression, found nothing",
                                            SourceRange{file, 0, size}));

@@ -47,7 +47,8 @@ std::string difference(const std::string& text) {
   ZebedeeLexer lexer(&input);
   lexer.removeErrorListeners();
   const std::vector<Token> generated = plain(lexer.getAllTokens());
-  const std::vector<Token> hand = plain(lex_tokens(text, {&lexer, &input}));
+  TokenList list(input);
+  const std::vector<Token> hand = plain(lex_tokens(text, list));
   for (std::size_t i = 0; i < std::max(generated.size(), hand.size()); ++i)
     if (i >= generated.size() || i >= hand.size() || !(generated[i] == hand[i]))
       return "token " + std::to_string(i) + ": ANTLR " + show(generated, i) + ", hand-written " + show(hand, i);

@@ -391,6 +391,16 @@ TEST(Parser, ErrorCapStopsWithOneNote) {
   EXPECT_EQ(p.diagnostics().back().code, diag::Code::TooManyErrors);
 }
 
+// The parse stops at the error limit with most tokens not yet read: they
+// are freed with the token list that owns their memory.
+TEST(Parser, ErrorCapInTheParserStopsBeforeTheLastToken) {
+  std::string body;
+  for (int i = 0; i < 200; ++i) body += "Place at @ST\n";
+  auto p = parse_text(in_key_posture(body) + in_key_posture("Place @A at @B"));
+  EXPECT_EQ(p.diags->error_count(), 50u);
+  EXPECT_TRUE(p.has_code(diag::Code::TooManyErrors));
+}
+
 TEST(Parser, DeepParenthesesGiveADiagnosticNotAStackOverflow) {
   std::string text = in_key_posture("Place @A at " + std::string(100000, '(') + "1" + std::string(100000, ')'));
   auto p = parse_text(text);
