@@ -1,8 +1,9 @@
-// The token source, the token stream and the parser that reads them,
-// without the runtime's dynamic_casts per token and per rule context
-// (measured with callgrind: asking the generated lexer for a line when
-// creating a token, and the stream's cast to WritableToken, were 6% of a
-// parse; casting each rule context's parent another 6%).
+// The lexed tokens, their source, the token stream and the parser that
+// reads them, without an allocation per token nor the runtime's
+// dynamic_casts per token and per rule context (measured with callgrind:
+// asking the generated lexer for a line when creating a token, and the
+// stream's cast to WritableToken, were 6% of a parse; casting each rule
+// context's parent another 6%).
 #include "frontend/parse/internal.h"
 
 namespace zebc::parse::detail {
