@@ -56,7 +56,7 @@ std::size_t report_bad_characters(std::vector<std::unique_ptr<antlr4::Token>>& r
   auto d = diag::msg::UnexpectedCharacters(all, utf8::count_chars(chars) > 1 ? "s" : "", excerpt(shown));
   if (chars == "@" || chars == "#" || chars == "$") {
     d.note(diag::msg::SigilNeedsName(chars, chars == "@" ? "@PA(s)" : chars == "#" ? "#wrench($h, small)" : "$h"));
-    auto* token = static_cast<antlr4::CommonToken*>(raw[j].get());
+    auto* token = static_cast<antlr4::WritableToken*>(raw[j].get());
     token->setType(chars == "@" ? ZebedeeLexer::SITE : chars == "#" ? ZebedeeLexer::MACRO_CALL : ZebedeeLexer::VAR);
     out.push_back(std::move(raw[j]));
   } else if (chars == ";")
@@ -71,7 +71,7 @@ void report_bad_token(std::unique_ptr<antlr4::Token>& t, Reporter& r, std::optio
                       std::vector<std::unique_ptr<antlr4::Token>>& out) {
   const SourceRange range = r.range(t.get());
   const std::string_view tok = r.text().substr(range.begin, range.size());
-  auto* token = static_cast<antlr4::CommonToken*>(t.get());
+  auto* token = static_cast<antlr4::WritableToken*>(t.get());
   if (t->getType() == ZebedeeLexer::BAD_NUMBER) {
     r.report(diag::msg::BadNumberText(range, excerpt(tok)));
     token->setType(ZebedeeLexer::NUMBER);
