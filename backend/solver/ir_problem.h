@@ -1,15 +1,18 @@
 // From the IR to a solver Problem (issue 6, first integration): the
 // constraints of one ir::KeyPosture, in its dependency order, with subjects
 // mapped to the skeleton's sites and bone vectors through
-// skeleton::language_key / find_site / find_bone_vector, and targets
-// evaluated from the IR's typed expressions:
-//  - an expression reading nothing of the body is folded to a fixed target;
+// skeleton::language_key / find_site / find_bone_vector, and each target
+// compiled once to an expression program (ir/passes/expression_program.h)
+// whose leaves are the skeleton's sites and bone vectors:
+//  - an expression reading nothing of the body compiles to one constant, a
+//    fixed target;
 //  - exactly a site (`@T_TIP(r)`) or a bone vector (`NRM!palm(l)`) becomes a
 //    live, differentiated target (both ends of a contact move);
 //  - anything else (`@PA(r) + <FWD | small>`, a TargetOf, arithmetic on
-//    live reads) becomes a live expression, re-evaluated on the current
-//    posture at every descent iteration; TargetOf reads the target of the
-//    constraint it names (static substitution, docs/language.md section 7).
+//    live reads) becomes a live expression, its program interpreted on the
+//    current posture (value and Jacobian) at every descent iteration;
+//    TargetOf reads the target of the constraint it names (static
+//    substitution, docs/language.md section 7).
 // Scope Kept constraints are included like the others (a KEEP in force).
 #pragma once
 

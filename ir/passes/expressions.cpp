@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "ir/passes/expression_program.h"
+
 namespace zebc::ir {
 namespace {
 template <class... F>
@@ -12,41 +14,6 @@ struct Overloaded : F... {
 };
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
-
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-
-std::optional<ConstantValue> fold_arith(const Sign& sign, const Arith& a) {
-  auto lhs = fold_constant(sign, a.lhs);
-  if (!lhs) return std::nullopt;
-  if (a.op == Op::Neg) {
-    if (auto* n = std::get_if<double>(&*lhs)) return ConstantValue(-*n);
-    return ConstantValue(scale(std::get<Vec3>(*lhs), -1));
-  }
-  auto rhs = fold_constant(sign, a.rhs);
-  if (!rhs) return std::nullopt;
-  const double* ln = std::get_if<double>(&*lhs);
-  const double* rn = std::get_if<double>(&*rhs);
-  const Vec3* lv = std::get_if<Vec3>(&*lhs);
-  const Vec3* rv = std::get_if<Vec3>(&*rhs);
-  switch (a.op) {
-    case Op::Add:
-      if (ln && rn) return ConstantValue(*ln + *rn);
-      if (lv && rv) return ConstantValue(add(*lv, *rv));
-      return std::nullopt;
-    case Op::Sub:
-      if (ln && rn) return ConstantValue(*ln - *rn);
-      if (lv && rv) return ConstantValue(add(*lv, scale(*rv, -1)));
-      return std::nullopt;
-    case Op::Mul:
-      if (ln && rn) return ConstantValue(*ln * *rn);
-      if (ln && rv) return ConstantValue(scale(*rv, *ln));
-      if (lv && rn) return ConstantValue(scale(*lv, *rn));
-      return std::nullopt;  // vector * vector is not Zebedee
-    case Op::Neg: break;
-  }
-  return std::nullopt;
-}
 
 bool same_ref(const Sign& sign, ExprId a, ExprId b, int depth);
 
@@ -125,34 +92,13 @@ void for_each_node(const Sign& sign, ExprId root, const std::function<void(ExprI
 }
 
 std::optional<ConstantValue> fold_constant(const Sign& sign, ExprId id) {
-  // Recursion depth is that of the expression, bounded by the parser's
-  // nesting limit (256).
-  if (!valid_expr(sign, id)) return std::nullopt;
-  const Expr& e = sign.expr(id);
-  return std::visit(
-      Overloaded{
-          [](const ConstNumber& n) -> std::optional<ConstantValue> { return ConstantValue(n.value); },
-          [](const ConstVector& v) -> std::optional<ConstantValue> { return ConstantValue(v.value); },
-          [&](const VectorOf& v) -> std::optional<ConstantValue> {
-            auto x = fold_constant(sign, v.x), y = fold_constant(sign, v.y), z = fold_constant(sign, v.z);
-            if (!x || !y || !z) return std::nullopt;
-            const double *xn = std::get_if<double>(&*x), *yn = std::get_if<double>(&*y),
-                         *zn = std::get_if<double>(&*z);
-            if (!xn || !yn || !zn) return std::nullopt;
-            return ConstantValue(Vec3{*xn, *yn, *zn});
-          },
-          [&](const Scaled& s) -> std::optional<ConstantValue> {
-            auto v = fold_vector(sign, s.vector);
-            auto l = fold_constant(sign, s.length);
-            if (!v || !l || !std::holds_alternative<double>(*l)) return std::nullopt;
-            auto unit = normalised(*v);
-            if (!unit) return std::nullopt;
-            return ConstantValue(scale(*unit, std::get<double>(*l)));
-          },
-          [&](const Arith& a) { return fold_arith(sign, a); },
-          [](const auto&) -> std::optional<ConstantValue> { return std::nullopt; },
-      },
-      e.node);
+  // The expression's program, read as the passes read it: constant when
+  // it compiles to one constant.
+  const Program program = compile(sign, id, Reading::Constant);
+  if (!program.constant() || !program.defined) return std::nullopt;
+  const Value& v = program.constants.front();
+  if (program.code.front().number) return ConstantValue(v.number);
+  return ConstantValue(Vec3{v.vector.x(), v.vector.y(), v.vector.z()});
 }
 
 std::optional<Vec3> fold_vector(const Sign& sign, ExprId id) {
@@ -167,7 +113,8 @@ double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }
 std::optional<Vec3> normalised(const Vec3& v) {
   double n = norm(v);
   if (!(n > 1e-12) || !std::isfinite(n)) return std::nullopt;
-  return scale(v, 1 / n);
+  const double k = 1 / n;
+  return Vec3{v[0] * k, v[1] * k, v[2] * k};
 }
 
 bool nearly_equal(double a, double b) {

@@ -26,9 +26,12 @@ std::vector<ExprId> children(const Expr& expr);
 void for_each_node(const Sign& sign, ExprId root, const std::function<void(ExprId, const Expr&)>& visit);
 
 // The value of an expression that reads nothing (no site, bone vector or
-// other constraint's target): a number or a vector. Directions are not
-// normalised here; `<V | L>` is V normalised then scaled. nullopt when the
-// expression reads something or is undefined (`<0,0,0> | 1`).
+// other constraint's target): a number or a vector, computed by the
+// expression interpreter (expression_program.h, Reading::Constant).
+// Directions are not normalised here; `<V | L>` is V normalised then
+// scaled. nullopt when the expression reads something, is undefined
+// (`<0,0,0> | 1`) or malformed (operands an operator does not take, nesting
+// past kMaxExpressionDepth).
 using Vec3 = std::array<double, 3>;
 using ConstantValue = std::variant<double, Vec3>;
 std::optional<ConstantValue> fold_constant(const Sign& sign, ExprId id);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/passes/expressions.h"
 #include "ir/sema/lowerer.h"
 
 namespace zebc::sema {
@@ -53,6 +54,21 @@ const char* op_verb(ast::BinaryOp op) {
 ir::ExprId Lowerer::add(Type type, ir::ExprNode node, SourceRange range) {
   sign_.exprs.push_back(ir::Expr{type, std::move(node), range});
   return ir::ExprId{static_cast<std::uint32_t>(sign_.exprs.size() - 1)};
+}
+
+// Folded by the IR's constant folding, that is by the expression
+// interpreter (ir/passes/expression_program.h), so that an operator's
+// arithmetic is the solver's, written once.
+ir::ExprId Lowerer::add_folded(Type type, ir::ExprNode node, SourceRange range) {
+  const ir::ExprId id = add(type, std::move(node), range);
+  for (ir::ExprId c : ir::children(sign_.exprs[id.index])) {
+    if (!as_number(c) && !as_vector(c)) return id;
+  }
+  if (auto v = ir::fold_constant(sign_, id)) {
+    if (const double* n = std::get_if<double>(&*v)) sign_.exprs[id.index].node = ir::ConstNumber{*n};
+    else sign_.exprs[id.index].node = ir::ConstVector{std::get<ir::Vec3>(*v)};
+  }
+  return id;
 }
 
 ir::ExprId Lowerer::copy(ir::ExprId id) {
@@ -249,11 +265,7 @@ std::optional<Value> Lowerer::eval_vector(const ast::VectorExpr& n, SourceRange 
       return std::nullopt;
     }
   }
-  const auto *x = as_number(parts[0]->expr), *y = as_number(parts[1]->expr), *z = as_number(parts[2]->expr);
-  if (x && y && z)
-    return Value{Type::Vector, add(Type::Vector, ir::ConstVector{{x->value, y->value, z->value}}, at), ir::Side::None,
-                 at};
-  return Value{Type::Vector, add(Type::Vector, ir::VectorOf{parts[0]->expr, parts[1]->expr, parts[2]->expr}, at),
+  return Value{Type::Vector, add_folded(Type::Vector, ir::VectorOf{parts[0]->expr, parts[1]->expr, parts[2]->expr}, at),
                ir::Side::None, at};
 }
 
@@ -272,13 +284,11 @@ std::optional<Value> Lowerer::eval_scaled(const ast::ScaledVectorExpr& n, Source
   v = coerce(*v, Type::Direction, "the vector of `<V | L>`");
   l = l ? coerce(*l, Type::Length, "the length of `<V | L>`") : l;
   if (!v || !l) return std::nullopt;
-  const auto* cv = as_vector(v->expr);
-  const auto* cl = as_number(l->expr);
-  if (cv && cl) {
-    auto d = cv->value;
-    for (double& x : d) x *= cl->value;
-    return Value{Type::Vector, add(Type::Vector, ir::ConstVector{d}, at), ir::Side::None, at};
-  }
+  // Constant, V is already a unit direction (the coercion normalised it):
+  // the value is V times L (normalising V again could change its last bit).
+  if (as_vector(v->expr) && as_number(l->expr))
+    return Value{Type::Vector, add_folded(Type::Vector, ir::Arith{ir::Op::Mul, v->expr, l->expr}, at),
+                 ir::Side::None, at};
   return Value{Type::Vector, add(Type::Vector, ir::Scaled{v->expr, l->expr}, at), ir::Side::None, at};
 }
 
@@ -421,25 +431,7 @@ std::optional<Value> Lowerer::eval_binary(const ast::BinaryExpr& e, SourceRange 
   operand(*l);
   operand(*r);
   ir::Op op = e.op == ast::BinaryOp::Add ? ir::Op::Add : e.op == ast::BinaryOp::Sub ? ir::Op::Sub : ir::Op::Mul;
-  // Constant folding.
-  const auto *ln = as_number(l->expr), *rn = as_number(r->expr);
-  const auto *lv = as_vector(l->expr), *rv = as_vector(r->expr);
-  if (ln && rn) {
-    double x = op == ir::Op::Add ? ln->value + rn->value : op == ir::Op::Sub ? ln->value - rn->value : ln->value * rn->value;
-    return Value{*result, add(*result, ir::ConstNumber{x}, at), ir::Side::None, at};
-  }
-  if (lv && rv && op != ir::Op::Mul) {
-    std::array<double, 3> x{};
-    for (int i = 0; i < 3; ++i) x[i] = op == ir::Op::Add ? lv->value[i] + rv->value[i] : lv->value[i] - rv->value[i];
-    return Value{*result, add(*result, ir::ConstVector{x}, at), ir::Side::None, at};
-  }
-  if (op == ir::Op::Mul && ((ln && rv) || (lv && rn))) {
-    double k = ln ? ln->value : rn->value;
-    std::array<double, 3> x = ln ? rv->value : lv->value;
-    for (double& c : x) c *= k;
-    return Value{*result, add(*result, ir::ConstVector{x}, at), ir::Side::None, at};
-  }
-  return Value{*result, add(*result, ir::Arith{op, l->expr, r->expr}, at), ir::Side::None, at};
+  return Value{*result, add_folded(*result, ir::Arith{op, l->expr, r->expr}, at), ir::Side::None, at};
 }
 
 std::optional<Value> Lowerer::eval_neg(const ast::NegExpr& e, SourceRange at) {
@@ -453,10 +445,7 @@ std::optional<Value> Lowerer::eval_neg(const ast::NegExpr& e, SourceRange at) {
   }
   // -direction stays a direction; -bone vector is a vector.
   Type t = v->type == Type::BoneVector ? Type::Vector : v->type;
-  if (const auto* n = as_number(v->expr)) return Value{t, add(t, ir::ConstNumber{-n->value}, at), ir::Side::None, at};
-  if (const auto* c = as_vector(v->expr))
-    return Value{t, add(t, ir::ConstVector{{-c->value[0], -c->value[1], -c->value[2]}}, at), ir::Side::None, at};
-  return Value{t, add(t, ir::Arith{ir::Op::Neg, v->expr, {}}, at), ir::Side::None, at};
+  return Value{t, add_folded(t, ir::Arith{ir::Op::Neg, v->expr, {}}, at), ir::Side::None, at};
 }
 
 }  // namespace zebc::sema

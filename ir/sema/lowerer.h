@@ -102,6 +102,8 @@ class Lowerer {
 
   // Expression construction over sign_.exprs, folding constants.
   ir::ExprId add(ir::Type type, ir::ExprNode node, SourceRange range);
+  // An operator's node, folded to its value when its operands are constants.
+  ir::ExprId add_folded(ir::Type type, ir::ExprNode node, SourceRange range);
   ir::ExprId copy(ir::ExprId id);  // a fresh deep copy
   Value fresh(const Value& v, SourceRange at);
   const ir::ConstNumber* as_number(ir::ExprId id) const;

@@ -78,5 +78,49 @@ TEST(SolverIr, KeyPostureBecomesAProblemAndSolves) {
   for (const solver::ConstraintResult& c : s.constraints) EXPECT_GE(c.score, 0.99) << c.label;
 }
 
+// An expression target's Jacobian (the interpreter's, per degree) against
+// central differences of its value, on the stdlib skeleton at a random
+// posture: a point built from a site and a bone vector, and a direction.
+TEST(SolverIr, ExpressionTargetJacobiansMatchFiniteDifferences) {
+  const skeleton::Model& m = stdlib_skeleton();
+  ir::Sign sign;
+  const ir::ExprId tip = add(sign, ir::Type::Point, ir::SiteValue{ir::SiteRef{"T_TIP", ir::Side::Right, 0}});
+  const ir::BoneVectorRef index{ir::VectorKind::Dir, "index", ir::Side::Right, 3};
+  const ir::ExprId along = add(sign, ir::Type::BoneVector, ir::BoneVectorValue{index});
+  const ir::ExprId half = add(sign, ir::Type::Length, ir::ConstNumber{0.5});
+  const ir::ExprId offset = add(sign, ir::Type::Vector, ir::Scaled{along, half});
+  const ir::ExprId point = add(sign, ir::Type::Point, ir::Arith{ir::Op::Add, tip, offset});
+  const ir::ExprId palm = add(sign, ir::Type::Point, ir::SiteValue{ir::SiteRef{"PA", ir::Side::Left, 0}});
+  const ir::ExprId towards = add(sign, ir::Type::Direction, ir::Arith{ir::Op::Sub, palm, tip});
+  ir::KeyPosture key;
+  key.constraints = {add(sign, ir::ConstraintKind::Place, ir::SiteRef{"I_TIP", ir::Side::Left, 0}, point),
+                     add(sign, ir::ConstraintKind::OrientAlong,
+                         ir::BoneVectorRef{ir::VectorKind::Nrm, "palm", ir::Side::Left, 0}, towards)};
+  const solver::IrProblem p = solver::problem_from_key_posture(m, sign, key);
+  ASSERT_EQ(p.problem.constraints.size(), 2u);
+  const skeleton::Posture q = skeleton::Posture::Random(m.dof_count()) * 20;
+  kinematics::Data data(m);
+  kinematics::forward_kinematics(m, data, q);
+  std::vector<int> cols(static_cast<std::size_t>(m.dof_count()));
+  for (int k = 0; k < m.dof_count(); ++k) cols[static_cast<std::size_t>(k)] = k;
+  for (const solver::Constraint& c : p.problem.constraints) {
+    ASSERT_EQ(c.target.source, solver::Target::Source::expression);
+    Eigen::Matrix3Xd jacobian = Eigen::Matrix3Xd::Zero(3, m.dof_count());
+    c.target.jacobian(m, data, cols, jacobian);
+    EXPECT_GT(jacobian.norm(), 0);
+    const double h = 1e-4;  // degrees
+    for (int k = 0; k < m.dof_count(); ++k) {
+      skeleton::Posture up = q, down = q;
+      up[k] += h;
+      down[k] -= h;
+      kinematics::Data du(m), dd(m);
+      kinematics::forward_kinematics(m, du, up);
+      kinematics::forward_kinematics(m, dd, down);
+      const Eigen::Vector3d fd = (c.target.evaluate(m, du) - c.target.evaluate(m, dd)) / (2 * h);
+      EXPECT_LT((jacobian.col(k) - fd).norm(), 1e-6) << "DOF " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace zebc::testing
