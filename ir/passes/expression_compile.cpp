@@ -57,7 +57,7 @@ class Compiler {
   }
 
   Slot target_of(ExprId id, const TargetOf& t, int depth) {
-    if (reading_ == Reading::Constant) return leaf(id);
+    if (reading_ == Reading::Constant) return leaf(id);  // reads another target: no constant
     if (!t.constraint.valid() || t.constraint.index >= sign_.constraints.size()) return std::nullopt;
     return emit(sign_.constraint(t.constraint).target, depth + 1);
   }
@@ -108,6 +108,7 @@ class Compiler {
   }
 
   Slot leaf(ExprId id) {
+    if (reading_ == Reading::Constant) return std::nullopt;  // no constant: nothing more to compile
     program_.leaves.push_back(id);
     return append({Code::Leaf, false, 0, static_cast<std::uint32_t>(program_.leaves.size() - 1)});
   }

@@ -63,17 +63,20 @@ enum class Reading : std::uint8_t {
   // The solver's: a TargetOf reads its constraint's target, and a value of
   // type Direction is made a unit vector (its derivative projected).
   Posture,
-  // The passes': a TargetOf is a leaf (no constant), values as written.
+  // The passes', which only want constants: values as written, and
+  // compiling stops at the first site, bone vector or TargetOf (no constant:
+  // the program is left not well_formed).
   Constant,
 };
 
 struct Program {
   std::vector<Instruction> code;
   std::vector<Value> constants;
-  std::vector<ExprId> leaves;  // the SiteValue, BoneVectorValue (or TargetOf) node each Leaf reads, in order
+  std::vector<ExprId> leaves;  // the SiteValue or BoneVectorValue node each Leaf reads, in order
   int registers = 1;           // Jacobians the interpreter needs at once
   // False for an invalid id, nesting past kMaxExpressionDepth, or operands
-  // an operator does not take (`leaves` then holds those read before).
+  // an operator does not take (`leaves` then holds those read before); with
+  // Reading::Constant, also for an expression that reads anything.
   bool well_formed = true;
   bool defined = true;  // false when a `<V | L>` was folded with no direction (V zero)
   // No constant vector other than zero is written in the expression (a

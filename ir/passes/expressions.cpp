@@ -92,6 +92,15 @@ void for_each_node(const Sign& sign, ExprId root, const std::function<void(ExprI
 }
 
 std::optional<ConstantValue> fold_constant(const Sign& sign, ExprId id) {
+  // The passes ask about every node: a leaf is answered as its program
+  // would be, without compiling one (a constant is its value, a read none).
+  if (!valid_expr(sign, id)) return std::nullopt;
+  const ExprNode& node = sign.expr(id).node;
+  if (const auto* n = std::get_if<ConstNumber>(&node)) return ConstantValue(n->value);
+  if (const auto* v = std::get_if<ConstVector>(&node)) return ConstantValue(v->value);
+  if (std::holds_alternative<SiteValue>(node) || std::holds_alternative<BoneVectorValue>(node) ||
+      std::holds_alternative<TargetOf>(node))
+    return std::nullopt;
   // The expression's program, read as the passes read it: constant when
   // it compiles to one constant.
   const Program program = compile(sign, id, Reading::Constant);
