@@ -100,7 +100,7 @@ struct MeshWriter {
 // nose (the head's grey), at the skeleton's own sites EYE(l), EYE(r) and NO.
 void add_face(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
   const auto head = [&](const char* name) -> std::optional<skeleton::SiteId> { return skeleton::find_site(model, name); };
-  const auto bone_of = [&](skeleton::SiteId s) { return static_cast<int>(model.sites[s.index()].bone.index()); };
+  const auto bone_of = [&](skeleton::SiteId s) { return static_cast<int>(model.sites[s.index].bone.index); };
   for (const char* eye : {"EYE(l)", "EYE(r)"}) {
     if (const auto s = head(eye)) {
       const Vector3d at = kinematics::site_position(model, rest, *s);
@@ -156,7 +156,7 @@ std::vector<BodyPart> body_parts(const skeleton::Model& model) {
   const solver::CapsuleSet capsules = solver::capsules_from_model(model);
   const int head = capsules.part("head");
   for (const solver::Capsule& c : capsules.capsules) {
-    const auto b = c.bone.index();
+    const auto b = c.bone.index;
     // The head drawn a little forward of its collision capsule, so that
     // the face's sites (FH, EYE) lie on it.
     const Vector3d shift = c.part == head ? Vector3d(0, 0, kFaceForward) : Vector3d::Zero();

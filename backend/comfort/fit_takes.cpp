@@ -41,7 +41,7 @@ FitReport fit_comfort_model(const skeleton::Model& skeleton, const RetargetedTak
   for (const RetargetedTake& t : takes.takes) {
     if (exclude.excludes(t.file)) continue;
     for (const skeleton::Posture& posture : t.postures)
-      for (std::size_t k = 0; k < dof_ids.size(); ++k) samples[k].push_back(posture[dof_ids[k].value]);
+      for (std::size_t k = 0; k < dof_ids.size(); ++k) samples[k].push_back(posture[dof_ids[k].index]);
     model.provenance.frames += t.postures.size();
     model.provenance.takes.push_back({t.file, t.frames, t.postures.size(), t.t_pose_dropped});
     add_stats(report.stats, t.stats);

@@ -96,7 +96,7 @@ struct Fit3 {
 // The three DOFs of a spine segment whose local rotation is `target`.
 Fit3 fit_segment(const Model& m, Posture& scratch, BoneId b, const Quaterniond& target,
                  const Eigen::Vector3d& previous) {
-  const int k0 = m.bone_dof_begin[b.index()];
+  const int k0 = m.bone_dof_begin[b.index];
   auto f = [&](const Eigen::Vector3d& x, Eigen::Vector3d& r) {
     for (int i = 0; i < 3; ++i) scratch[k0 + i] = x[i];
     r = rotation_error(kinematics::local_rotation(m, scratch, b), target);
@@ -119,11 +119,11 @@ Fit3 fit_segment(const Model& m, Posture& scratch, BoneId b, const Quaterniond& 
 void set_shoulder_complex(const RetargetTargets& t, int s, double antepulsion, double elevation, double rotation,
                           Posture& p) {
   auto split = dependencies::distribute_shoulder_complex({antepulsion, elevation});
-  p[t.clavicle_elevation[s].value] = split.clavicle_elevation;
-  p[t.clavicle_antepulsion[s].value] = split.clavicle_antepulsion;
-  p[t.shoulder_elevation[s].value] = split.shoulder_elevation;
-  p[t.shoulder_antepulsion[s].value] = split.shoulder_antepulsion;
-  p[t.shoulder_rotation[s].value] = rotation;
+  p[t.clavicle_elevation[s].index] = split.clavicle_elevation;
+  p[t.clavicle_antepulsion[s].index] = split.clavicle_antepulsion;
+  p[t.shoulder_elevation[s].index] = split.shoulder_elevation;
+  p[t.shoulder_antepulsion[s].index] = split.shoulder_antepulsion;
+  p[t.shoulder_rotation[s].index] = rotation;
 }
 
 // The shoulder complex of side `s` whose humerus orientation relative to the
@@ -144,7 +144,7 @@ Fit3 fit_shoulder_complex(const Model& m, const RetargetTargets& t, int s, Postu
     set_shoulder_complex(t, s, fit.x[0], fit.x[1], fit.x[2], scratch);
     for (DofId d : {t.clavicle_elevation[s], t.clavicle_antepulsion[s], t.shoulder_elevation[s],
                     t.shoulder_antepulsion[s], t.shoulder_rotation[s]})
-      fit.excess += range_excess(m, d, scratch[d.value]);
+      fit.excess += range_excess(m, d, scratch[d.index]);
     fits.push_back(fit);
     if (fit.converged && fit.excess == 0) break;
   }
@@ -207,7 +207,7 @@ RetargetTargets find_targets(const Model& m) {
   auto check_parent = [&](BoneId child, BoneId parent) {
     if (m.parent(child) != parent)
       throw std::runtime_error(fmt::format("the comfort retargeting expects `{}` to hang from `{}`",
-                                           m.bone_name[child.index()], m.bone_name[parent.index()]));
+                                           m.bone_name[child.index], m.bone_name[parent.index]));
   };
   check_parent(t.waist, t.belly);
   check_parent(t.thorax, t.waist);
@@ -219,8 +219,8 @@ RetargetTargets find_targets(const Model& m) {
       throw std::runtime_error("the comfort retargeting expects thorax -> clavicle -> shoulder");
   }
   for (BoneId b : {t.belly, t.waist, t.thorax})
-    if (m.bone_dof_end[b.index()] - m.bone_dof_begin[b.index()] != 3)
-      throw std::runtime_error(fmt::format("spine segment `{}` must have 3 DOFs", m.bone_name[b.index()]));
+    if (m.bone_dof_end[b.index] - m.bone_dof_begin[b.index] != 3)
+      throw std::runtime_error(fmt::format("spine segment `{}` must have 3 DOFs", m.bone_name[b.index]));
   return t;
 }
 
@@ -286,7 +286,7 @@ double Retargeter::align_elbow_hinge(int s, const Vector3d& hinge) {
   const Model& m = model_;
   const skeleton::Dof& flex = m.dof(targets_.elbow_flexion[s]);
   const Vector3d ours =
-      m.bone_rest[targets_.elbow[s].index()] * (flex.sign * Vector3d::Unit(static_cast<int>(flex.axis)));
+      m.bone_rest[targets_.elbow[s].index] * (flex.sign * Vector3d::Unit(static_cast<int>(flex.axis)));
   const Vector3d x = Vector3d::UnitX();  // the humerus' directing axis
   const Vector3d p1 = hinge - hinge.dot(x) * x, p2 = ours - ours.dot(x) * x;
   const double delta = std::atan2(x.dot(p1.cross(p2)), p1.dot(p2));
@@ -327,7 +327,7 @@ Quaterniond Retargeter::retarget_spine(const CcRig& rig, const bvh::Pose& pose, 
       std::pair{t.waist, Quaterniond(belly.conjugate() * waist)},
       std::pair{t.thorax, Quaterniond(waist.conjugate() * thorax)}};
   for (const auto& [b, target] : segments) {
-    const int k0 = model_.bone_dof_begin[b.index()];
+    const int k0 = model_.bone_dof_begin[b.index];
     Fit3 fit = fit_segment(model_, scratch, b, target, Vector3d(posture[k0], posture[k0 + 1], posture[k0 + 2]));
     for (int i = 0; i < 3; ++i) posture[k0 + i] = scratch[k0 + i] = fit.x[i];
     converged = converged && fit.converged;
@@ -341,9 +341,9 @@ void Retargeter::retarget_shoulder(int s, const Quaterniond& thorax, const Quate
                                    Posture& scratch, bool& converged) const {
   const RetargetTargets& t = targets_;
   auto prev_total = dependencies::shoulder_complex_total(
-      {posture[t.clavicle_elevation[s].value], posture[t.clavicle_antepulsion[s].value],
-       posture[t.shoulder_elevation[s].value], posture[t.shoulder_antepulsion[s].value]});
-  const Vector3d previous(prev_total.antepulsion, prev_total.elevation, posture[t.shoulder_rotation[s].value]);
+      {posture[t.clavicle_elevation[s].index], posture[t.clavicle_antepulsion[s].index],
+       posture[t.shoulder_elevation[s].index], posture[t.shoulder_antepulsion[s].index]});
+  const Vector3d previous(prev_total.antepulsion, prev_total.elevation, posture[t.shoulder_rotation[s].index]);
   Fit3 arm = fit_shoulder_complex(model_, t, s, scratch, Quaterniond(thorax.conjugate() * humerus),
                                   {previous, Vector3d::Zero().eval(), Vector3d(0, 90, 0)});
   set_shoulder_complex(t, s, arm.x[0], arm.x[1], arm.x[2], scratch);
@@ -364,7 +364,7 @@ void Retargeter::retarget_elbow_wrist(int s, const Quaterniond& humerus, const Q
   const std::array<DofId, 4> dofs = {t.elbow_flexion[s], t.elbow_pronosupination[s], t.wrist_flexion[s],
                                      t.wrist_deviation[s]};
   auto f = [&](const Eigen::Vector4d& x, Eigen::Matrix<double, 6, 1>& r) {
-    for (int i = 0; i < 4; ++i) scratch[dofs[i].value] = x[i];
+    for (int i = 0; i < 4; ++i) scratch[dofs[i].index] = x[i];
     const Quaterniond e = kinematics::local_rotation(m, scratch, t.elbow[s]);
     const Quaterniond h = e * kinematics::local_rotation(m, scratch, t.wrist[s]);
     r.head<3>() = e * Vector3d::UnitX() - fore_dir;  // (a cross product would also vanish at 180 degrees)
@@ -372,7 +372,7 @@ void Retargeter::retarget_elbow_wrist(int s, const Quaterniond& humerus, const Q
   };
   std::vector<Fit4> fits;
   for (const Eigen::Vector4d& seed :
-       {Eigen::Vector4d(posture[dofs[0].value], posture[dofs[1].value], posture[dofs[2].value], posture[dofs[3].value]),
+       {Eigen::Vector4d(posture[dofs[0].index], posture[dofs[1].index], posture[dofs[2].index], posture[dofs[3].index]),
         Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(90, 0, 0, 0)}) {
     auto r = least_squares<4, 6>(f, seed);
     Fit4 fit{r.x, r.residual, 0, r.converged};
@@ -385,7 +385,7 @@ void Retargeter::retarget_elbow_wrist(int s, const Quaterniond& humerus, const Q
     if (fit.residual < 0.02 && fit.excess == 0) break;
   }
   const Fit4& elbow = closest(fits);
-  for (int i = 0; i < 4; ++i) posture[dofs[i].value] = scratch[dofs[i].value] = elbow.x[i];
+  for (int i = 0; i < 4; ++i) posture[dofs[i].index] = scratch[dofs[i].index] = elbow.x[i];
   // The part of the rig's elbow our hinge cannot follow (carrying angle, calibration).
   const Vector3d fitted = kinematics::local_rotation(m, scratch, t.elbow[s]) * Vector3d::UnitX();
   const double off = std::atan2(fitted.cross(fore_dir).norm(), fitted.dot(fore_dir)) / kDegree;

@@ -42,7 +42,7 @@ std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::P
   }
   for (const skeleton::DofId dof : solution.at_limit) {
     const dependencies::DofBounds b = dependencies::dof_bounds(model, solution.posture, dof);
-    const double value = solution.posture[dof.value];
+    const double value = solution.posture[dof.index];
     HeldJoint held;
     held.dof = dof;
     held.value_deg = value;
@@ -51,10 +51,10 @@ std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::P
     held.dynamic = held.bound == Bound::min ? std::abs(b.min - d.min_deg) > kSameBound
                                             : std::abs(b.max - d.max_deg) > kSameBound;
     skeleton::Posture past = solution.posture;
-    past[dof.value] += held.bound == Bound::max ? kProbeDeg : -kProbeDeg;
+    past[dof.index] += held.bound == Bound::max ? kProbeDeg : -kProbeDeg;
     for (std::size_t i = 0; i < n; ++i) {
       if (solution.constraints[i].met) continue;
-      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), dof.value)) continue;
+      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), dof.index)) continue;
       const double beyond = score_at(model, data, past, problem.constraints[i]);
       if (beyond > base[i] * (1 + kPullGain)) {
         held.pulled_by.push_back(i);
@@ -77,12 +77,12 @@ Reach reach_of(const skeleton::Model& model, const solver::Problem& problem, con
   for (const solver::ConstraintGroup& g : solver::split_problem(model, problem, params.split_subproblems, params.hold_references))
     for (int k : g.dofs) moves[static_cast<std::size_t>(k)] = 1;
   int top = -1;
-  for (int b = c.subject.bone.value; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)])
+  for (int b = c.subject.bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)])
     for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k)
       if (moves[static_cast<std::size_t>(k)]) top = b;
   if (top < 0) return r;
   double length = model.site(c.subject.site).offset.norm();
-  for (int b = c.subject.bone.value; b != top; b = model.bone_parent[static_cast<std::size_t>(b)])
+  for (int b = c.subject.bone.index; b != top; b = model.bone_parent[static_cast<std::size_t>(b)])
     length += model.bone_offset[static_cast<std::size_t>(b)].norm();
   kinematics::Data data(model);
   kinematics::forward_kinematics(model, data, solution.posture);

@@ -17,7 +17,7 @@ constexpr double kProbeDeg = 2.0;
 constexpr double kForcingDrop = 1e-6;
 
 bool on_bone(const skeleton::Model& model, skeleton::DofId d, std::initializer_list<const char*> stems) {
-  const std::string& bone = model.bone_name[model.dof(d).bone.index()];
+  const std::string& bone = model.bone_name[model.dof(d).bone.index];
   for (const char* stem : stems) {
     const std::string s(stem);
     if (bone == s || bone.rfind(s + "_", 0) == 0) return true;
@@ -31,7 +31,7 @@ int forcing(const skeleton::Model& model, const solver::Problem& problem, const 
   kinematics::Data here(model), there(model);
   kinematics::forward_kinematics(model, here, posture);
   skeleton::Posture turned = posture;
-  turned[dof.value] += delta;
+  turned[dof.index] += delta;
   dependencies::apply_all_dependencies(model, turned);
   kinematics::forward_kinematics(model, there, turned);
   int best = -1;
@@ -87,9 +87,9 @@ void limits(const skeleton::Model& model, const solver::Problem& problem, const 
     if (!on_bone(model, d, {"clavicle", "shoulder", "elbow", "wrist", "belly", "waist", "thorax", "neck", "head"}))
       continue;
     const dependencies::DofBounds b = dependencies::dof_bounds(model, s.posture, d);
-    const bool at_max = std::abs(s.posture[d.value] - b.max) < std::abs(s.posture[d.value] - b.min);
+    const bool at_max = std::abs(s.posture[d.index] - b.max) < std::abs(s.posture[d.index] - b.min);
     const int c = forcing(model, problem, s.posture, d, at_max ? -kProbeDeg : kProbeDeg);
-    if (c >= 0) out.push_back({UnnaturalKind::at_limit, c, s.posture[d.value], 0, d, at_max});
+    if (c >= 0) out.push_back({UnnaturalKind::at_limit, c, s.posture[d.index], 0, d, at_max});
   }
 }
 }  // namespace

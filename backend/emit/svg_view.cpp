@@ -40,7 +40,7 @@ struct Head {
 std::optional<Head> head_of(const skeleton::Model& model, const PostureGeometry& g) {
   const auto head = skeleton::find_bone(model, "head");
   if (!head) return std::nullopt;
-  const Eigen::Vector3d a = g.data.joint_position[head->index()], b = g.bone_end[head->index()];
+  const Eigen::Vector3d a = g.data.joint_position[head->index], b = g.bone_end[head->index];
   const double length = (b - a).norm();
   return Head{(a + b) / 2, std::max(length * 0.45, 0.5)};
 }
@@ -168,7 +168,7 @@ std::string bones_svg(const skeleton::Model& model, const PostureGeometry& g, co
   const auto head = skeleton::find_bone(model, "head");
   std::string out;
   for (int b : order) {
-    if (head && b == head->value) continue;  // drawn as the circle
+    if (head && skeleton::BoneId(b) == *head) continue;  // drawn as the circle
     const Eigen::Vector2d a = px(g.data.joint_position[b]), e = px(g.bone_end[b]);
     const bool hand = model.bone_length[b] < kHandBoneLength;
     const char* colour = side_colour(model.bone_side[b]);

@@ -22,8 +22,8 @@ Eigen::Quaterniond axis_rotation(skeleton::Axis a, double degrees) {
 }  // namespace
 
 Eigen::Quaterniond local_rotation(const Model& model, const Posture& posture, BoneId bone) {
-  Eigen::Quaterniond q = model.bone_rest[bone.index()];
-  for (int k = model.bone_dof_begin[bone.index()]; k < model.bone_dof_end[bone.index()]; ++k) {
+  Eigen::Quaterniond q = model.bone_rest[bone.index];
+  for (int k = model.bone_dof_begin[bone.index]; k < model.bone_dof_end[bone.index]; ++k) {
     const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(k)];
     q = q * axis_rotation(dof.axis, dof.sign * posture[k]);
   }
@@ -103,21 +103,21 @@ void forward_kinematics(const Model& model, Data& data, const Posture& posture, 
   data.computed = posture;
 }
 
-Eigen::Vector3d joint_position(const Data& data, BoneId bone) { return data.joint_position[bone.index()]; }
-Eigen::Quaterniond joint_rotation(const Data& data, BoneId bone) { return data.joint_rotation[bone.index()]; }
+Eigen::Vector3d joint_position(const Data& data, BoneId bone) { return data.joint_position[bone.index]; }
+Eigen::Quaterniond joint_rotation(const Data& data, BoneId bone) { return data.joint_rotation[bone.index]; }
 
 Eigen::Vector3d bone_end(const Model& model, const Data& data, BoneId bone) {
-  return data.joint_position[bone.index()] +
-         data.joint_rotation[bone.index()] * Eigen::Vector3d(model.bone_length[bone.index()], 0, 0);
+  return data.joint_position[bone.index] +
+         data.joint_rotation[bone.index] * Eigen::Vector3d(model.bone_length[bone.index], 0, 0);
 }
 
 Eigen::Vector3d site_position(const Model& model, const Data& data, SiteId site) {
   const skeleton::Site& s = model.site(site);
-  return data.joint_position[s.bone.index()] + data.joint_rotation[s.bone.index()] * s.offset;
+  return data.joint_position[s.bone.index] + data.joint_rotation[s.bone.index] * s.offset;
 }
 
 Eigen::Vector3d bone_vector(const Data& data, BoneId bone, const Eigen::Vector3d& local) {
-  return data.joint_rotation[bone.index()] * local;
+  return data.joint_rotation[bone.index] * local;
 }
 Eigen::Vector3d bone_direction(const Data& data, BoneId bone) {
   return bone_vector(data, bone, Eigen::Vector3d::UnitX());

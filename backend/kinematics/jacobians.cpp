@@ -17,7 +17,7 @@ void prepare(const skeleton::Model& model, Eigen::Matrix3Xd& jacobian) {
 // ancestors'), walking the flat parent array up to the root.
 template <class Fn>
 void for_each_moving_dof(const skeleton::Model& model, skeleton::BoneId bone, Fn column) {
-  for (int b = bone.value; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
+  for (int b = bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
     const auto i = static_cast<std::size_t>(b);
     for (int k = model.bone_dof_begin[i]; k < model.bone_dof_end[i]; ++k) column(k, i);
   }

@@ -12,7 +12,7 @@ double wrap(double a) { return std::remainder(a, 2 * kPi); }  // to [-pi, pi]
 
 void dofs_from_local_rotation(const skeleton::Model& model, skeleton::BoneId bone,
                               const Eigen::Quaterniond& local, skeleton::Posture& posture) {
-  const Eigen::Matrix3d r = (model.bone_rest[bone.index()].conjugate() * local).normalized().toRotationMatrix();
+  const Eigen::Matrix3d r = (model.bone_rest[bone.index].conjugate() * local).normalized().toRotationMatrix();
   // R = Rz(a) Ry(b) Rx(c) has two solutions, (a, b, c) and
   // (a + pi, pi - b, c + pi); keep the one the bone can take: no angle about
   // an axis it has no DOF for, then the least range violation.
@@ -20,7 +20,7 @@ void dofs_from_local_rotation(const skeleton::Model& model, skeleton::BoneId bon
   const double a = std::atan2(r(1, 0), r(0, 0));
   const double c = std::atan2(r(2, 1), r(2, 2));
   const double solutions[2][3] = {{c, b, a}, {wrap(c + kPi), wrap(kPi - b), wrap(a + kPi)}};  // x, y, z
-  const int begin = model.bone_dof_begin[bone.index()], end = model.bone_dof_end[bone.index()];
+  const int begin = model.bone_dof_begin[bone.index], end = model.bone_dof_end[bone.index];
   auto cost = [&](const double* angles) {
     double dropped = 0, violation = 0;
     for (int axis = 0; axis < 3; ++axis) {

@@ -49,8 +49,8 @@ void build(const BlockHierarchy& h, BlockId current, BoneTree& tree, std::vector
     const int node = static_cast<int>(tree.node_block.size());
     tree.node_block.push_back(current);
     const BlockId before = antecedent_terminal(h, current);
-    tree.node_parent.push_back(before.valid() ? lookup[before.index()] : -1);
-    lookup[current.index()] = node;
+    tree.node_parent.push_back(before.valid() ? lookup[before.index] : -1);
+    lookup[current.index] = node;
   }
   for (BlockId next : block.connections) build(h, next, tree, lookup);
 }

@@ -34,11 +34,11 @@ struct Block {
 };
 
 struct BlockHierarchy {
-  std::vector<Block> blocks;  // blocks[id.value]
+  std::vector<Block> blocks;  // blocks[id.index]
   BlockId root;
 
-  const Block& operator[](BlockId id) const { return blocks[id.index()]; }
-  Block& operator[](BlockId id) { return blocks[id.index()]; }
+  const Block& operator[](BlockId id) const { return blocks[id.index]; }
+  Block& operator[](BlockId id) { return blocks[id.index]; }
 };
 
 // Algorithme 1: visits `start` and, recursively, what it leads to. A

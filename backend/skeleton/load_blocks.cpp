@@ -55,7 +55,7 @@ void read_containment(const Json& list, const std::string& source, Model& m) {
     auto it = m.block_index.find(parent);
     if (it == m.block_index.end()) r.fail(fmt::format("unknown parent `{}`", parent));
     b.parent = BlockId(it->second);
-    h.blocks[b.parent.index()].children.push_back(BlockId(static_cast<int>(i)));
+    h.blocks[b.parent.index].children.push_back(BlockId(static_cast<int>(i)));
   }
   if (!h.root.valid()) throw SkeletonError("", fmt::format("{}: no root block (every block has a parent)", source));
   for (std::size_t i = 0; i < h.blocks.size(); ++i) {
@@ -218,7 +218,7 @@ void read_bones(const Json& list, const std::string& source, Model& m) {
   for (std::size_t i = 0; i < n; ++i) {
     const BlockId block = tree.node_block[i];
     const Block& b = m.blocks[block];
-    Reader owner(list[block.index()], source, b.name, block_what(b.name));
+    Reader owner(list[block.index], source, b.name, block_what(b.name));
     json_reader::require_object(owner.get("bone"), source, b.name, block_what(b.name) + " bone");
     Reader bone(owner.get("bone"), source, b.name, block_what(b.name) + " bone");
     const int parent = tree.node_parent[i];

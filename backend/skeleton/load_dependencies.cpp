@@ -89,7 +89,7 @@ void read_distributions(const Json& list, const std::string& source, Model& m) {
     }
     std::set<int> distinct;
     for (DofId id : d.dofs) {
-      if (!distinct.insert(id.value).second) r.fail(fmt::format("DOF `{}` appears twice", m.dof(id).name));
+      if (!distinct.insert(id.index).second) r.fail(fmt::format("DOF `{}` appears twice", m.dof(id).name));
     }
     m.distributions.push_back(std::move(d));
   }
@@ -126,7 +126,7 @@ void read_thumbs(const Json& list, const std::string& source, Model& m) {
     if (m.dof(t.flexion).bone != t.scaphoid || m.dof(t.flexion).axis != Axis::z) {
       r.fail("`flexion` must be the scaphoid's z DOF");
     }
-    if (m.bone_dof_begin[t.trapezium.index()] != m.bone_dof_end[t.trapezium.index()]) {
+    if (m.bone_dof_begin[t.trapezium.index] != m.bone_dof_end[t.trapezium.index]) {
       r.fail("the trapezium must be fixed (no DOF)");
     }
     if (m.parent(t.trapezium) != t.scaphoid || m.parent(t.metacarpal) != t.trapezium) {
@@ -149,11 +149,11 @@ void read_dependencies(const Json& doc, const std::string& source, Model& m) {
   m.range_of_dof.assign(n, {});
   m.distributions_of.assign(n, {});
   for (std::size_t i = 0; i < m.dynamic_ranges.size(); ++i) {
-    m.ranges_driven_by[m.dynamic_ranges[i].driver.index()].push_back(static_cast<int>(i));
-    m.range_of_dof[m.dynamic_ranges[i].dof.index()].push_back(static_cast<int>(i));
+    m.ranges_driven_by[m.dynamic_ranges[i].driver.index].push_back(static_cast<int>(i));
+    m.range_of_dof[m.dynamic_ranges[i].dof.index].push_back(static_cast<int>(i));
   }
   for (std::size_t i = 0; i < m.distributions.size(); ++i) {
-    for (DofId d : m.distributions[i].dofs) m.distributions_of[d.index()].push_back(static_cast<int>(i));
+    for (DofId d : m.distributions[i].dofs) m.distributions_of[d.index].push_back(static_cast<int>(i));
   }
 }
 

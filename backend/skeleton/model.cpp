@@ -39,8 +39,8 @@ std::string language_key(std::string_view name, Side side, int phalanx) {
 Posture rest_posture(const Model& m) { return Posture::Zero(m.dof_count()); }
 
 bool is_ancestor_or_self(const Model& m, BoneId ancestor, BoneId b) {
-  for (int i = b.value; i >= 0; i = m.bone_parent[static_cast<std::size_t>(i)]) {
-    if (i == ancestor.value) return true;
+  for (BoneId i = b; i.valid(); i = m.parent(i)) {
+    if (i == ancestor) return true;
   }
   return false;
 }

@@ -122,9 +122,9 @@ struct Model {
   int bone_count() const { return static_cast<int>(bone_name.size()); }
   int dof_count() const { return static_cast<int>(dofs.size()); }
   int site_count() const { return static_cast<int>(sites.size()); }
-  const Dof& dof(DofId id) const { return dofs[id.index()]; }
-  const Site& site(SiteId id) const { return sites[id.index()]; }
-  BoneId parent(BoneId b) const { return BoneId(bone_parent[b.index()]); }
+  const Dof& dof(DofId id) const { return dofs[id.index]; }
+  const Site& site(SiteId id) const { return sites[id.index]; }
+  BoneId parent(BoneId b) const { return BoneId(bone_parent[b.index]); }
 };
 
 // Lookups by name; nullopt when the name is unknown.

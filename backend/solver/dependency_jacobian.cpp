@@ -21,13 +21,13 @@ bool is_dependent(const skeleton::Model& model, int dof) {
     const Distribution& dist = model.distributions[static_cast<std::size_t>(d)];
     switch (dist.kind) {
       case Distribution::Kind::ratio:
-        if (dist.dofs[1].value == dof) return true;
+        if (dist.dofs[1] == skeleton::DofId(dof)) return true;
         break;
       case Distribution::Kind::weights:
-        if (dist.dofs[0].value != dof) return true;
+        if (dist.dofs[0] != skeleton::DofId(dof)) return true;
         break;
       case Distribution::Kind::badler_shoulder:
-        if (dist.dofs[0].value == dof || dist.dofs[1].value == dof) return true;
+        if (dist.dofs[0] == skeleton::DofId(dof) || dist.dofs[1] == skeleton::DofId(dof)) return true;
         break;
     }
   }
@@ -68,24 +68,24 @@ void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton:
     const Distribution& d = model.distributions[only ? static_cast<std::size_t>((*only)[i]) : i];
     switch (d.kind) {
       case Distribution::Kind::ratio: {
-        const int s = d.dofs[0].value, t = d.dofs[1].value;
+        const int s = d.dofs[0].index, t = d.dofs[1].index;
         if (!clamped(model, posture, d.dofs[1], d.weights[0] * posture[s])) j.col(s) += d.weights[0] * j.col(t);
         j.col(t).setZero();
         break;
       }
       case Distribution::Kind::weights: {
         double sum = 0;
-        for (skeleton::DofId k : d.dofs) sum += posture[k.value];
+        for (skeleton::DofId k : d.dofs) sum += posture[k.index];
         Eigen::VectorXd total = Eigen::VectorXd::Zero(j.rows());
         for (std::size_t w = 0; w < d.dofs.size(); ++w) {
-          if (!clamped(model, posture, d.dofs[w], d.weights[w] * sum)) total += d.weights[w] * j.col(d.dofs[w].value);
+          if (!clamped(model, posture, d.dofs[w], d.weights[w] * sum)) total += d.weights[w] * j.col(d.dofs[w].index);
         }
-        for (skeleton::DofId k : d.dofs) j.col(k.value).setZero();
-        j.col(d.dofs[0].value) = total;
+        for (skeleton::DofId k : d.dofs) j.col(k.index).setZero();
+        j.col(d.dofs[0].index) = total;
         break;
       }
       case Distribution::Kind::badler_shoulder: {
-        const int ce = d.dofs[0].value, ca = d.dofs[1].value, se = d.dofs[2].value, sa = d.dofs[3].value;
+        const int ce = d.dofs[0].index, ca = d.dofs[1].index, se = d.dofs[2].index, sa = d.dofs[3].index;
         const dependencies::ShoulderComplexTotal total = dependencies::shoulder_complex_total(
             {posture[ce], posture[ca], posture[se], posture[sa]});
         // d(clavicle elevation)/d(total elevation, total antepulsion), per

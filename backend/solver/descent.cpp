@@ -285,10 +285,10 @@ bool lock_at_limits(const Group& g, Workspace& w, const Posture& q, Eigen::Matri
     const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
     const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
     const double s = column_scale(g, static_cast<std::size_t>(k));
-    const double target = q[dof.value] + w.dq[k] * s * kDegPerRad;
+    const double target = q[dof.index] + w.dq[k] * s * kDegPerRad;
     if (target > b.max || target < b.min) {
       w.locked[static_cast<std::size_t>(k)] = 1;
-      w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.value]) * kRadPerDeg / s;
+      w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.index]) * kRadPerDeg / s;
       w.jtr -= w.jtj.col(k) * w.locked_move[k];
       normal.row(k).setZero();
       normal.col(k).setZero();
@@ -371,7 +371,7 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
   g.column_of.assign(static_cast<std::size_t>(model.dof_count()), -1);
   for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[static_cast<std::size_t>(g.movable[c])] = static_cast<int>(c);
   for (int k : g.movable) {
-    const int bone = model.dofs[static_cast<std::size_t>(k)].bone.value;
+    const int bone = model.dofs[static_cast<std::size_t>(k)].bone.index;
     if (g.bones.empty() || g.bones.back() != bone) g.bones.push_back(bone);
   }
   std::sort(g.bones.begin(), g.bones.end());
@@ -403,7 +403,7 @@ Workspace::Workspace(const Group& g)
 
 void add_bone_chain(const Model& model, skeleton::BoneId bone, std::vector<char>& bones) {
   // A marked bone's ancestors are marked already: every mark comes from here.
-  for (int k = bone.valid() ? bone.value : -1; k >= 0 && !bones[static_cast<std::size_t>(k)];
+  for (int k = bone.valid() ? bone.index : -1; k >= 0 && !bones[static_cast<std::size_t>(k)];
        k = model.bone_parent[static_cast<std::size_t>(k)]) {
     bones[static_cast<std::size_t>(k)] = 1;
   }

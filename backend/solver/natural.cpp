@@ -112,8 +112,8 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
     for (Eigen::Index k = 0; k < step.size(); ++k) {
       const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
       const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
-      const double to = q[dof.value] + step[k] * column_scale(g, static_cast<std::size_t>(k)) * kDegPerRad;
-      if ((to > b.max && q[dof.value] >= b.max - kOnBound) || (to < b.min && q[dof.value] <= b.min + kOnBound)) {
+      const double to = q[dof.index] + step[k] * column_scale(g, static_cast<std::size_t>(k)) * kDegPerRad;
+      if ((to > b.max && q[dof.index] >= b.max - kOnBound) || (to < b.min && q[dof.index] <= b.min + kOnBound)) {
         if (j.col(k).isZero() && t[k] == 0) continue;
         j.col(k).setZero();
         t[k] = 0;

@@ -12,7 +12,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // DOFs of `bone` and its ancestors, stopping above `stop` (exclusive) if valid.
 void add_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, std::vector<int>& out) {
-  for (int b = bone.value; b >= 0 && b != stop.value; b = model.bone_parent[static_cast<std::size_t>(b)]) {
+  for (int b = bone.index; b >= 0 && skeleton::BoneId(b) != stop; b = model.bone_parent[static_cast<std::size_t>(b)]) {
     for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
       out.push_back(k);
     }
@@ -37,9 +37,9 @@ void close_under_distributions(const Model& model, std::vector<int>& dofs) {
   for (int k : std::vector<int>(dofs)) {
     for (int d : model.distributions_of[static_cast<std::size_t>(k)]) {
       for (skeleton::DofId o : model.distributions[static_cast<std::size_t>(d)].dofs) {
-        if (!in[o.index()]) {
-          in[o.index()] = 1;
-          dofs.push_back(o.value);
+        if (!in[o.index]) {
+          in[o.index] = 1;
+          dofs.push_back(o.index);
         }
       }
     }

@@ -15,13 +15,13 @@ bool reach_of(const Model& model, const kinematics::Data& data, const Constraint
               double& reach, Eigen::Vector3d& root) {
   reach = model.site(c.subject.site).offset.norm();
   int top = -1;
-  for (int b = c.subject.bone.value; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
+  for (int b = c.subject.bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
     for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
       if (moves[static_cast<std::size_t>(k)]) top = b;
     }
   }
   if (top < 0) return false;
-  for (int b = c.subject.bone.value; b != top; b = model.bone_parent[static_cast<std::size_t>(b)]) {
+  for (int b = c.subject.bone.index; b != top; b = model.bone_parent[static_cast<std::size_t>(b)]) {
     reach += model.bone_offset[static_cast<std::size_t>(b)].norm();
   }
   root = data.joint_position[static_cast<std::size_t>(top)];

@@ -156,7 +156,7 @@ Group ProblemSolve::stiffened(Group g) const {
 bool ProblemSolve::can_collide(const Group& g) const {
   return p_.avoid_collisions && moves_capsules(capsules_, m_, g.movable) &&
          std::any_of(g.constraints.begin(), g.constraints.end(), [&](const Constraint* c) {
-           return c->subject.bone.valid() && capsules_.moves_capsule[c->subject.bone.index()];
+           return c->subject.bone.valid() && capsules_.moves_capsule[c->subject.bone.index];
          });
 }
 

@@ -25,7 +25,7 @@ std::vector<int> finger_hand(const Model& model) {
       skeleton::BlockId below;
       for (skeleton::BlockId k = model.bone_block[static_cast<std::size_t>(b)]; k.valid(); k = model.blocks[k].parent) {
         if (k == *hand) {
-          if (below.valid() && below != model.blocks[*hand].entry) out[static_cast<std::size_t>(b)] = hand->value;
+          if (below.valid() && below != model.blocks[*hand].entry) out[static_cast<std::size_t>(b)] = static_cast<int>(hand->index);
           break;
         }
         below = k;
@@ -116,7 +116,7 @@ HandAssignment assign_to_hands(const Model& model, const Problem& problem, const
     const Constraint& c = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
     a.dofs[i] = constraint_dofs(model, c, owned);
     if (!c.subject.bone.valid()) continue;
-    const int h = hand_of[c.subject.bone.index()];
+    const int h = hand_of[c.subject.bone.index];
     if (h < 0) continue;
     bool other_fingers = false;
     for (int k : a.dofs[i]) {
@@ -142,7 +142,7 @@ bool palm_framed(const Model& model, const Problem& problem, const ConstraintGro
   for (int ci : group.constraints) {
     const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
     if (c.kind != ConstraintKind::Place && c.subject.bone.valid() &&
-        model.bone_block[c.subject.bone.index()] == palm_block) {
+        model.bone_block[c.subject.bone.index] == palm_block) {
       palm_vectors.push_back(c.subject.local);
     }
   }
@@ -168,7 +168,7 @@ void keep_framed(const Model& model, const Problem& problem, const ConstraintGro
     const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
     const bool reads_hand =
         fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
-          return hand_of[b.index()] == a.hand[i] || model.bone_block[b.index()] == palm_block;
+          return hand_of[b.index] == a.hand[i] || model.bone_block[b.index] == palm_block;
         });
     if (!reads_hand && !palm_framed(model, problem, group, a.hand[i])) a.hand[i] = -1;
   }

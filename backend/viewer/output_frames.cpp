@@ -16,7 +16,7 @@ std::vector<Eigen::Index> dof_columns(const skeleton::Model& model, const json& 
     const std::string name = n.get<std::string>();
     const std::optional<skeleton::DofId> found = skeleton::find_dof(model, name);
     if (!found) throw ViewError(fmt::format("sign `{}`: the DOF `{}` is not one of this skeleton's", sign, name));
-    out.push_back(static_cast<Eigen::Index>(found->index()));
+    out.push_back(static_cast<Eigen::Index>(found->index));
   }
   return out;
 }

@@ -131,7 +131,7 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
       // R_rest * offset, and the BVH joint's world rotation carries it.
       for (int s = 0; s < model.site_count(); ++s) {
         const skeleton::Site& site = model.sites[static_cast<std::size_t>(s)];
-        const auto b = site.bone.index();
+        const auto b = site.bone.index;
         const Eigen::Vector3d rest_offset_cm = rest.joint_rotation[b] * site.offset * model.unit_cm;
         check(kinematics::site_position(model, data, skeleton::SiteId(s)),
               pose.world_position[b] + pose.world_rotation[b] * rest_offset_cm, site.name);

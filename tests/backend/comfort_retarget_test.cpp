@@ -44,7 +44,7 @@ struct Angles {
 skeleton::Posture posture_of(const Angles& a) {
   const auto& m = model();
   skeleton::Posture p = skeleton::rest_posture(m);
-  auto set = [&](const std::string& name, double v) { p[skeleton::find_dof(m, name)->value] = v; };
+  auto set = [&](const std::string& name, double v) { p[skeleton::find_dof(m, name)->index] = v; };
   for (const auto& [name, v] : a.spine) set(name, v);
   for (int s = 0; s < 2; ++s) {
     const std::string side = s == 0 ? "_l" : "_r";
@@ -208,11 +208,11 @@ TEST(ComfortRetarget, RecoversTheAnglesOfASyntheticTake) {
     retargeter.retarget(take.rig, pose, p, stats);
     const skeleton::Posture expected = posture_of(angles[f - 1]);
     for (const auto& v : comfort_variables()) {
-      const int k = skeleton::find_dof(m, v.dof)->value;
+      const int k = skeleton::find_dof(m, v.dof)->index;
       EXPECT_NEAR(p[k], expected[k], 0.01) << "frame " << f << " " << v.dof;
     }
     for (const char* w : {"wrist_l.flexion", "wrist_l.deviation", "wrist_r.flexion", "wrist_r.deviation"}) {
-      const int k = skeleton::find_dof(m, w)->value;
+      const int k = skeleton::find_dof(m, w)->index;
       EXPECT_NEAR(p[k], expected[k], 0.01) << "frame " << f << " " << w;
     }
   }
@@ -230,12 +230,12 @@ TEST(ComfortRetarget, TheTPoseHasHorizontalArmsAndARestSpine) {
   for (int s = 0; s < 2; ++s) {
     Vector3d arm = kinematics::bone_direction(data, t.elbow[s]);
     EXPECT_NEAR(arm.x(), s == 0 ? 1.0 : -1.0, 1e-9);
-    EXPECT_NEAR(p[t.elbow_flexion[s].value], 0.0, 1e-12);
+    EXPECT_NEAR(p[t.elbow_flexion[s].index], 0.0, 1e-12);
     // The Badler split: about a quarter of the 90 degrees in the clavicle.
-    EXPECT_GT(p[t.clavicle_elevation[s].value], 15.0);
-    EXPECT_LT(p[t.clavicle_elevation[s].value], 30.0);
+    EXPECT_GT(p[t.clavicle_elevation[s].index], 15.0);
+    EXPECT_LT(p[t.clavicle_elevation[s].index], 30.0);
   }
-  EXPECT_EQ(p[skeleton::find_dof(m, "belly.flexion")->value], 0.0);
+  EXPECT_EQ(p[skeleton::find_dof(m, "belly.flexion")->index], 0.0);
 }
 
 TEST(ComfortRetarget, TheVariablesAreTheThesisTwentyThree) {

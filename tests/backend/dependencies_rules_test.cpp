@@ -22,7 +22,7 @@ using zebc::testing::stdlib_skeleton;
 struct Rules : ::testing::Test {
   const zebc::skeleton::Model& m = stdlib_skeleton();
   Posture q = zebc::skeleton::rest_posture(m);
-  double& at(const char* dof) { return q[dof_id(m, dof).value]; }
+  double& at(const char* dof) { return q[dof_id(m, dof).index]; }
   void set(const char* dof, double value) {
     at(dof) = value;
     apply_dependencies(m, q, dof_id(m, dof));
@@ -147,14 +147,14 @@ TEST(DependencyPriority, TheDynamicRangeWinsOverADistribution) {
   Posture q = zebc::skeleton::rest_posture(m);
   const auto palm = *zebc::skeleton::find_dof(m, "palm.flexion");
   const auto a = *zebc::skeleton::find_dof(m, "a.flexion");
-  q[palm.value] = 50;
+  q[palm.index] = 50;
   apply_dependencies(m, q, palm);
   // The distribution asks a = 0.6 * 50 = 30; the palm's range allows 100 - 0.9 * 50 = 55: kept.
-  EXPECT_NEAR(q[a.value], 30, 1e-12);
-  q[palm.value] = 100;
+  EXPECT_NEAR(q[a.index], 30, 1e-12);
+  q[palm.index] = 100;
   apply_dependencies(m, q, palm);
   // The distribution asks 60; the dynamic range caps a at 10: the range wins.
-  EXPECT_NEAR(q[a.value], 10, 1e-12);
+  EXPECT_NEAR(q[a.index], 10, 1e-12);
 }
 
 TEST(DependencyPriority, CircularDynamicRangesTerminate) {
@@ -163,13 +163,13 @@ TEST(DependencyPriority, CircularDynamicRangesTerminate) {
   const auto b = *zebc::skeleton::find_dof(m, "b.flexion");
   const auto c = *zebc::skeleton::find_dof(m, "c.flexion");
   // b >= 0.9 c and c >= 0.9 b: raising one drags the other up, in cascade.
-  q[b.value] = 100;
+  q[b.index] = 100;
   apply_dependencies(m, q, b);
-  EXPECT_NEAR(q[c.value], 90, 1e-9);
-  EXPECT_EQ(q[b.value], 100);
-  q[c.value] = 0;  // now c pulls b down to its new range and b pushes c back up
+  EXPECT_NEAR(q[c.index], 90, 1e-9);
+  EXPECT_EQ(q[b.index], 100);
+  q[c.index] = 0;  // now c pulls b down to its new range and b pushes c back up
   apply_dependencies(m, q, c);
-  EXPECT_TRUE(std::isfinite(q[b.value]) && std::isfinite(q[c.value]));
+  EXPECT_TRUE(std::isfinite(q[b.index]) && std::isfinite(q[c.index]));
   EXPECT_TRUE(zebc::dependencies::within_ranges(m, q, 1e-6));
 }
 

@@ -20,13 +20,13 @@ TEST_P(Thumb, McpJointStaysOnACircleAsTheScaphoidTurns) {
   const auto cmc = *zebc::dependencies::thumb_cmc(m, GetParam());
   for (double flexion : {-10.0, 0.0, 7.0}) {
     Data data(m);
-    data.posture[cmc.flexion.value] = flexion;
-    data.posture[zebc::testing::dof_id(m, std::string("wrist_") + (GetParam() == Side::Left ? "l" : "r") + ".flexion").value] = 30;
+    data.posture[cmc.flexion.index] = flexion;
+    data.posture[zebc::testing::dof_id(m, std::string("wrist_") + (GetParam() == Side::Left ? "l" : "r") + ".flexion").index] = 30;
     zebc::kinematics::forward_kinematics(m, data);
     const auto first = zebc::dependencies::mcp_circle(m, data, cmc);
     EXPECT_GT(first.radius, 0.2);  // the trapezium puts the MCP well off the axis
     for (double opposition = 0; opposition <= 42; opposition += 3) {
-      data.posture[cmc.opposition.value] = opposition;
+      data.posture[cmc.opposition.index] = opposition;
       zebc::kinematics::forward_kinematics(m, data);
       const auto c = zebc::dependencies::mcp_circle(m, data, cmc);
       EXPECT_NEAR(c.radius, first.radius, 1e-9);
@@ -54,15 +54,15 @@ TEST_P(Thumb, OppositionBringsTheThumbTipTowardsTheLittleFingertip) {
   Data data(m);
   double previous = 1e9;
   for (double opposition = 0; opposition <= 42; opposition += 6) {
-    data.posture[cmc.opposition.value] = opposition;
+    data.posture[cmc.opposition.index] = opposition;
     zebc::kinematics::forward_kinematics(m, data);
     const double gap = (zebc::kinematics::site_position(m, data, tip) - zebc::kinematics::site_position(m, data, little)).norm();
     EXPECT_LT(gap, previous) << "opposition " << opposition;
     previous = gap;
   }
   // Opposed, with the thumb and the little finger flexed, the tips nearly meet.
-  for (const char* d : {"thumb_1", "thumb_2", "thumb_3"}) data.posture[zebc::testing::dof_id(m, std::string(d) + "_" + s + ".flexion").value] = 40;
-  for (const char* d : {"little_1", "little_2"}) data.posture[zebc::testing::dof_id(m, std::string(d) + "_" + s + ".flexion").value] = 60;
+  for (const char* d : {"thumb_1", "thumb_2", "thumb_3"}) data.posture[zebc::testing::dof_id(m, std::string(d) + "_" + s + ".flexion").index] = 40;
+  for (const char* d : {"little_1", "little_2"}) data.posture[zebc::testing::dof_id(m, std::string(d) + "_" + s + ".flexion").index] = 60;
   zebc::kinematics::forward_kinematics(m, data);
   const double opposed = (zebc::kinematics::site_position(m, data, tip) - zebc::kinematics::site_position(m, data, little)).norm();
   EXPECT_LT(opposed, previous);

@@ -114,7 +114,7 @@ TEST(KinematicsDofMeaning, EveryPositiveDofIsItsAnatomicalMovement) {
   const auto& m = stdlib_skeleton();
   for (int k = 0; k < m.dof_count(); ++k) {
     const auto& dof = m.dofs[static_cast<std::size_t>(k)];
-    const std::string bone = m.bone_name[dof.bone.index()];
+    const std::string bone = m.bone_name[dof.bone.index];
     std::string side;
     std::string base = bone;
     if (bone.size() > 2 && (bone.substr(bone.size() - 2) == "_l" || bone.substr(bone.size() - 2) == "_r")) {
@@ -129,7 +129,7 @@ TEST(KinematicsDofMeaning, EveryPositiveDofIsItsAnatomicalMovement) {
     if (base == "shoulder" && dof.movement == "rotation") {
       // Forearm forward: elbow flexed 90 degrees in both postures.
       const auto elbow = zebc::testing::dof_id(m, "elbow_" + side + ".flexion");
-      p.rest.posture[elbow.value] = p.moved.posture[elbow.value] = 90;
+      p.rest.posture[elbow.index] = p.moved.posture[elbow.index] = 90;
     }
     p.moved.posture[k] += std::min(20.0, dof.max_deg);
     zebc::kinematics::forward_kinematics(m, p.rest);

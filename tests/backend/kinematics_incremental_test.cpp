@@ -62,9 +62,7 @@ std::vector<char> right_arm_up_to_the_wrist(const skeleton::Model& m) {
   std::vector<char> bones(static_cast<std::size_t>(m.bone_count()), 0);
   const auto wrist = skeleton::find_bone(m, "wrist_r");
   EXPECT_TRUE(wrist.has_value());
-  for (int b = wrist ? wrist->value : -1; b >= 0; b = m.bone_parent[static_cast<std::size_t>(b)]) {
-    bones[static_cast<std::size_t>(b)] = 1;
-  }
+  for (skeleton::BoneId b = wrist ? *wrist : skeleton::BoneId(); b.valid(); b = m.parent(b)) bones[b.index] = 1;
   return bones;
 }
 

@@ -85,9 +85,9 @@ TEST(KinematicsJacobian, ADofOutsideTheChainHasAZeroColumn) {
   Matrix3Xd j;
   zebc::kinematics::site_jacobian(m, data, zebc::testing::site_id(m, "PA(l)"), j);
   EXPECT_EQ(j.cols(), m.dof_count());
-  EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "elbow_r.flexion").value).isZero());
-  EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "index_1_l.flexion").value).isZero());
-  EXPECT_FALSE(j.col(zebc::testing::dof_id(m, "elbow_l.flexion").value).isZero());
+  EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "elbow_r.flexion").index).isZero());
+  EXPECT_TRUE(j.col(zebc::testing::dof_id(m, "index_1_l.flexion").index).isZero());
+  EXPECT_FALSE(j.col(zebc::testing::dof_id(m, "elbow_l.flexion").index).isZero());
 }
 
 TEST(KinematicsJacobian, SomeColumnsOnlyAreTheFullJacobiansColumnsBitForBit) {

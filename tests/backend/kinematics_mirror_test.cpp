@@ -27,7 +27,7 @@ TEST(KinematicsMirror, SameAnglesOnBothSidesGiveMirroredSites) {
       data.posture[k] = u(rng);
       std::string right = dof.name;
       right[right.find("_l.") + 1] = 'r';
-      data.posture[zebc::testing::dof_id(m, right).value] = data.posture[k];
+      data.posture[zebc::testing::dof_id(m, right).index] = data.posture[k];
     }
     zebc::kinematics::forward_kinematics(m, data);
     for (int s = 0; s < m.site_count(); ++s) {

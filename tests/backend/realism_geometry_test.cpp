@@ -83,7 +83,7 @@ TEST(ArmSwivel, DifferencesWrapToTheShortWay) {
 HandPlacement left_hand(std::initializer_list<std::pair<const char*, double>> angles) {
   const skeleton::Model& m = testing::stdlib_skeleton();
   skeleton::Posture p = skeleton::rest_posture(m);
-  for (const auto& [dof, deg] : angles) p[testing::dof_id(m, dof).value] = deg;
+  for (const auto& [dof, deg] : angles) p[testing::dof_id(m, dof).index] = deg;
   kinematics::Data data(m);
   kinematics::forward_kinematics(m, data, p);
   return SigningSpace(m).place(data, 0);
@@ -129,14 +129,14 @@ TEST(PalmProblem, APostureMeetsItsOwnProblemAndComparesAsZero) {
   for (const auto& [side, antepulsion, elevation] : {std::tuple{"l", 40.0, 20.0}, {"r", 30.0, 0.0}}) {
     const auto split = dependencies::distribute_shoulder_complex({antepulsion, elevation});
     const std::string s = side;
-    p[testing::dof_id(m, "clavicle_" + s + ".elevation").value] = split.clavicle_elevation;
-    p[testing::dof_id(m, "clavicle_" + s + ".antepulsion").value] = split.clavicle_antepulsion;
-    p[testing::dof_id(m, "shoulder_" + s + ".elevation").value] = split.shoulder_elevation;
-    p[testing::dof_id(m, "shoulder_" + s + ".antepulsion").value] = split.shoulder_antepulsion;
+    p[testing::dof_id(m, "clavicle_" + s + ".elevation").index] = split.clavicle_elevation;
+    p[testing::dof_id(m, "clavicle_" + s + ".antepulsion").index] = split.clavicle_antepulsion;
+    p[testing::dof_id(m, "shoulder_" + s + ".elevation").index] = split.shoulder_elevation;
+    p[testing::dof_id(m, "shoulder_" + s + ".antepulsion").index] = split.shoulder_antepulsion;
   }
   for (const auto& [dof, deg] : {std::pair{"elbow_l.flexion", 90.0}, {"elbow_l.pronosupination", 30.0},
                                  {"wrist_l.flexion", 10.0}, {"elbow_r.flexion", 70.0}})
-    p[testing::dof_id(m, dof).value] = deg;
+    p[testing::dof_id(m, dof).index] = deg;
   kinematics::Data person(m), solved(m);
   kinematics::forward_kinematics(m, person, p);
   const solver::Problem problem = PalmProblem(m).build(person, {true, true}, 0);

@@ -102,7 +102,7 @@ TEST(SkeletonBlocks, NestedEntriesAreFollowedRecursively) {
 TEST(SkeletonBlocks, StandardSkeletonJoinsTheRightBones) {
   const auto& m = zebc::testing::stdlib_skeleton();
   auto parent_of = [&](const char* bone) {
-    return m.bone_name[static_cast<std::size_t>(m.bone_parent[zebc::testing::bone_id(m, bone).index()])];
+    return m.bone_name[static_cast<std::size_t>(m.bone_parent[zebc::testing::bone_id(m, bone).index])];
   };
   EXPECT_EQ(parent_of("clavicle_r"), "thorax");  // spine -> arm: the spine's exit (thorax) to the clavicle
   EXPECT_EQ(parent_of("clavicle_l"), "thorax");

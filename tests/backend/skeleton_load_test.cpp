@@ -58,9 +58,9 @@ TEST(SkeletonLoad, EveryFingerSiteExistsForEachHandAndPhalanx) {
     }
   }
   // Sited on the bone of its phalanx.
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "I_KN(l,2)")).bone.index()], "index_2_l");
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "T_BACK(r,1)")).bone.index()], "thumb_1_r");
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "PA(r)")).bone.index()], "wrist_r");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "I_KN(l,2)")).bone.index], "index_2_l");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "T_BACK(r,1)")).bone.index], "thumb_1_r");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "PA(r)")).bone.index], "wrist_r");
 }
 
 TEST(SkeletonLoad, LanguageBonesMapToSkeletonBones) {
@@ -74,8 +74,8 @@ TEST(SkeletonLoad, LanguageBonesMapToSkeletonBones) {
       for (int n = 1; n <= 3; ++n) EXPECT_TRUE(find_bone_vector(m, language_key(f, s, n))) << f;
     }
   }
-  EXPECT_EQ(m.bone_name[find_bone_vector(m, "index(l,3)")->bone.index()], "index_3_l");
-  EXPECT_EQ(m.bone_name[find_bone_vector(m, "palm(r)")->bone.index()], "wrist_r");
+  EXPECT_EQ(m.bone_name[find_bone_vector(m, "index(l,3)")->bone.index], "index_3_l");
+  EXPECT_EQ(m.bone_name[find_bone_vector(m, "palm(r)")->bone.index], "wrist_r");
 }
 
 TEST(SkeletonLoad, TheVocabularyIsTheOnlyOriginOfSiteNames) {

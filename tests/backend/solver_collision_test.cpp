@@ -32,7 +32,7 @@ struct Posed {
 
 skeleton::Posture rest() { return skeleton::rest_posture(stdlib_skeleton()); }
 
-void set_dof(skeleton::Posture& q, const std::string& dof, double deg) { q[dof_id(stdlib_skeleton(), dof).value] = deg; }
+void set_dof(skeleton::Posture& q, const std::string& dof, double deg) { q[dof_id(stdlib_skeleton(), dof).index] = deg; }
 
 bool has_pair(const solver::CapsuleSet& set, const solver::Penetration& p, const std::string& a, const std::string& b) {
   for (const solver::PartPenetration& pp : p.pairs) {
@@ -147,7 +147,7 @@ TEST(Collision, EveryPairsDepthIsTheDeepestOverlapOfItsCapsules) {
         for (const solver::Capsule& cj : set.capsules) {
           if (cj.part != pb) continue;
           const auto world = [&](const solver::Capsule& c, const Vector3d& v) {
-            return Vector3d(p.data.joint_position[c.bone.index()] + p.data.joint_rotation[c.bone.index()] * v);
+            return Vector3d(p.data.joint_position[c.bone.index] + p.data.joint_rotation[c.bone.index] * v);
           };
           const double d = ci.radius + cj.radius - soft -
                            solver::segment_distance(world(ci, ci.a), world(ci, ci.b), world(cj, cj.a), world(cj, cj.b));

@@ -21,7 +21,7 @@ std::string bytes(const solver::Solution& s) {
     append(out, &c.residual, sizeof c.residual);
     out += c.met ? 'm' : '-';
   }
-  for (skeleton::DofId d : s.at_limit) append(out, &d.value, sizeof d.value);
+  for (skeleton::DofId d : s.at_limit) append(out, &d.index, sizeof d.index);
   const solver::SolveStatistics& st = s.stats;
   for (int v : {st.subproblems, st.explored, st.refined, st.iterations, static_cast<int>(st.from_exploration)}) {
     append(out, &v, sizeof v);

@@ -63,7 +63,7 @@ TEST(SolverLimits, KdlArmJointsStayWithinLimitsAndReportTheOnesOnABound) {
     const solver::Solution s = solver::solve(m, p, params);
     ASSERT_TRUE(dependencies::within_ranges(m, s.posture, 0.0)) << "trial " << trial;
     for (skeleton::DofId d : s.at_limit) {
-      const double v = s.posture[d.value];
+      const double v = s.posture[d.index];
       EXPECT_TRUE(std::abs(v - m.dof(d).min_deg) < 1e-6 || std::abs(v - m.dof(d).max_deg) < 1e-6) << m.dof(d).name;
     }
   }

@@ -32,7 +32,7 @@ void print_block(const Model& m, BlockId id, int depth, std::ostream& os) {
   if (b.terminal()) {
     line += ", bone";
     const auto bone = skeleton::find_bone(m, b.name);
-    for (int k = m.bone_dof_begin[bone->index()]; k < m.bone_dof_end[bone->index()]; ++k) {
+    for (int k = m.bone_dof_begin[bone->index]; k < m.bone_dof_end[bone->index]; ++k) {
       line += fmt::format(" {}", m.dofs[static_cast<std::size_t>(k)].movement);
     }
   }
@@ -59,7 +59,7 @@ void print_text(const Model& m, const kinematics::Data& rest, std::ostream& os) 
   os << "\nsites (rest pose, world units; +Y up, +Z forward, +X the signer's left):\n";
   for (int s = 0; s < m.site_count(); ++s) {
     const skeleton::Site& site = m.sites[static_cast<std::size_t>(s)];
-    os << fmt::format("  {:<12} {:<12} {}\n", site.name, m.bone_name[site.bone.index()],
+    os << fmt::format("  {:<12} {:<12} {}\n", site.name, m.bone_name[site.bone.index],
                       vec(kinematics::site_position(m, rest, skeleton::SiteId(s))));
   }
   os << "\nrest pose proportions (cm; typical adult range):\n";
@@ -125,14 +125,14 @@ json bones_json(const Model& m, const kinematics::Data& rest) {
 void add_dofs_sites_measurements(const Model& m, const kinematics::Data& rest, json& out) {
   json dofs = json::array();
   for (const skeleton::Dof& d : m.dofs) {
-    dofs.push_back({{"name", d.name}, {"bone", m.bone_name[d.bone.index()]}, {"axis", axis_name(d.axis)},
+    dofs.push_back({{"name", d.name}, {"bone", m.bone_name[d.bone.index]}, {"axis", axis_name(d.axis)},
                     {"sign", d.sign}, {"min", d.min_deg}, {"max", d.max_deg}, {"summary", d.summary}});
   }
   out["dofs"] = dofs;
   json sites = json::array();
   for (int s = 0; s < m.site_count(); ++s) {
     const skeleton::Site& site = m.sites[static_cast<std::size_t>(s)];
-    sites.push_back({{"name", site.name}, {"bone", m.bone_name[site.bone.index()]},
+    sites.push_back({{"name", site.name}, {"bone", m.bone_name[site.bone.index]},
                      {"position", vec_json(kinematics::site_position(m, rest, skeleton::SiteId(s)))}});
   }
   out["sites"] = sites;
