@@ -20,9 +20,9 @@ const zebc::skeleton::Model& model() {
 zebc::skeleton::Posture random_posture(std::mt19937& rng) {
   const auto& m = model();
   zebc::skeleton::Posture q(m.dof_count());
-  for (int k = 0; k < m.dof_count(); ++k) {
-    const auto& d = m.dofs[static_cast<std::size_t>(k)];
-    q[k] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
+  for (zebc::skeleton::DofId k : m.dofs.ids()) {
+    const auto& d = m.dofs[k];
+    q[k.index] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
   }
   return q;
 }

@@ -15,7 +15,7 @@ namespace zebc::animation {
 
 struct BoneTracks {
   // rotations[bone]: x, y, z, w per frame (glTF's order).
-  std::vector<std::vector<float>> rotations;
+  skeleton::PerBone<std::vector<float>> rotations;
   // The root joint's world position per frame (x, y, z), in metres.
   std::vector<float> root_path;
 };
@@ -24,6 +24,6 @@ BoneTracks bone_tracks(const skeleton::Model& model, const Animation& animation)
 
 // Each bone's joint at rest relative to its parent's (the root's: its world
 // position), in metres.
-std::vector<Eigen::Vector3d> rest_offsets(const skeleton::Model& model);
+skeleton::PerBone<Eigen::Vector3d> rest_offsets(const skeleton::Model& model);
 
 }  // namespace zebc::animation

@@ -37,48 +37,45 @@ bvh::Bvh to_bvh(const skeleton::Model& model, const Animation& animation) {
   kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
 
   bvh::Bvh doc;
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const int parent = model.bone_parent[static_cast<std::size_t>(b)];
-    const Eigen::Vector3d at = rest.joint_position[static_cast<std::size_t>(b)];
-    if (parent < 0) {
-      bvh::add_joint(doc, model.bone_name[static_cast<std::size_t>(b)], std::nullopt, at * cm,
+  // Joint i of the BVH is bone i.
+  for (skeleton::BoneId b : model.bones()) {
+    const skeleton::BoneId parent = model.bone_parent[b];
+    const Eigen::Vector3d at = rest.joint_position[b];
+    if (!parent.valid()) {
+      bvh::add_joint(doc, model.bone_name[b], std::nullopt, at * cm,
                      {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation,
                       Channel::Yrotation, Channel::Xrotation});
     } else {
-      bvh::add_joint(doc, model.bone_name[static_cast<std::size_t>(b)], bvh::JointId{static_cast<std::uint32_t>(parent)},
-                     (at - rest.joint_position[static_cast<std::size_t>(parent)]) * cm,
+      bvh::add_joint(doc, model.bone_name[b], bvh::JointId{parent.index}, (at - rest.joint_position[parent]) * cm,
                      {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation});
     }
   }
-  std::vector<bool> leaf(static_cast<std::size_t>(model.bone_count()), true);
-  for (int b = 0; b < model.bone_count(); ++b) {
-    if (model.bone_parent[static_cast<std::size_t>(b)] >= 0) leaf[static_cast<std::size_t>(model.bone_parent[static_cast<std::size_t>(b)])] = false;
+  skeleton::PerBone<bool> leaf(model.bone_name.size(), true);
+  for (skeleton::BoneId b : model.bones()) {
+    if (model.bone_parent[b].valid()) leaf[model.bone_parent[b]] = false;
   }
-  for (int b = 0; b < model.bone_count(); ++b) {
-    if (!leaf[static_cast<std::size_t>(b)]) continue;
-    const skeleton::BoneId id(b);
-    doc.joints[static_cast<std::size_t>(b)].end_site =
-        (kinematics::bone_end(model, rest, id) - kinematics::joint_position(rest, id)) * cm;
+  for (skeleton::BoneId b : model.bones()) {
+    if (!leaf[b]) continue;
+    doc.joints[b.index].end_site = (kinematics::bone_end(model, rest, b) - kinematics::joint_position(rest, b)) * cm;
   }
 
   doc.frame_time = animation.frame_time_s;
   doc.frame_count = animation.frames.size();
   doc.values.assign(doc.frame_count * doc.channel_count, 0.0);
   kinematics::Data data(model);
-  std::vector<Eigen::Vector3d> previous(static_cast<std::size_t>(model.bone_count()), Eigen::Vector3d::Zero());
-  std::vector<Eigen::Quaterniond> world(static_cast<std::size_t>(model.bone_count()));
+  skeleton::PerBone<Eigen::Vector3d> previous(model.bone_name.size(), Eigen::Vector3d::Zero());
+  skeleton::PerBone<Eigen::Quaterniond> world(model.bone_name.size());
   for (std::size_t f = 0; f < animation.frames.size(); ++f) {
     kinematics::forward_kinematics(model, data, animation.frames[f].posture);
     auto row = doc.frame(f);
-    for (int b = 0; b < model.bone_count(); ++b) {
-      const auto i = static_cast<std::size_t>(b);
+    for (skeleton::BoneId i : model.bones()) {
       // The bone's world rotation relative to its rest orientation.
       world[i] = data.joint_rotation[i] * rest.joint_rotation[i].conjugate();
-      const int parent = model.bone_parent[i];
-      const Eigen::Quaterniond local = parent < 0 ? world[i] : world[static_cast<std::size_t>(parent)].conjugate() * world[i];
-      const bvh::Joint& joint = doc.joints[i];
+      const skeleton::BoneId parent = model.bone_parent[i];
+      const Eigen::Quaterniond local = parent.valid() ? world[parent].conjugate() * world[i] : world[i];
+      const bvh::Joint& joint = doc.joints[i.index];
       std::size_t column = joint.first_channel;
-      if (parent < 0) {
+      if (!parent.valid()) {
         const Eigen::Vector3d moved = (data.joint_position[i] - rest.joint_position[i]) * cm;
         for (int k = 0; k < 3; ++k) row[column++] = moved[k];
       }

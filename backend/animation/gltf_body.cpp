@@ -36,7 +36,7 @@ struct MeshWriter {
   double metres;  // per thesis unit
 
   // One flat triangle bound to `bone`, its normal facing away from `inside`.
-  void triangle(int bone, Vector3d a, Vector3d b, Vector3d c, const Vector3d& inside, const Vector3d& color) {
+  void triangle(skeleton::BoneId bone, Vector3d a, Vector3d b, Vector3d c, const Vector3d& inside, const Vector3d& color) {
     Vector3d n = (b - a).cross(c - a);
     // A capsule of no length (an eye) has a band of no width: nothing to draw.
     if (!(n.norm() > 1e-12)) return;
@@ -54,14 +54,14 @@ struct MeshWriter {
         mesh.normals.push_back(static_cast<float>(n[k]));
         mesh.colors.push_back(static_cast<float>(color[k]));
       }
-      mesh.joints.insert(mesh.joints.end(), {static_cast<std::uint8_t>(bone), 0, 0, 0});
+      mesh.joints.insert(mesh.joints.end(), {static_cast<std::uint8_t>(bone.index), 0, 0, 0});
       mesh.weights.insert(mesh.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
     }
   }
 
   // The capsule from `a` to `b` of `radius` (world, units): an octagonal
   // prism with a rounded cap on each end (a ring at 45 degrees, then a tip).
-  void capsule(int bone, const Vector3d& a, const Vector3d& b, double radius, const Vector3d& color) {
+  void capsule(skeleton::BoneId bone, const Vector3d& a, const Vector3d& b, double radius, const Vector3d& color) {
     Vector3d axis = b - a;
     if (axis.norm() < 1e-9) axis = Vector3d::UnitY() * 1e-3;
     const Vector3d along = axis.normalized();
@@ -100,7 +100,7 @@ struct MeshWriter {
 // nose (the head's grey), at the skeleton's own sites EYE(l), EYE(r) and NO.
 void add_face(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
   const auto head = [&](const char* name) -> std::optional<skeleton::SiteId> { return skeleton::find_site(model, name); };
-  const auto bone_of = [&](skeleton::SiteId s) { return static_cast<int>(model.sites[s.index].bone.index); };
+  const auto bone_of = [&](skeleton::SiteId s) { return model.site(s).bone; };
   for (const char* eye : {"EYE(l)", "EYE(r)"}) {
     if (const auto s = head(eye)) {
       const Vector3d at = kinematics::site_position(model, rest, *s);
@@ -123,12 +123,10 @@ bool is_phalanx(const std::string& name) {
 // A skeleton without the thesis signer's capsules (the KDL arm): each bone
 // drawn to its children's joints, as thin as a phalanx.
 void add_bones_to_children(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const auto i = static_cast<std::size_t>(b);
-    for (int c = 0; c < model.bone_count(); ++c) {
-      if (model.bone_parent[static_cast<std::size_t>(c)] == b)
-        out.push_back({b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kPhalanxRadius,
-                       side_color(model.bone_side[i])});
+  for (skeleton::BoneId b : model.bones()) {
+    for (skeleton::BoneId c : model.bones()) {
+      if (model.bone_parent[c] == b)
+        out.push_back({b, rest.joint_position[b], rest.joint_position[c], kPhalanxRadius, side_color(model.bone_side[b])});
     }
   }
 }
@@ -136,13 +134,11 @@ void add_bones_to_children(const skeleton::Model& model, const kinematics::Data&
 // The collarbones, which no collision capsule covers: without them the
 // arms float beside the torso.
 void add_clavicles(const skeleton::Model& model, const kinematics::Data& rest, std::vector<BodyPart>& out) {
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const auto i = static_cast<std::size_t>(b);
-    if (model.bone_name[i].rfind("clavicle", 0) != 0) continue;
-    for (int c = 0; c < model.bone_count(); ++c) {
-      if (model.bone_parent[static_cast<std::size_t>(c)] == b)
-        out.push_back({b, rest.joint_position[i], rest.joint_position[static_cast<std::size_t>(c)], kClavicleRadius,
-                       side_color(model.bone_side[i])});
+  for (skeleton::BoneId b : model.bones()) {
+    if (model.bone_name[b].rfind("clavicle", 0) != 0) continue;
+    for (skeleton::BoneId c : model.bones()) {
+      if (model.bone_parent[c] == b)
+        out.push_back({b, rest.joint_position[b], rest.joint_position[c], kClavicleRadius, side_color(model.bone_side[b])});
     }
   }
 }
@@ -156,13 +152,13 @@ std::vector<BodyPart> body_parts(const skeleton::Model& model) {
   const solver::CapsuleSet capsules = solver::capsules_from_model(model);
   const int head = capsules.part("head");
   for (const solver::Capsule& c : capsules.capsules) {
-    const auto b = c.bone.index;
+    const skeleton::BoneId b = c.bone;
     // The head drawn a little forward of its collision capsule, so that
     // the face's sites (FH, EYE) lie on it.
     const Vector3d shift = c.part == head ? Vector3d(0, 0, kFaceForward) : Vector3d::Zero();
     const Vector3d a = kinematics::bone_vector(rest, c.bone, c.a) + rest.joint_position[b] + shift;
     const Vector3d e = kinematics::bone_vector(rest, c.bone, c.b) + rest.joint_position[b] + shift;
-    parts.push_back({static_cast<int>(b), a, e, c.radius, side_color(model.bone_side[b])});
+    parts.push_back({b, a, e, c.radius, side_color(model.bone_side[b])});
   }
   if (capsules.empty()) {
     add_bones_to_children(model, rest, parts);
@@ -170,12 +166,10 @@ std::vector<BodyPart> body_parts(const skeleton::Model& model) {
     add_clavicles(model, rest, parts);
     add_face(model, rest, parts);
   }
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const auto i = static_cast<std::size_t>(b);
-    const skeleton::BoneId id(b);
-    if ((capsules.empty() || is_phalanx(model.bone_name[i])) && model.bone_length[i] > 0)
-      parts.push_back({b, kinematics::joint_position(rest, id), kinematics::bone_end(model, rest, id), kPhalanxRadius,
-                       side_color(model.bone_side[i])});
+  for (skeleton::BoneId b : model.bones()) {
+    if ((capsules.empty() || is_phalanx(model.bone_name[b])) && model.bone_length[b] > 0)
+      parts.push_back({b, kinematics::joint_position(rest, b), kinematics::bone_end(model, rest, b), kPhalanxRadius,
+                       side_color(model.bone_side[b])});
   }
   return parts;
 }

@@ -25,7 +25,7 @@ namespace zebc::animation {
 // One part of the body: the capsule from `a` to `b` (a == b: a sphere) of
 // `radius`, rigidly bound to `bone`; at rest, in thesis units, world axes.
 struct BodyPart {
-  int bone = 0;
+  skeleton::BoneId bone;
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   double radius = 0;
   Eigen::Vector3d color = Eigen::Vector3d::Zero();  // linear RGB, 0..1

@@ -17,28 +17,33 @@ namespace {
 
 using nlohmann::json;
 
+// The skeleton's root: the first bone without a parent.
+skeleton::BoneId root_bone(const skeleton::Model& model) {
+  for (skeleton::BoneId b : model.bones())
+    if (!model.bone_parent[b].valid()) return b;
+  return {};
+}
+
 // The joints: node i is bone i, translated from its parent's rest joint.
 void add_skeleton(const skeleton::Model& model, const kinematics::Data& rest, json& doc, GltfBuffer& buffer) {
   const double metres = model.unit_cm / 100.0;
-  const std::vector<Eigen::Vector3d> offsets = rest_offsets(model);
+  const skeleton::PerBone<Eigen::Vector3d> offsets = rest_offsets(model);
   std::vector<float> inverse_bind;
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const auto i = static_cast<std::size_t>(b);
-    const int parent = model.bone_parent[i];
-    const Eigen::Vector3d at = rest.joint_position[i];
-    json node = {{"name", model.bone_name[i]}};
-    node["translation"] = {offsets[i].x(), offsets[i].y(), offsets[i].z()};
+  for (skeleton::BoneId b : model.bones()) {
+    const skeleton::BoneId parent = model.bone_parent[b];
+    const Eigen::Vector3d at = rest.joint_position[b];
+    json node = {{"name", model.bone_name[b]}};
+    node["translation"] = {offsets[b].x(), offsets[b].y(), offsets[b].z()};
     doc["nodes"].push_back(std::move(node));
-    if (parent >= 0) doc["nodes"][static_cast<std::size_t>(parent)]["children"].push_back(b);
+    if (parent.valid()) doc["nodes"][parent.index]["children"].push_back(b.index);
     // Column-major: the identity with the rest position undone.
     const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, static_cast<float>(-at.x() * metres),
                          static_cast<float>(-at.y() * metres), static_cast<float>(-at.z() * metres), 1};
     inverse_bind.insert(inverse_bind.end(), m, m + 16);
   }
   json joints = json::array();
-  for (int b = 0; b < model.bone_count(); ++b) joints.push_back(b);
-  int root = 0;
-  while (model.bone_parent[static_cast<std::size_t>(root)] >= 0) ++root;
+  for (skeleton::BoneId b : model.bones()) joints.push_back(b.index);
+  const std::uint32_t root = root_bone(model).index;
   doc["skins"].push_back({{"name", "signer"},
                           {"joints", joints},
                           {"skeleton", root},
@@ -77,9 +82,10 @@ void add_animation(const skeleton::Model& model, const GltfSign& sign, json& doc
     animation["channels"].push_back(
         {{"sampler", animation["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
   };
-  for (std::size_t b = 0; b < rotations.size(); ++b) {
-    channel(static_cast<int>(b), "rotation", buffer.floats(rotations[b], "VEC4", ViewTarget::none));
-    if (model.bone_parent[b] < 0) channel(static_cast<int>(b), "translation", buffer.floats(tracks.root_path, "VEC3", ViewTarget::none));
+  for (skeleton::BoneId b : rotations.ids()) {
+    const int node = static_cast<int>(b.index);
+    channel(node, "rotation", buffer.floats(rotations[b], "VEC4", ViewTarget::none));
+    if (!model.bone_parent[b].valid()) channel(node, "translation", buffer.floats(tracks.root_path, "VEC3", ViewTarget::none));
   }
   json markers = json::array();
   for (std::size_t k = 0; k < sign.key_postures.size(); ++k)
@@ -99,9 +105,7 @@ json document(const skeleton::Model& model, const std::vector<GltfSign>& signs, 
   add_skeleton(model, rest, doc, buffer);
   const bool body = add_body(model, doc, buffer);
   for (const GltfSign& s : signs) add_animation(model, s, doc, buffer);
-  int root = 0;
-  while (model.bone_parent[static_cast<std::size_t>(root)] >= 0) ++root;
-  json nodes = {root};
+  json nodes = {root_bone(model).index};
   if (body) nodes.push_back(model.bone_count());
   doc["scenes"] = {{{"name", "signer"}, {"nodes", nodes}}};
   bytes = buffer.data();

@@ -19,11 +19,11 @@ using skeleton::Posture;
 
 // The rotation a bone's DOFs make (its local rotation without q_rest), as
 // local_rotation builds it: one turn of sign * angle per DOF, in slice order z, y, x.
-Eigen::Quaterniond dof_rotation(const Model& model, const Posture& q, int bone) {
+Eigen::Quaterniond dof_rotation(const Model& model, const Posture& q, skeleton::BoneId bone) {
   Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-  for (int d = model.bone_dof_begin[bone]; d < model.bone_dof_end[bone]; ++d) {
-    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(d)];
-    r = r * Eigen::Quaterniond(Eigen::AngleAxisd(dof.sign * q[d] * kDegree,
+  for (skeleton::DofId d : model.bone_dofs[bone]) {
+    const skeleton::Dof& dof = model.dofs[d];
+    r = r * Eigen::Quaterniond(Eigen::AngleAxisd(dof.sign * q[d.index] * kDegree,
                                                  Eigen::Vector3d::Unit(static_cast<int>(dof.axis))));
   }
   return r;
@@ -32,14 +32,14 @@ Eigen::Quaterniond dof_rotation(const Model& model, const Posture& q, int bone) 
 // Writes into q the bone's DOF angles for the rotation r = Rz(g) Ry(b) Rx(a),
 // choosing of its two Euler solutions (and their 360-degree turns) the one
 // nearest `reference` (the linearly interpolated angles).
-void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& r, const Posture& reference,
-                        Posture& q) {
-  const int begin = model.bone_dof_begin[bone], end = model.bone_dof_end[bone];
+void split_dof_rotation(const Model& model, skeleton::BoneId bone, const Eigen::Quaterniond& r,
+                        const Posture& reference, Posture& q) {
+  const skeleton::DofRange dofs = model.bone_dofs[bone];
   // The twist hint for gimbal lock: the reference's turn about x, if the bone has one.
   double x_hint = 0;
-  for (int d = begin; d < end; ++d) {
-    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(d)];
-    if (dof.axis == skeleton::Axis::x) x_hint = dof.sign * reference[d];
+  for (skeleton::DofId d : dofs) {
+    const skeleton::Dof& dof = model.dofs[d];
+    if (dof.axis == skeleton::Axis::x) x_hint = dof.sign * reference[d.index];
   }
   const std::array<Eigen::Vector3d, 2> solutions = zyx_solutions(r, x_hint);  // about x, y, z
   int best = 0;
@@ -48,13 +48,14 @@ void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& 
   for (int s = 0; s < 2; ++s) {
     double cost = 0;
     std::array<bool, 3> has_axis{false, false, false};
-    for (int d = begin; d < end; ++d) {
-      const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(d)];
+    for (std::uint32_t slot = 0; slot < dofs.size(); ++slot) {
+      const skeleton::DofId d = dofs[slot];
+      const skeleton::Dof& dof = model.dofs[d];
       const int axis = static_cast<int>(dof.axis);
       has_axis[static_cast<std::size_t>(axis)] = true;
-      const double value = nearest_turn(dof.sign * solutions[static_cast<std::size_t>(s)][axis], reference[d]);
-      angles[static_cast<std::size_t>(s)][static_cast<std::size_t>(d - begin)] = value;
-      cost += (value - reference[d]) * (value - reference[d]);
+      const double value = nearest_turn(dof.sign * solutions[static_cast<std::size_t>(s)][axis], reference[d.index]);
+      angles[static_cast<std::size_t>(s)][slot] = value;
+      cost += (value - reference[d.index]) * (value - reference[d.index]);
     }
     // A turn about an axis the bone cannot turn about: should be about 0.
     for (int axis = 0; axis < 3; ++axis) {
@@ -67,11 +68,11 @@ void split_dof_rotation(const Model& model, int bone, const Eigen::Quaterniond& 
       best_cost = cost;
     }
   }
-  for (int d = begin; d < end; ++d) q[d] = angles[static_cast<std::size_t>(best)][static_cast<std::size_t>(d - begin)];
+  for (std::uint32_t slot = 0; slot < dofs.size(); ++slot) q[dofs[slot].index] = angles[static_cast<std::size_t>(best)][slot];
 }
 
 // Slerp's DOF angles for `bone` at progress s, written into q (nearest `linear`).
-void slerp_bone(const Model& model, int bone, const Posture& from, const Posture& to, double s, const Posture& linear,
+void slerp_bone(const Model& model, skeleton::BoneId bone, const Posture& from, const Posture& to, double s, const Posture& linear,
                 Posture& q) {
   const Eigen::Quaterniond r = dof_rotation(model, from, bone).slerp(s, dof_rotation(model, to, bone));
   split_dof_rotation(model, bone, r, linear, q);
@@ -82,17 +83,17 @@ void slerp_bone(const Model& model, int bone, const Posture& from, const Posture
 // linear ones (near gimbal lock, Euler angles of a slerp swing fast; the
 // decision is per transition, so a bone never switches mid-way).
 constexpr double kSlerpAgreementDeg = 15.0;
-bool slerp_suits(const Model& model, int bone, const Posture& from, const Posture& to) {
-  const int begin = model.bone_dof_begin[bone], end = model.bone_dof_end[bone];
-  for (int d = begin; d < end; ++d) {
-    if (std::abs(to[d] - from[d]) >= 180.0) return false;
+bool slerp_suits(const Model& model, skeleton::BoneId bone, const Posture& from, const Posture& to) {
+  const skeleton::DofRange dofs = model.bone_dofs[bone];
+  for (skeleton::DofId d : dofs) {
+    if (std::abs(to[d.index] - from[d.index]) >= 180.0) return false;
   }
   for (double s : {0.25, 0.5, 0.75}) {
     const Posture linear = from + s * (to - from);
     Posture q = linear;
     slerp_bone(model, bone, from, to, s, linear, q);
-    for (int d = begin; d < end; ++d) {
-      if (std::abs(q[d] - linear[d]) > kSlerpAgreementDeg) return false;
+    for (skeleton::DofId d : dofs) {
+      if (std::abs(q[d.index] - linear[d.index]) > kSlerpAgreementDeg) return false;
     }
   }
   return true;
@@ -106,8 +107,8 @@ Posture interpolate_posture(const Model& model, const Posture& from, const Postu
   if (s == 1.0) return to;
   const Posture linear = from + s * (to - from);
   Posture q = linear;
-  for (int bone = 0; bone < model.bone_count(); ++bone) {
-    if (model.bone_dof_begin[bone] == model.bone_dof_end[bone]) continue;
+  for (skeleton::BoneId bone : model.bones()) {
+    if (model.bone_dofs[bone].empty()) continue;
     if (slerp_suits(model, bone, from, to)) slerp_bone(model, bone, from, to, s, linear, q);
   }
   dependencies::apply_all_dependencies(model, q);

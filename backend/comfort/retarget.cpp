@@ -96,9 +96,9 @@ struct Fit3 {
 // The three DOFs of a spine segment whose local rotation is `target`.
 Fit3 fit_segment(const Model& m, Posture& scratch, BoneId b, const Quaterniond& target,
                  const Eigen::Vector3d& previous) {
-  const int k0 = m.bone_dof_begin[b.index];
+  const skeleton::DofRange dofs = m.bone_dofs[b];
   auto f = [&](const Eigen::Vector3d& x, Eigen::Vector3d& r) {
-    for (int i = 0; i < 3; ++i) scratch[k0 + i] = x[i];
+    for (int i = 0; i < 3; ++i) scratch[dofs[i].index] = x[i];
     r = rotation_error(kinematics::local_rotation(m, scratch, b), target);
   };
   std::vector<Fit3> fits;
@@ -107,7 +107,7 @@ Fit3 fit_segment(const Model& m, Posture& scratch, BoneId b, const Quaterniond& 
     Fit3 fit{r.x, r.residual, 0, r.converged};
     for (int i = 0; i < 3; ++i) {
       fit.x[i] = wrap_degrees(fit.x[i]);
-      fit.excess += range_excess(m, DofId(k0 + i), fit.x[i]);
+      fit.excess += range_excess(m, dofs[i], fit.x[i]);
     }
     fits.push_back(fit);
     if (fit.converged && fit.excess == 0) break;
@@ -207,7 +207,7 @@ RetargetTargets find_targets(const Model& m) {
   auto check_parent = [&](BoneId child, BoneId parent) {
     if (m.parent(child) != parent)
       throw std::runtime_error(fmt::format("the comfort retargeting expects `{}` to hang from `{}`",
-                                           m.bone_name[child.index], m.bone_name[parent.index]));
+                                           m.bone_name[child], m.bone_name[parent]));
   };
   check_parent(t.waist, t.belly);
   check_parent(t.thorax, t.waist);
@@ -219,8 +219,8 @@ RetargetTargets find_targets(const Model& m) {
       throw std::runtime_error("the comfort retargeting expects thorax -> clavicle -> shoulder");
   }
   for (BoneId b : {t.belly, t.waist, t.thorax})
-    if (m.bone_dof_end[b.index] - m.bone_dof_begin[b.index] != 3)
-      throw std::runtime_error(fmt::format("spine segment `{}` must have 3 DOFs", m.bone_name[b.index]));
+    if (m.bone_dofs[b].size() != 3)
+      throw std::runtime_error(fmt::format("spine segment `{}` must have 3 DOFs", m.bone_name[b]));
   return t;
 }
 
@@ -286,7 +286,7 @@ double Retargeter::align_elbow_hinge(int s, const Vector3d& hinge) {
   const Model& m = model_;
   const skeleton::Dof& flex = m.dof(targets_.elbow_flexion[s]);
   const Vector3d ours =
-      m.bone_rest[targets_.elbow[s].index] * (flex.sign * Vector3d::Unit(static_cast<int>(flex.axis)));
+      m.bone_rest[targets_.elbow[s]] * (flex.sign * Vector3d::Unit(static_cast<int>(flex.axis)));
   const Vector3d x = Vector3d::UnitX();  // the humerus' directing axis
   const Vector3d p1 = hinge - hinge.dot(x) * x, p2 = ours - ours.dot(x) * x;
   const double delta = std::atan2(x.dot(p1.cross(p2)), p1.dot(p2));
@@ -327,9 +327,10 @@ Quaterniond Retargeter::retarget_spine(const CcRig& rig, const bvh::Pose& pose, 
       std::pair{t.waist, Quaterniond(belly.conjugate() * waist)},
       std::pair{t.thorax, Quaterniond(waist.conjugate() * thorax)}};
   for (const auto& [b, target] : segments) {
-    const int k0 = model_.bone_dof_begin[b.index];
-    Fit3 fit = fit_segment(model_, scratch, b, target, Vector3d(posture[k0], posture[k0 + 1], posture[k0 + 2]));
-    for (int i = 0; i < 3; ++i) posture[k0 + i] = scratch[k0 + i] = fit.x[i];
+    const skeleton::DofRange dofs = model_.bone_dofs[b];
+    Fit3 fit = fit_segment(model_, scratch, b, target,
+                           Vector3d(posture[dofs[0].index], posture[dofs[1].index], posture[dofs[2].index]));
+    for (int i = 0; i < 3; ++i) posture[dofs[i].index] = scratch[dofs[i].index] = fit.x[i];
     converged = converged && fit.converged;
   }
   return thorax;

@@ -59,9 +59,9 @@ void read_subjects(const ir::Sign& sign, const SolvedKeyPosture& key, char weak,
 }
 
 void read_posture(const skeleton::Model& model, const solver::Solution& s, char weak, KeyPostureRealism& row) {
-  for (int k = 0; k < model.dof_count(); ++k) {
-    const std::string_view bone = bone_of(model.dofs[static_cast<std::size_t>(k)].name);
-    const double a = std::abs(s.posture[k]);
+  for (skeleton::DofId k : model.dofs.ids()) {
+    const std::string_view bone = bone_of(model.dofs[k].name);
+    const double a = std::abs(s.posture[k.index]);
     if (among(bone, kTrunkBones)) row.trunk_deg += a;
     if (among(bone, kHeadBones)) row.head_deg += a;
     if (arm_bone(bone, weak)) row.weak_arm_deg += a;
@@ -77,8 +77,7 @@ void read_posture(const skeleton::Model& model, const solver::Solution& s, char 
     const auto elbow = model.bone_index.find(std::string("elbow_") + side);
     const auto shoulder = model.bone_index.find(std::string("shoulder_") + side);
     if (elbow == model.bone_index.end() || shoulder == model.bone_index.end()) continue;
-    const double rise = data.joint_position[static_cast<std::size_t>(elbow->second)].y() -
-                        data.joint_position[static_cast<std::size_t>(shoulder->second)].y();
+    const double rise = data.joint_position[elbow->second].y() - data.joint_position[shoulder->second].y();
     row.elbow_up = row.elbow_up || rise > 0;
     row.elbow_rise_cm = std::max(row.elbow_rise_cm, rise * model.unit_cm);
   }

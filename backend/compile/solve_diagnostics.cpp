@@ -72,7 +72,7 @@ diag::Diagnostic out_of_reach(const PostureContext& p, std::size_t i) {
   const Reach reach = reach_of(p.model, p.solved.problem.problem, p.solved.solution, p.params, i);
   const std::string site = ir::describe(c.subject);
   if (reach.valid) {
-    const std::string& root = p.model.bone_name[reach.root.index];
+    const std::string& root = p.model.bone_name[reach.root];
     d.note(fmt::format("the chain from `{}` to `{}` reaches {:.1f} cm; the target is {:.1f} cm from `{}`", root,
                        site, reach.length_cm, reach.root_to_target_cm, root));
     d.note(fmt::format("suggestion: bring the target at least {:.1f} cm closer to `{}`, or place a site of "
@@ -100,8 +100,8 @@ std::string bound_text(const skeleton::Model& model, const HeldJoint& h) {
   const char* which = h.bound == Bound::min ? "minimum" : "maximum";
   if (!h.dynamic) return fmt::format("its {} ({})", which, degrees(h.value_deg));
   std::vector<std::string> drivers;
-  for (int k : model.range_of_dof[h.dof.index]) {
-    const std::string& name = model.dof(model.dynamic_ranges[static_cast<std::size_t>(k)].driver).name;
+  for (skeleton::RangeId k : model.range_of_dof[h.dof]) {
+    const std::string& name = model.dof(model.dynamic_ranges[k].driver).name;
     if (std::find(drivers.begin(), drivers.end(), name) == drivers.end()) drivers.push_back(name);
   }
   std::string by;

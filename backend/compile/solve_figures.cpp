@@ -54,7 +54,7 @@ std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::P
     past[dof.index] += held.bound == Bound::max ? kProbeDeg : -kProbeDeg;
     for (std::size_t i = 0; i < n; ++i) {
       if (solution.constraints[i].met) continue;
-      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), dof.index)) continue;
+      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), solver::column(dof))) continue;
       const double beyond = score_at(model, data, past, problem.constraints[i]);
       if (beyond > base[i] * (1 + kPullGain)) {
         held.pulled_by.push_back(i);
@@ -73,25 +73,24 @@ Reach reach_of(const skeleton::Model& model, const solver::Problem& problem, con
   const solver::Constraint& c = problem.constraints[constraint];
   if (c.kind != solver::ConstraintKind::Place) return r;
   // The DOFs the solve moved: every group's, as the solver's own reach test counts them.
-  std::vector<char> moves(static_cast<std::size_t>(model.dof_count()), 0);
+  skeleton::PerDof<char> moves(model.dofs.size(), 0);
   for (const solver::ConstraintGroup& g : solver::split_problem(model, problem, params.split_subproblems, params.hold_references))
-    for (int k : g.dofs) moves[static_cast<std::size_t>(k)] = 1;
-  int top = -1;
-  for (int b = c.subject.bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)])
-    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k)
-      if (moves[static_cast<std::size_t>(k)]) top = b;
-  if (top < 0) return r;
+    for (int k : g.dofs) moves[solver::dof_at(k)] = 1;
+  skeleton::BoneId top;
+  for (skeleton::BoneId b = c.subject.bone; b.valid(); b = model.parent(b))
+    for (skeleton::DofId k : model.bone_dofs[b])
+      if (moves[k]) top = b;
+  if (!top.valid()) return r;
   double length = model.site(c.subject.site).offset.norm();
-  for (int b = c.subject.bone.index; b != top; b = model.bone_parent[static_cast<std::size_t>(b)])
-    length += model.bone_offset[static_cast<std::size_t>(b)].norm();
+  for (skeleton::BoneId b = c.subject.bone; b != top; b = model.parent(b)) length += model.bone_offset[b].norm();
   kinematics::Data data(model);
   kinematics::forward_kinematics(model, data, solution.posture);
   const Eigen::Vector3d target = c.target.evaluate(model, data);
   r.valid = true;
-  r.root = skeleton::BoneId(top);
+  r.root = top;
   r.tip = c.subject.bone;
   r.length_cm = length * model.unit_cm;
-  r.root_to_target_cm = (target - data.joint_position[static_cast<std::size_t>(top)]).norm() * model.unit_cm;
+  r.root_to_target_cm = (target - data.joint_position[top]).norm() * model.unit_cm;
   return r;
 }
 

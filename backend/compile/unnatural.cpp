@@ -17,7 +17,7 @@ constexpr double kProbeDeg = 2.0;
 constexpr double kForcingDrop = 1e-6;
 
 bool on_bone(const skeleton::Model& model, skeleton::DofId d, std::initializer_list<const char*> stems) {
-  const std::string& bone = model.bone_name[model.dof(d).bone.index];
+  const std::string& bone = model.bone_name[model.dof(d).bone];
   for (const char* stem : stems) {
     const std::string s(stem);
     if (bone == s || bone.rfind(s + "_", 0) == 0) return true;
@@ -50,8 +50,8 @@ int forcing(const skeleton::Model& model, const solver::Problem& problem, const 
 
 void trunk(const skeleton::Model& model, const solver::Solution& s, std::vector<Unnatural>& out) {
   double degrees = 0;
-  for (int k = 0; k < model.dof_count(); ++k) {
-    if (on_bone(model, skeleton::DofId(k), {"belly", "waist", "thorax"})) degrees += std::abs(s.posture[k]);
+  for (skeleton::DofId k : model.dofs.ids()) {
+    if (on_bone(model, k, {"belly", "waist", "thorax"})) degrees += std::abs(s.posture[k.index]);
   }
   if (degrees < kUnnaturalTrunkDeg || s.trunk_needs.empty()) return;
   const solver::TrunkNeed& need = s.trunk_needs.front();
@@ -70,10 +70,10 @@ void elbows(const skeleton::Model& model, const solver::Problem& problem, const 
     if (elbow == model.bone_index.end() || shoulder == model.bone_index.end() || wrist == model.bone_index.end() ||
         head == model.bone_index.end() || elevation == model.dof_index.end())
       continue;
-    const auto y = [&](int bone) { return data.joint_position[static_cast<std::size_t>(bone)].y(); };
+    const auto y = [&](skeleton::BoneId bone) { return data.joint_position[bone].y(); };
     const double rise = y(elbow->second) - y(shoulder->second);
     if (rise <= 0 || y(wrist->second) >= y(head->second)) continue;
-    const skeleton::DofId dof(elevation->second);
+    const skeleton::DofId dof = elevation->second;
     const int c = forcing(model, problem, s.posture, dof, -kProbeDeg);
     if (c >= 0) out.push_back({UnnaturalKind::elbow_up, c, rise * model.unit_cm, 0, dof, false});
   }

@@ -236,10 +236,10 @@ class Writer {
     j["accepted"] = sol.accepted;
 
     json dofs = json::object();
-    for (int d = 0; d < m.dof_count(); ++d) dofs[m.dofs[d].name] = fixed_number(g.data.posture[d]);
+    for (skeleton::DofId d : m.dofs.ids()) dofs[m.dofs[d].name] = fixed_number(g.data.posture[d.index]);
     j["dofs"] = std::move(dofs);
     json joints = json::object();
-    for (int b = 0; b < m.bone_count(); ++b)
+    for (skeleton::BoneId b : m.bones())
       joints[m.bone_name[b]] = {{"local_rotation", quaternion(g.local_rotation[b])},
                                 {"position", vec3(g.data.joint_position[b], m.unit_cm)}};
     j["joints"] = std::move(joints);

@@ -11,8 +11,7 @@ PostureGeometry posture_geometry(const skeleton::Model& model, const compile::So
   const skeleton::Posture& posture = solved.solution.posture;
   kinematics::forward_kinematics(model, g.data,
                                  posture.size() == model.dof_count() ? posture : skeleton::rest_posture(model));
-  for (int b = 0; b < model.bone_count(); ++b) {
-    const skeleton::BoneId bone(b);
+  for (skeleton::BoneId bone : model.bones()) {
     g.local_rotation.push_back(kinematics::local_rotation(model, g.data.posture, bone));
     g.bone_end.push_back(kinematics::bone_end(model, g.data, bone));
   }

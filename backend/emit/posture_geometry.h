@@ -31,8 +31,8 @@ struct PostureGeometry {
   explicit PostureGeometry(const skeleton::Model& model) : data(model) {}
 
   kinematics::Data data;                          // the solved posture's frames
-  std::vector<Eigen::Quaterniond> local_rotation;  // per bone, relative to its parent
-  std::vector<Eigen::Vector3d> bone_end;           // per bone, world
+  skeleton::PerBone<Eigen::Quaterniond> local_rotation;  // relative to its parent
+  skeleton::PerBone<Eigen::Vector3d> bone_end;           // world
   std::vector<ConstraintGeometry> constraints;     // per solution constraint
   std::vector<skeleton::SiteId> constrained_sites;  // subjects and targets of Place, sorted, unique
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <numeric>
 #include <optional>
 
 #include <fmt/format.h>
@@ -40,7 +39,7 @@ struct Head {
 std::optional<Head> head_of(const skeleton::Model& model, const PostureGeometry& g) {
   const auto head = skeleton::find_bone(model, "head");
   if (!head) return std::nullopt;
-  const Eigen::Vector3d a = g.data.joint_position[head->index], b = g.bone_end[head->index];
+  const Eigen::Vector3d a = g.data.joint_position[*head], b = g.bone_end[*head];
   const double length = (b - a).norm();
   return Head{(a + b) / 2, std::max(length * 0.45, 0.5)};
 }
@@ -84,7 +83,7 @@ void ViewWindow::pad(double fraction) {
 }
 
 void include_posture(View view, const skeleton::Model& model, const PostureGeometry& g, ViewWindow& window) {
-  for (int b = 0; b < model.bone_count(); ++b) {
+  for (skeleton::BoneId b : model.bones()) {
     window.include(project(view, g.data.joint_position[b]));
     window.include(project(view, g.bone_end[b]));
   }
@@ -103,8 +102,8 @@ void include_hands(View view, const skeleton::Model& model, const PostureGeometr
   auto in_hand = [&](skeleton::BoneId b) {
     return std::any_of(wrists.begin(), wrists.end(), [&](skeleton::BoneId w) { return skeleton::is_ancestor_or_self(model, w, b); });
   };
-  for (int b = 0; b < model.bone_count(); ++b) {
-    if (!in_hand(skeleton::BoneId(b))) continue;
+  for (skeleton::BoneId b : model.bones()) {
+    if (!in_hand(b)) continue;
     window.include(project(view, g.data.joint_position[b]));
     window.include(project(view, g.bone_end[b]));
   }
@@ -159,23 +158,23 @@ std::string head_svg(const skeleton::Model& model, const PostureGeometry& g, con
 
 // Every bone but the head, far ones first.
 std::string bones_svg(const skeleton::Model& model, const PostureGeometry& g, const Canvas& px) {
-  std::vector<int> order(static_cast<std::size_t>(model.bone_count()));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+  const auto bones = model.bones();
+  std::vector<skeleton::BoneId> order(bones.begin(), bones.end());
+  std::stable_sort(order.begin(), order.end(), [&](skeleton::BoneId a, skeleton::BoneId b) {
     return depth(px.view, g.data.joint_position[a] + g.bone_end[a]) <
            depth(px.view, g.data.joint_position[b] + g.bone_end[b]);
   });
   const auto head = skeleton::find_bone(model, "head");
   std::string out;
-  for (int b : order) {
-    if (head && skeleton::BoneId(b) == *head) continue;  // drawn as the circle
+  for (skeleton::BoneId b : order) {
+    if (head && b == *head) continue;  // drawn as the circle
     const Eigen::Vector2d a = px(g.data.joint_position[b]), e = px(g.bone_end[b]);
     const bool hand = model.bone_length[b] < kHandBoneLength;
     const char* colour = side_colour(model.bone_side[b]);
     // A joint away from its parent's end (a finger's base on the palm, a
     // clavicle on the thorax): join it to the parent's joint, thinly.
-    const int parent = model.bone_parent[b];
-    if (parent >= 0 && (g.data.joint_position[b] - g.bone_end[parent]).norm() > 0.05)
+    const skeleton::BoneId parent = model.bone_parent[b];
+    if (parent.valid() && (g.data.joint_position[b] - g.bone_end[parent]).norm() > 0.05)
       out += line_svg(px(g.data.joint_position[parent]), a, colour, "stroke-width=\"0.8\" stroke-opacity=\"0.6\"");
     out += line_svg(a, e, colour, fmt::format("stroke-width=\"{}\" stroke-linecap=\"round\"", hand ? "1.3" : "3"));
     out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"{}\"/>\n", a.x(), a.y(), hand ? "1.1" : "2.4", colour);

@@ -21,8 +21,8 @@ struct Data {
   Posture posture;  // degrees, indexed by DofId; starts at the rest pose (all 0)
 
   // Filled by forward_kinematics, per bone: the world frame of its joint.
-  std::vector<Eigen::Quaterniond> joint_rotation;
-  std::vector<Eigen::Vector3d> joint_position;
+  skeleton::PerBone<Eigen::Quaterniond> joint_rotation;
+  skeleton::PerBone<Eigen::Vector3d> joint_position;
   // Per DOF: its world rotation axis (unit, sign included) through the joint
   // of its bone, for the Jacobians.
   Eigen::Matrix3Xd dof_axis;
@@ -33,8 +33,8 @@ struct Data {
   // out by a call restricted to some bones): what the incremental
   // forward_kinematics compares against.
   Posture computed;
-  std::vector<char> recomputed;
-  std::vector<char> stale;
+  skeleton::PerBone<char> recomputed;
+  skeleton::PerBone<char> stale;
 };
 
 }  // namespace zebc::kinematics

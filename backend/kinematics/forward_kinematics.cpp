@@ -22,54 +22,52 @@ Eigen::Quaterniond axis_rotation(skeleton::Axis a, double degrees) {
 }  // namespace
 
 Eigen::Quaterniond local_rotation(const Model& model, const Posture& posture, BoneId bone) {
-  Eigen::Quaterniond q = model.bone_rest[bone.index];
-  for (int k = model.bone_dof_begin[bone.index]; k < model.bone_dof_end[bone.index]; ++k) {
-    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(k)];
-    q = q * axis_rotation(dof.axis, dof.sign * posture[k]);
+  Eigen::Quaterniond q = model.bone_rest[bone];
+  for (skeleton::DofId k : model.bone_dofs[bone]) {
+    const skeleton::Dof& dof = model.dofs[k];
+    q = q * axis_rotation(dof.axis, dof.sign * posture[k.index]);
   }
   return q;
 }
 
 namespace {
 // One bone's frame from its parent's and its DOFs (data.posture).
-void bone_frame(const Model& model, Data& data, std::size_t b) {
-  const int parent = model.bone_parent[b];
+void bone_frame(const Model& model, Data& data, BoneId b) {
+  const BoneId p = model.bone_parent[b];
   Eigen::Quaterniond q;
-  if (parent < 0) {
+  if (!p.valid()) {
     q = model.bone_rest[b];
     data.joint_position[b] = model.bone_offset[b];
   } else {
-    const auto p = static_cast<std::size_t>(parent);
     q = data.joint_rotation[p] * model.bone_rest[b];
     data.joint_position[b] = data.joint_position[p] + data.joint_rotation[p] * model.bone_offset[b];
   }
   // Each DOF turns about its axis as carried by the rotations before it
   // (q_rest * qZ * qY * qX): record that world axis for the Jacobians.
-  for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b]; ++k) {
-    const skeleton::Dof& dof = model.dofs[static_cast<std::size_t>(k)];
-    data.dof_axis.col(k) = q * (dof.sign * unit_axis(dof.axis));
-    q = q * axis_rotation(dof.axis, dof.sign * data.posture[k]);
+  for (skeleton::DofId k : model.bone_dofs[b]) {
+    const skeleton::Dof& dof = model.dofs[k];
+    data.dof_axis.col(k.index) = q * (dof.sign * unit_axis(dof.axis));
+    q = q * axis_rotation(dof.axis, dof.sign * data.posture[k.index]);
   }
   data.joint_rotation[b] = q.normalized();
 }
 }  // namespace
 
 void forward_kinematics(const Model& model, Data& data) {
-  const int n = model.bone_count();
-  for (int i = 0; i < n; ++i) bone_frame(model, data, static_cast<std::size_t>(i));
+  for (BoneId b : model.bones()) bone_frame(model, data, b);
   data.computed = data.posture;
   std::fill(data.recomputed.begin(), data.recomputed.end(), 1);
   std::fill(data.stale.begin(), data.stale.end(), 0);
 }
 
 void forward_kinematics(const Model& model, Data& data, const Posture& posture) {
-  static const std::vector<char> all;
+  static const skeleton::PerBone<char> all;
   forward_kinematics(model, data, posture, all);
 }
 
-void forward_kinematics(const Model& model, Data& data, const Posture& posture, const std::vector<char>& bones) {
-  if (posture.size() != model.dof_count() || data.joint_position.size() != static_cast<std::size_t>(model.bone_count()) ||
-      (!bones.empty() && bones.size() != static_cast<std::size_t>(model.bone_count()))) {
+void forward_kinematics(const Model& model, Data& data, const Posture& posture, const skeleton::PerBone<char>& bones) {
+  if (posture.size() != model.dof_count() || data.joint_position.size() != model.bone_name.size() ||
+      (!bones.empty() && bones.size() != model.bone_name.size())) {
     throw std::invalid_argument("forward_kinematics: the posture or the data was not made for this model");
   }
   data.posture = posture;
@@ -79,14 +77,13 @@ void forward_kinematics(const Model& model, Data& data, const Posture& posture, 
   }
   // Bones come parents first: a bone changes when one of its DOFs changed,
   // its parent changed, or it was stale.
-  const int n = model.bone_count();
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  for (int i = 0; i < n; ++i) {
-    const auto b = static_cast<std::size_t>(i);
-    const int parent = model.bone_parent[b];
-    bool changed = data.stale[b] || (parent >= 0 && data.recomputed[static_cast<std::size_t>(parent)]);
-    for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b] && !changed; ++k) {
-      changed = !(posture[k] == data.computed[k]);
+  for (BoneId b : model.bones()) {
+    const BoneId parent = model.bone_parent[b];
+    bool changed = data.stale[b] || (parent.valid() && data.recomputed[parent]);
+    for (skeleton::DofId k : model.bone_dofs[b]) {
+      if (changed) break;
+      changed = !(posture[k.index] == data.computed[k.index]);
     }
     data.recomputed[b] = changed ? 1 : 0;
     if (!changed) continue;
@@ -97,27 +94,27 @@ void forward_kinematics(const Model& model, Data& data, const Posture& posture, 
       data.stale[b] = 1;
       data.joint_rotation[b].coeffs().setConstant(kNaN);
       data.joint_position[b].setConstant(kNaN);
-      for (int k = model.bone_dof_begin[b]; k < model.bone_dof_end[b]; ++k) data.dof_axis.col(k).setConstant(kNaN);
+      for (skeleton::DofId k : model.bone_dofs[b]) data.dof_axis.col(k.index).setConstant(kNaN);
     }
   }
   data.computed = posture;
 }
 
-Eigen::Vector3d joint_position(const Data& data, BoneId bone) { return data.joint_position[bone.index]; }
-Eigen::Quaterniond joint_rotation(const Data& data, BoneId bone) { return data.joint_rotation[bone.index]; }
+Eigen::Vector3d joint_position(const Data& data, BoneId bone) { return data.joint_position[bone]; }
+Eigen::Quaterniond joint_rotation(const Data& data, BoneId bone) { return data.joint_rotation[bone]; }
 
 Eigen::Vector3d bone_end(const Model& model, const Data& data, BoneId bone) {
-  return data.joint_position[bone.index] +
-         data.joint_rotation[bone.index] * Eigen::Vector3d(model.bone_length[bone.index], 0, 0);
+  return data.joint_position[bone] +
+         data.joint_rotation[bone] * Eigen::Vector3d(model.bone_length[bone], 0, 0);
 }
 
 Eigen::Vector3d site_position(const Model& model, const Data& data, SiteId site) {
   const skeleton::Site& s = model.site(site);
-  return data.joint_position[s.bone.index] + data.joint_rotation[s.bone.index] * s.offset;
+  return data.joint_position[s.bone] + data.joint_rotation[s.bone] * s.offset;
 }
 
 Eigen::Vector3d bone_vector(const Data& data, BoneId bone, const Eigen::Vector3d& local) {
-  return data.joint_rotation[bone.index] * local;
+  return data.joint_rotation[bone] * local;
 }
 Eigen::Vector3d bone_direction(const Data& data, BoneId bone) {
   return bone_vector(data, bone, Eigen::Vector3d::UnitX());

@@ -38,7 +38,7 @@ void forward_kinematics(const Model& model, Data& data, const Posture& posture);
 // that reading it cannot pass unnoticed. An empty `bones` means all.
 // (An arm stage's candidates move the arm: its hands' 30 finger bones
 // follow, and no constraint of the stage reads them.)
-void forward_kinematics(const Model& model, Data& data, const Posture& posture, const std::vector<char>& bones);
+void forward_kinematics(const Model& model, Data& data, const Posture& posture, const skeleton::PerBone<char>& bones);
 
 // These read the frames of the last forward_kinematics call.
 Eigen::Vector3d joint_position(const Data& data, BoneId bone);

@@ -13,13 +13,12 @@ void prepare(const skeleton::Model& model, Eigen::Matrix3Xd& jacobian) {
   jacobian.setZero();
 }
 
-// Calls column(k, pivot) for every DOF k that moves `bone` (its own and its
-// ancestors'), walking the flat parent array up to the root.
+// Calls column(k, joint) for every DOF k that moves `bone` (its own and its
+// ancestors'), joint the bone it turns, walking the flat parent array up to the root.
 template <class Fn>
 void for_each_moving_dof(const skeleton::Model& model, skeleton::BoneId bone, Fn column) {
-  for (int b = bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
-    const auto i = static_cast<std::size_t>(b);
-    for (int k = model.bone_dof_begin[i]; k < model.bone_dof_end[i]; ++k) column(k, i);
+  for (skeleton::BoneId b = bone; b.valid(); b = model.bone_parent[b]) {
+    for (skeleton::DofId k : model.bone_dofs[b]) column(k, b);
   }
 }
 }  // namespace
@@ -27,9 +26,9 @@ void for_each_moving_dof(const skeleton::Model& model, skeleton::BoneId bone, Fn
 void point_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
                     const Eigen::Vector3d& world_point, Eigen::Matrix3Xd& jacobian) {
   prepare(model, jacobian);
-  for_each_moving_dof(model, bone, [&](int k, std::size_t joint) {
+  for_each_moving_dof(model, bone, [&](skeleton::DofId k, skeleton::BoneId joint) {
     // A rotation about axis a through pivot c moves p at a x (p - c) per radian.
-    jacobian.col(k) = kRadPerDeg * data.dof_axis.col(k).cross(world_point - data.joint_position[joint]);
+    jacobian.col(k.index) = kRadPerDeg * data.dof_axis.col(k.index).cross(world_point - data.joint_position[joint]);
   });
 }
 
@@ -42,29 +41,29 @@ void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skelet
                           const Eigen::Vector3d& local, Eigen::Matrix3Xd& jacobian) {
   prepare(model, jacobian);
   const Eigen::Vector3d v = bone_vector(data, bone, local);
-  for_each_moving_dof(model, bone, [&](int k, std::size_t) {
-    jacobian.col(k) = kRadPerDeg * data.dof_axis.col(k).cross(v);
+  for_each_moving_dof(model, bone, [&](skeleton::DofId k, skeleton::BoneId) {
+    jacobian.col(k.index) = kRadPerDeg * data.dof_axis.col(k.index).cross(v);
   });
 }
 
 void site_jacobian(const skeleton::Model& model, const Data& data, skeleton::SiteId site,
-                   const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian) {
+                   const skeleton::PerDof<int>& column_of, Eigen::Matrix3Xd& jacobian) {
   const skeleton::BoneId bone = model.site(site).bone;
   const Eigen::Vector3d p = site_position(model, data, site);
   jacobian.setZero();
-  for_each_moving_dof(model, bone, [&](int k, std::size_t joint) {
-    const int c = column_of[static_cast<std::size_t>(k)];
-    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k).cross(p - data.joint_position[joint]);
+  for_each_moving_dof(model, bone, [&](skeleton::DofId k, skeleton::BoneId joint) {
+    const int c = column_of[k];
+    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k.index).cross(p - data.joint_position[joint]);
   });
 }
 
 void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
-                          const Eigen::Vector3d& local, const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian) {
+                          const Eigen::Vector3d& local, const skeleton::PerDof<int>& column_of, Eigen::Matrix3Xd& jacobian) {
   const Eigen::Vector3d v = bone_vector(data, bone, local);
   jacobian.setZero();
-  for_each_moving_dof(model, bone, [&](int k, std::size_t) {
-    const int c = column_of[static_cast<std::size_t>(k)];
-    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k).cross(v);
+  for_each_moving_dof(model, bone, [&](skeleton::DofId k, skeleton::BoneId) {
+    const int c = column_of[k];
+    if (c >= 0) jacobian.col(c) = kRadPerDeg * data.dof_axis.col(k.index).cross(v);
   });
 }
 

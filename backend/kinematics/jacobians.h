@@ -31,8 +31,8 @@ void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skelet
 // with column_of[k] < 0 are left out. The same values, bit for bit, as the
 // full Jacobians' columns (a solver group reads 4 to 50 of the 75 DOFs).
 void site_jacobian(const skeleton::Model& model, const Data& data, skeleton::SiteId site,
-                   const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian);
+                   const skeleton::PerDof<int>& column_of, Eigen::Matrix3Xd& jacobian);
 void bone_vector_jacobian(const skeleton::Model& model, const Data& data, skeleton::BoneId bone,
-                          const Eigen::Vector3d& local, const std::vector<int>& column_of, Eigen::Matrix3Xd& jacobian);
+                          const Eigen::Vector3d& local, const skeleton::PerDof<int>& column_of, Eigen::Matrix3Xd& jacobian);
 
 }  // namespace zebc::kinematics

@@ -41,16 +41,15 @@ BlockId antecedent_terminal(const BlockHierarchy& h, BlockId terminal) {
 
 namespace {
 // Construire_Arbre: one node per terminal, linked to its antecedent's node.
-void build(const BlockHierarchy& h, BlockId current, BoneTree& tree, std::vector<int>& lookup) {
+void build(const BlockHierarchy& h, BlockId current, BoneTree& tree, IndexedVector<BlockTag, BoneId>& lookup) {
   const Block& block = h[current];
   if (block.entry.valid()) {
     build(h, block.entry, tree, lookup);
   } else {
-    const int node = static_cast<int>(tree.node_block.size());
-    tree.node_block.push_back(current);
+    const BoneId node = tree.node_block.push_back(current);
     const BlockId before = antecedent_terminal(h, current);
-    tree.node_parent.push_back(before.valid() ? lookup[before.index] : -1);
-    lookup[current.index] = node;
+    tree.node_parent.push_back(before.valid() ? lookup[before] : BoneId());
+    lookup[current] = node;
   }
   for (BlockId next : block.connections) build(h, next, tree, lookup);
 }
@@ -59,7 +58,7 @@ void build(const BlockHierarchy& h, BlockId current, BoneTree& tree, std::vector
 BoneTree build_bone_tree(const BlockHierarchy& h) {
   BoneTree tree;
   if (!h.root.valid()) return tree;
-  std::vector<int> lookup(h.blocks.size(), -1);
+  IndexedVector<BlockTag, BoneId> lookup(h.blocks.size());
   build(h, h.root, tree, lookup);
   return tree;
 }

@@ -34,11 +34,11 @@ struct Block {
 };
 
 struct BlockHierarchy {
-  std::vector<Block> blocks;  // blocks[id.index]
+  IndexedVector<BlockTag, Block> blocks;
   BlockId root;
 
-  const Block& operator[](BlockId id) const { return blocks[id.index]; }
-  Block& operator[](BlockId id) { return blocks[id.index]; }
+  const Block& operator[](BlockId id) const { return blocks[id]; }
+  Block& operator[](BlockId id) { return blocks[id]; }
 };
 
 // Algorithme 1: visits `start` and, recursively, what it leads to. A
@@ -60,11 +60,12 @@ BlockId exit_terminal(const BlockHierarchy& h, BlockId b);
 // antecedent terminal (recursively). None for the root's entry terminal.
 BlockId antecedent_terminal(const BlockHierarchy& h, BlockId terminal);
 
-// Algorithme 2: the classic bone tree. node_block[i] is the terminal block of
-// node i; node_parent[i] < i is its parent node (-1 for the root).
+// Algorithme 2: the classic bone tree, one bone per node. node_block[b] is
+// the terminal block of bone b; node_parent[b] < b is its parent (none for
+// the root).
 struct BoneTree {
-  std::vector<BlockId> node_block;
-  std::vector<int> node_parent;
+  PerBone<BlockId> node_block;
+  PerBone<BoneId> node_parent;
 };
 BoneTree build_bone_tree(const BlockHierarchy& h);
 

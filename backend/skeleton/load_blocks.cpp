@@ -34,36 +34,36 @@ void read_containment(const Json& list, const std::string& source, Model& m) {
     b.name = r.string("name");
     if (b.name.empty()) r.fail("field `name` must not be empty");
     Reader named(list[i], source, b.name, block_what(b.name));
-    if (!m.block_index.emplace(b.name, static_cast<int>(i)).second) named.fail("duplicate block name");
+    if (!m.block_index.emplace(b.name, BlockId{static_cast<std::uint32_t>(i)}).second) named.fail("duplicate block name");
     b.summary = named.string_or("summary", "");
     b.level = named.has("level") ? named.integer("level") : 0;
     b.conscious = named.boolean_or("conscious", false);
     b.side = read_side(named);
     h.blocks.push_back(std::move(b));
   }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Block& b = h.blocks[i];
-    Reader r(list[i], source, b.name, block_what(b.name));
+  for (BlockId id : h.blocks.ids()) {
+    Block& b = h[id];
+    Reader r(list[id.index], source, b.name, block_what(b.name));
     if (!r.has("parent")) {
       if (h.root.valid()) {
         r.fail(fmt::format("a second root (no parent); `{}` is the root already", h[h.root].name));
       }
-      h.root = BlockId(static_cast<int>(i));
+      h.root = id;
       continue;
     }
     const std::string parent = r.string("parent");
     auto it = m.block_index.find(parent);
     if (it == m.block_index.end()) r.fail(fmt::format("unknown parent `{}`", parent));
-    b.parent = BlockId(it->second);
-    h.blocks[b.parent.index].children.push_back(BlockId(static_cast<int>(i)));
+    b.parent = it->second;
+    h[b.parent].children.push_back(id);
   }
   if (!h.root.valid()) throw SkeletonError("", fmt::format("{}: no root block (every block has a parent)", source));
-  for (std::size_t i = 0; i < h.blocks.size(); ++i) {
-    BlockId up(static_cast<int>(i));
+  for (BlockId id : h.blocks.ids()) {
+    BlockId up = id;
     for (std::size_t steps = 0; up.valid(); ++steps) {
       if (steps > h.blocks.size()) {
-        throw SkeletonError(h.blocks[i].name, fmt::format("{}: block `{}`: its parents form a cycle", source,
-                                                          h.blocks[i].name));
+        throw SkeletonError(h[id].name, fmt::format("{}: block `{}`: its parents form a cycle", source,
+                                                    h[id].name));
       }
       up = h[up].parent;
     }
@@ -75,37 +75,37 @@ BlockId child_named(const Model& m, const Reader& r, const Block& b, const char*
   const std::string name = r.string(key);
   auto it = m.block_index.find(name);
   if (it == m.block_index.end()) r.fail(fmt::format("its {} `{}` is not a known block", key, name));
-  const BlockId id(it->second);
-  if (m.blocks[id].parent != BlockId(m.block_index.at(b.name))) {
+  const BlockId id = it->second;
+  if (m.blocks[id].parent != m.block_index.at(b.name)) {
     r.fail(fmt::format("its {} `{}` is not one of its sub-blocks", key, name));
   }
   return id;
 }
 
 // Block i's horizontal connections: to siblings, each with one antecedent.
-void read_connections(const Reader& r, std::size_t i, Model& m) {
+void read_connections(const Reader& r, BlockId from, Model& m) {
   BlockHierarchy& h = m.blocks;
-  Block& b = h.blocks[i];
+  Block& b = h[from];
   for (const Json& c : r.array("connections")) {
     if (!c.is_string()) r.fail("`connections` must list block names");
     const std::string name = c.get<std::string>();
     auto it = m.block_index.find(name);
     if (it == m.block_index.end()) r.fail(fmt::format("connection to an unknown block `{}`", name));
-    const BlockId to(it->second);
+    const BlockId to = it->second;
     if (h[to].parent != b.parent) r.fail(fmt::format("connection to `{}`, which is not a sibling", name));
     if (h[to].antecedent.valid()) {
       r.fail(fmt::format("connection to `{}`, which already has the antecedent `{}`", name, h[h[to].antecedent].name));
     }
-    h[to].antecedent = BlockId(static_cast<int>(i));
+    h[to].antecedent = from;
     b.connections.push_back(to);
   }
 }
 
 // Following antecedents must end, and end at the parent's entry: the
 // connections inside a block form a tree rooted at its entry.
-void check_reachable(const Reader& r, const BlockHierarchy& h, std::size_t i) {
-  const Block& b = h.blocks[i];
-  BlockId first(static_cast<int>(i));
+void check_reachable(const Reader& r, const BlockHierarchy& h, BlockId id) {
+  const Block& b = h[id];
+  BlockId first = id;
   for (std::size_t steps = 0; h[first].antecedent.valid(); ++steps) {
     if (steps > h.blocks.size()) r.fail("its connections form a cycle");
     first = h[first].antecedent;
@@ -124,9 +124,9 @@ void check_reachable(const Reader& r, const BlockHierarchy& h, std::size_t i) {
 // Entries, exits and horizontal connections, with the thesis' rules.
 void read_links(const Json& list, const std::string& source, Model& m) {
   BlockHierarchy& h = m.blocks;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Block& b = h.blocks[i];
-    Reader r(list[i], source, b.name, block_what(b.name));
+  for (BlockId id : h.blocks.ids()) {
+    Block& b = h[id];
+    Reader r(list[id.index], source, b.name, block_what(b.name));
     const bool has_bone = r.has("bone");
     if (b.terminal()) {
       if (!has_bone) r.fail("it has neither sub-blocks nor a `bone`");
@@ -137,10 +137,10 @@ void read_links(const Json& list, const std::string& source, Model& m) {
       if (r.has("entry")) b.entry = child_named(m, r, b, "entry");
       if (r.has("exit")) b.exit = child_named(m, r, b, "exit");
     }
-    if (r.has("connections")) read_connections(r, i, m);
+    if (r.has("connections")) read_connections(r, id, m);
   }
-  for (std::size_t i = 0; i < h.blocks.size(); ++i) {
-    check_reachable(Reader(list[i], source, h.blocks[i].name, block_what(h.blocks[i].name)), h, i);
+  for (BlockId id : h.blocks.ids()) {
+    check_reachable(Reader(list[id.index], source, h[id].name, block_what(h[id].name)), h, id);
   }
   if (h[h.root].antecedent.valid()) {
     throw SkeletonError(h[h.root].name, fmt::format("{}: the root block `{}` cannot be connected to", source,
@@ -213,39 +213,37 @@ void read_bones(const Json& list, const std::string& source, Model& m) {
     throw SkeletonError("", fmt::format("{}: {} of {} bones are reachable from the root", source,
                                         tree.node_block.size(), terminals));
   }
-  const std::size_t n = tree.node_block.size();
-  std::vector<Eigen::Quaterniond> world(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const BlockId block = tree.node_block[i];
+  PerBone<Eigen::Quaterniond> world(tree.node_block.size());
+  for (BoneId id : tree.node_block.ids()) {
+    const BlockId block = tree.node_block[id];
     const Block& b = m.blocks[block];
     Reader owner(list[block.index], source, b.name, block_what(b.name));
     json_reader::require_object(owner.get("bone"), source, b.name, block_what(b.name) + " bone");
     Reader bone(owner.get("bone"), source, b.name, block_what(b.name) + " bone");
-    const int parent = tree.node_parent[i];
+    const BoneId parent = tree.node_parent[id];
     const Eigen::Vector3d offset_world = bone.vector3("offset");
-    world[i] = read_frame(bone);
-    const Eigen::Quaterniond parent_world =
-        parent < 0 ? Eigen::Quaterniond::Identity() : world[static_cast<std::size_t>(parent)];
+    world[id] = read_frame(bone);
+    const Eigen::Quaterniond parent_world = parent.valid() ? world[parent] : Eigen::Quaterniond::Identity();
     m.bone_name.push_back(b.name);
     m.bone_block.push_back(block);
     m.bone_parent.push_back(parent);
     m.bone_side.push_back(b.side);
     m.bone_offset.push_back(parent_world.conjugate() * offset_world);
-    m.bone_rest.push_back((parent_world.conjugate() * world[i]).normalized());
+    m.bone_rest.push_back((parent_world.conjugate() * world[id]).normalized());
     const double length = bone.number_or("length", 0.0);
     if (length < 0) bone.fail("field `length` must not be negative");
     m.bone_length.push_back(length);
-    m.bone_index.emplace(b.name, static_cast<int>(i));
+    m.bone_index.emplace(b.name, id);
 
-    std::vector<Dof> dofs = read_dofs(bone, source, b.name, BoneId(static_cast<int>(i)));
+    std::vector<Dof> dofs = read_dofs(bone, source, b.name, id);
     // Application order q_rest * qZ * qY * qX: z first.
     std::sort(dofs.begin(), dofs.end(), [](const Dof& a, const Dof& b2) { return a.axis > b2.axis; });
-    m.bone_dof_begin.push_back(m.dof_count());
+    const DofId first{static_cast<std::uint32_t>(m.dofs.size())};
     for (Dof& d : dofs) {
-      m.dof_index.emplace(d.name, m.dof_count());
-      m.dofs.push_back(std::move(d));
+      const std::string name = d.name;
+      m.dof_index.emplace(name, m.dofs.push_back(std::move(d)));
     }
-    m.bone_dof_end.push_back(m.dof_count());
+    m.bone_dofs.push_back(DofRange(first, DofId{static_cast<std::uint32_t>(m.dofs.size())}));
   }
 }
 

@@ -126,7 +126,7 @@ void read_thumbs(const Json& list, const std::string& source, Model& m) {
     if (m.dof(t.flexion).bone != t.scaphoid || m.dof(t.flexion).axis != Axis::z) {
       r.fail("`flexion` must be the scaphoid's z DOF");
     }
-    if (m.bone_dof_begin[t.trapezium.index] != m.bone_dof_end[t.trapezium.index]) {
+    if (!m.bone_dofs[t.trapezium].empty()) {
       r.fail("the trapezium must be fixed (no DOF)");
     }
     if (m.parent(t.trapezium) != t.scaphoid || m.parent(t.metacarpal) != t.trapezium) {
@@ -148,12 +148,12 @@ void read_dependencies(const Json& doc, const std::string& source, Model& m) {
   m.ranges_driven_by.assign(n, {});
   m.range_of_dof.assign(n, {});
   m.distributions_of.assign(n, {});
-  for (std::size_t i = 0; i < m.dynamic_ranges.size(); ++i) {
-    m.ranges_driven_by[m.dynamic_ranges[i].driver.index].push_back(static_cast<int>(i));
-    m.range_of_dof[m.dynamic_ranges[i].dof.index].push_back(static_cast<int>(i));
+  for (RangeId r : m.dynamic_ranges.ids()) {
+    m.ranges_driven_by[m.dynamic_ranges[r].driver].push_back(r);
+    m.range_of_dof[m.dynamic_ranges[r].dof].push_back(r);
   }
-  for (std::size_t i = 0; i < m.distributions.size(); ++i) {
-    for (DofId d : m.distributions[i].dofs) m.distributions_of[d.index].push_back(static_cast<int>(i));
+  for (DistributionId i : m.distributions.ids()) {
+    for (DofId d : m.distributions[i].dofs) m.distributions_of[d].push_back(i);
   }
 }
 

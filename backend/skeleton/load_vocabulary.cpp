@@ -115,8 +115,9 @@ void read_vocabulary(const Json& doc, const std::string& source, Model& m) {
       Site site;
       site.name = key;
       site.bone = bone_named(m, r);
-      site.offset = rest.joint_rotation[site.bone.index].conjugate() * r.vector3("offset");
-      if (!m.site_index.emplace(key, m.site_count()).second) r.fail("duplicate site");
+      site.offset = rest.joint_rotation[site.bone].conjugate() * r.vector3("offset");
+      const SiteId id{static_cast<std::uint32_t>(m.sites.size())};
+      if (!m.site_index.emplace(key, id).second) r.fail("duplicate site");
       m.sites.push_back(std::move(site));
     });
   };

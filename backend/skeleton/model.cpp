@@ -5,24 +5,24 @@
 namespace zebc::skeleton {
 namespace {
 template <class IdT>
-std::optional<IdT> lookup(const std::map<std::string, int, std::less<>>& index, std::string_view name) {
+std::optional<IdT> lookup(const std::map<std::string, IdT, std::less<>>& index, std::string_view name) {
   auto it = index.find(name);
   if (it == index.end()) return std::nullopt;
-  return IdT(it->second);
+  return it->second;
 }
 }  // namespace
 
 std::optional<BoneId> find_bone(const Model& m, std::string_view name) {
-  return lookup<BoneId>(m.bone_index, name);
+  return lookup(m.bone_index, name);
 }
 std::optional<DofId> find_dof(const Model& m, std::string_view name) {
-  return lookup<DofId>(m.dof_index, name);
+  return lookup(m.dof_index, name);
 }
 std::optional<SiteId> find_site(const Model& m, std::string_view canonical_name) {
-  return lookup<SiteId>(m.site_index, canonical_name);
+  return lookup(m.site_index, canonical_name);
 }
 std::optional<BlockId> find_block(const Model& m, std::string_view name) {
-  return lookup<BlockId>(m.block_index, name);
+  return lookup(m.block_index, name);
 }
 std::optional<BoneAxes> find_bone_vector(const Model& m, std::string_view canonical_name) {
   auto it = m.bone_vectors.find(canonical_name);

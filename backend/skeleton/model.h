@@ -96,35 +96,40 @@ struct Model {
   BlockHierarchy blocks;
 
   // The bone tree (Algorithme 2), depth-first, parents before children.
-  std::vector<std::string> bone_name;
-  std::vector<BlockId> bone_block;
-  std::vector<int> bone_parent;                   // -1 for the root
-  std::vector<Side> bone_side;
-  std::vector<Eigen::Vector3d> bone_offset;       // joint position in the parent's frame
-  std::vector<Eigen::Quaterniond> bone_rest;      // rest rotation relative to the parent
-  std::vector<double> bone_length;                // joint to the bone's end along local x
-  std::vector<int> bone_dof_begin, bone_dof_end;  // DOF slice, in application order z, y, x
+  PerBone<std::string> bone_name;
+  PerBone<BlockId> bone_block;
+  PerBone<BoneId> bone_parent;                // none for the root
+  PerBone<Side> bone_side;
+  PerBone<Eigen::Vector3d> bone_offset;       // joint position in the parent's frame
+  PerBone<Eigen::Quaterniond> bone_rest;      // rest rotation relative to the parent
+  PerBone<double> bone_length;                // joint to the bone's end along local x
+  PerBone<DofRange> bone_dofs;                // in application order z, y, x
 
-  std::vector<Dof> dofs;  // the posture layout
-  std::vector<Site> sites;
-  std::vector<DynamicRange> dynamic_ranges;
-  std::vector<Distribution> distributions;
+  PerDof<Dof> dofs;  // the posture layout
+  IndexedVector<SiteTag, Site> sites;
+  IndexedVector<RangeTag, DynamicRange> dynamic_ranges;
+  IndexedVector<DistributionTag, Distribution> distributions;
   std::vector<ThumbCmc> thumbs;
 
   // Dependency indices, per DOF: the dynamic ranges it drives, the distributions it is in.
-  std::vector<std::vector<int>> ranges_driven_by;
-  std::vector<std::vector<int>> range_of_dof;  // dynamic ranges bounding the DOF
-  std::vector<std::vector<int>> distributions_of;
+  PerDof<std::vector<RangeId>> ranges_driven_by;
+  PerDof<std::vector<RangeId>> range_of_dof;  // dynamic ranges bounding the DOF
+  PerDof<std::vector<DistributionId>> distributions_of;
 
   std::map<std::string, BoneAxes, std::less<>> bone_vectors;  // "palm(l)", "index(r,3)", "head"
-  std::map<std::string, int, std::less<>> bone_index, dof_index, site_index, block_index;
+  std::map<std::string, BoneId, std::less<>> bone_index;
+  std::map<std::string, DofId, std::less<>> dof_index;
+  std::map<std::string, SiteId, std::less<>> site_index;
+  std::map<std::string, BlockId, std::less<>> block_index;
 
+  // Counts as Eigen sizes (the posture has dof_count() entries).
   int bone_count() const { return static_cast<int>(bone_name.size()); }
   int dof_count() const { return static_cast<int>(dofs.size()); }
   int site_count() const { return static_cast<int>(sites.size()); }
-  const Dof& dof(DofId id) const { return dofs[id.index]; }
-  const Site& site(SiteId id) const { return sites[id.index]; }
-  BoneId parent(BoneId b) const { return BoneId(bone_parent[b.index]); }
+  IndexRange<BoneTag> bones() const { return bone_name.ids(); }
+  const Dof& dof(DofId id) const { return dofs[id]; }
+  const Site& site(SiteId id) const { return sites[id]; }
+  BoneId parent(BoneId b) const { return bone_parent[b]; }
 };
 
 // Lookups by name; nullopt when the name is unknown.

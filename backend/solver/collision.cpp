@@ -32,8 +32,8 @@ std::optional<skeleton::BoneId> bone(const skeleton::Model& m, const std::string
 // Adds a capsule given in world coordinates at the rest pose.
 void add(CapsuleSet& set, const kinematics::Data& rest, int part, skeleton::BoneId b,
          const Vector3d& a_world, const Vector3d& b_world, double radius) {
-  const Eigen::Quaterniond inv = rest.joint_rotation[b.index].conjugate();
-  const Vector3d j = rest.joint_position[b.index];
+  const Eigen::Quaterniond inv = rest.joint_rotation[b].conjugate();
+  const Vector3d j = rest.joint_position[b];
   Capsule c;
   c.part = part;
   c.bone = b;
@@ -65,8 +65,8 @@ struct WorldCapsule {
 };
 
 WorldCapsule world(const kinematics::Data& data, const Capsule& c) {
-  const Eigen::Quaterniond& q = data.joint_rotation[c.bone.index];
-  const Vector3d& j = data.joint_position[c.bone.index];
+  const Eigen::Quaterniond& q = data.joint_rotation[c.bone];
+  const Vector3d& j = data.joint_position[c.bone];
   WorldCapsule w{j + q * c.a, j + q * c.b, Vector3d::Zero(), 0};
   w.centre = 0.5 * (w.a + w.b);
   w.half = 0.5 * (w.b - w.a).norm();
@@ -112,7 +112,7 @@ struct ArmParts {
 // The torso: two capsules side by side on each spine segment, so that it
 // bends and turns with the spine; the neck and the head.
 BodyParts add_body(const skeleton::Model& m, const kinematics::Data& rest, CapsuleSet& set) {
-  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b.index]; };
+  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b]; };
   BodyParts parts;
   const auto belly = bone(m, "belly"), waist = bone(m, "waist"), thorax = bone(m, "thorax");
   if (belly && waist && thorax) {
@@ -143,7 +143,7 @@ BodyParts add_body(const skeleton::Model& m, const kinematics::Data& rest, Capsu
 }
 
 ArmParts add_arm(const skeleton::Model& m, const kinematics::Data& rest, CapsuleSet& set, const std::string& x) {
-  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b.index]; };
+  const auto joint = [&](skeleton::BoneId b) { return rest.joint_position[b]; };
   ArmParts arm;
   const auto shoulder = bone(m, "shoulder_" + x), elbow = bone(m, "elbow_" + x), wrist = bone(m, "wrist_" + x);
   if (!shoulder || !elbow || !wrist) return arm;
@@ -178,15 +178,15 @@ void add_checked_pairs(const BodyParts& body, const std::array<ArmParts, 2>& arm
 
 CapsuleSet capsules_from_model(const skeleton::Model& m) {
   CapsuleSet set;
-  set.moves_capsule.assign(static_cast<std::size_t>(m.bone_count()), 0);
+  set.moves_capsule.assign(m.bone_name.size(), 0);
   kinematics::Data rest(m);
   kinematics::forward_kinematics(m, rest, skeleton::rest_posture(m));
   const BodyParts body = add_body(m, rest, set);
   const std::array<ArmParts, 2> arms{add_arm(m, rest, set, "l"), add_arm(m, rest, set, "r")};
   add_checked_pairs(body, arms, set);
   for (const Capsule& c : set.capsules) {
-    for (int b = 0; b < m.bone_count(); ++b)
-      if (skeleton::is_ancestor_or_self(m, skeleton::BoneId(b), c.bone)) set.moves_capsule[static_cast<std::size_t>(b)] = 1;
+    for (skeleton::BoneId b : m.bones())
+      if (skeleton::is_ancestor_or_self(m, b, c.bone)) set.moves_capsule[b] = 1;
   }
   return set;
 }
@@ -282,7 +282,7 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
 bool moves_capsules(const CapsuleSet& set, const skeleton::Model& model, const std::vector<int>& dofs) {
   for (int k : dofs) {
     if (set.moves_capsule.empty()) return false;
-    if (set.moves_capsule[model.dofs[static_cast<std::size_t>(k)].bone.index]) return true;
+    if (set.moves_capsule[model.dofs[dof_at(k)].bone]) return true;
   }
   return false;
 }

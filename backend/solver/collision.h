@@ -44,7 +44,7 @@ struct CapsuleSet {
   std::vector<std::pair<int, int>> checked;
   // Per bone: whether moving it moves a capsule (it is an ancestor or self
   // of a capsule's bone). A group that moves none of them cannot collide.
-  std::vector<char> moves_capsule;
+  skeleton::PerBone<char> moves_capsule;
 
   bool empty() const { return capsules.empty(); }
   int part(std::string_view name) const;  // -1 when unknown

@@ -4,6 +4,7 @@
 
 #include "backend/dependencies/joint_dependencies.h"
 #include "backend/dependencies/shoulder_complex.h"
+#include "backend/solver/problem.h"
 
 namespace zebc::solver {
 namespace {
@@ -16,18 +17,18 @@ bool clamped(const skeleton::Model& model, const skeleton::Posture& posture, ske
   return value <= b.min || value >= b.max;
 }
 
-bool is_dependent(const skeleton::Model& model, int dof) {
-  for (int d : model.distributions_of[static_cast<std::size_t>(dof)]) {
-    const Distribution& dist = model.distributions[static_cast<std::size_t>(d)];
+bool is_dependent(const skeleton::Model& model, skeleton::DofId dof) {
+  for (skeleton::DistributionId d : model.distributions_of[dof]) {
+    const Distribution& dist = model.distributions[d];
     switch (dist.kind) {
       case Distribution::Kind::ratio:
-        if (dist.dofs[1] == skeleton::DofId(dof)) return true;
+        if (dist.dofs[1] == dof) return true;
         break;
       case Distribution::Kind::weights:
-        if (dist.dofs[0] != skeleton::DofId(dof)) return true;
+        if (dist.dofs[0] != dof) return true;
         break;
       case Distribution::Kind::badler_shoulder:
-        if (dist.dofs[0] == skeleton::DofId(dof) || dist.dofs[1] == skeleton::DofId(dof)) return true;
+        if (dist.dofs[0] == dof || dist.dofs[1] == dof) return true;
         break;
     }
   }
@@ -38,15 +39,15 @@ bool is_dependent(const skeleton::Model& model, int dof) {
 std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<int>& movable) {
   std::vector<int> out;
   for (int k : movable) {
-    if (!is_dependent(model, k)) out.push_back(k);
+    if (!is_dependent(model, dof_at(k))) out.push_back(k);
   }
   return out;
 }
 
-std::vector<int> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs) {
-  std::vector<int> out;
+std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs) {
+  std::vector<skeleton::DistributionId> out;
   for (int k : dofs) {
-    for (int d : model.distributions_of[static_cast<std::size_t>(k)]) out.push_back(d);
+    for (skeleton::DistributionId d : model.distributions_of[dof_at(k)]) out.push_back(d);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -54,22 +55,23 @@ std::vector<int> distributions_moving(const skeleton::Model& model, const std::v
 }
 
 void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   Eigen::MatrixXd& matrix, const std::vector<int>* only,
-                                   const std::vector<int>* column_of) {
+                                   Eigen::MatrixXd& matrix, const std::vector<skeleton::DistributionId>* only,
+                                   const skeleton::PerDof<int>* column_of) {
   // The columns by DOF.
   struct Columns {
     Eigen::MatrixXd& m;
-    const std::vector<int>* map;
-    auto col(int dof) { return m.col(map ? (*map)[static_cast<std::size_t>(dof)] : dof); }
+    const skeleton::PerDof<int>* map;
+    auto col(skeleton::DofId dof) { return m.col(map ? (*map)[dof] : column(dof)); }
     Eigen::Index rows() const { return m.rows(); }
   } j{matrix, column_of};
   const std::size_t count = only ? only->size() : model.distributions.size();
   for (std::size_t i = 0; i < count; ++i) {
-    const Distribution& d = model.distributions[only ? static_cast<std::size_t>((*only)[i]) : i];
+    const Distribution& d =
+        model.distributions[only ? (*only)[i] : skeleton::DistributionId{static_cast<std::uint32_t>(i)}];
     switch (d.kind) {
       case Distribution::Kind::ratio: {
-        const int s = d.dofs[0].index, t = d.dofs[1].index;
-        if (!clamped(model, posture, d.dofs[1], d.weights[0] * posture[s])) j.col(s) += d.weights[0] * j.col(t);
+        const skeleton::DofId s = d.dofs[0], t = d.dofs[1];
+        if (!clamped(model, posture, t, d.weights[0] * posture[s.index])) j.col(s) += d.weights[0] * j.col(t);
         j.col(t).setZero();
         break;
       }
@@ -78,16 +80,16 @@ void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton:
         for (skeleton::DofId k : d.dofs) sum += posture[k.index];
         Eigen::VectorXd total = Eigen::VectorXd::Zero(j.rows());
         for (std::size_t w = 0; w < d.dofs.size(); ++w) {
-          if (!clamped(model, posture, d.dofs[w], d.weights[w] * sum)) total += d.weights[w] * j.col(d.dofs[w].index);
+          if (!clamped(model, posture, d.dofs[w], d.weights[w] * sum)) total += d.weights[w] * j.col(d.dofs[w]);
         }
-        for (skeleton::DofId k : d.dofs) j.col(k.index).setZero();
-        j.col(d.dofs[0].index) = total;
+        for (skeleton::DofId k : d.dofs) j.col(k).setZero();
+        j.col(d.dofs[0]) = total;
         break;
       }
       case Distribution::Kind::badler_shoulder: {
-        const int ce = d.dofs[0].index, ca = d.dofs[1].index, se = d.dofs[2].index, sa = d.dofs[3].index;
+        const skeleton::DofId ce = d.dofs[0], ca = d.dofs[1], se = d.dofs[2], sa = d.dofs[3];
         const dependencies::ShoulderComplexTotal total = dependencies::shoulder_complex_total(
-            {posture[ce], posture[ca], posture[se], posture[sa]});
+            {posture[ce.index], posture[ca.index], posture[se.index], posture[sa.index]});
         // d(clavicle elevation)/d(total elevation, total antepulsion), per
         // degree, by central differences of the (piecewise smooth) Badler law.
         constexpr double h = 1e-4;

@@ -21,15 +21,16 @@ std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<in
 
 // Rewrites the columns of `jacobian` (rows x dof_count, any units) into the
 // total derivatives along the distributions, at `posture`: every
-// distribution, or only those listed (indices into model.distributions; the
-// others' columns are then left as they are). With `column_of`, the matrix
+// distribution, or only those listed (the others' columns are then left as
+// they are). With `column_of`, the matrix
 // holds only some DOFs' columns: DOF k's is column column_of[k] (every DOF of
 // the distributions applied must have one).
 void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   Eigen::MatrixXd& jacobian, const std::vector<int>* only = nullptr,
-                                   const std::vector<int>* column_of = nullptr);
+                                   Eigen::MatrixXd& jacobian,
+                                   const std::vector<skeleton::DistributionId>* only = nullptr,
+                                   const skeleton::PerDof<int>* column_of = nullptr);
 
-// The distributions that hold one of `dofs` (indices into model.distributions).
-std::vector<int> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs);
+// The distributions that hold one of `dofs`.
+std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs);
 
 }  // namespace zebc::solver

@@ -116,7 +116,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
   for (std::size_t k = 0; k < g.stepped.size(); ++k) {
     // Per degree in the model; per radian here, so the damping is unit-free.
     w.jacobian.col(static_cast<Eigen::Index>(k)) =
-        w.full_jacobian.col(g.column_of[static_cast<std::size_t>(g.stepped[k])]) * (kDegPerRad * column_scale(g, k));
+        w.full_jacobian.col(g.column_of[dof_at(g.stepped[k])]) * (kDegPerRad * column_scale(g, k));
   }
 }
 
@@ -282,7 +282,7 @@ bool lock_at_limits(const Group& g, Workspace& w, const Posture& q, Eigen::Matri
   bool more = false;
   for (Eigen::Index k = 0; k < n; ++k) {
     if (w.locked[static_cast<std::size_t>(k)]) continue;
-    const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
+    const skeleton::DofId dof = dof_at(g.stepped[static_cast<std::size_t>(k)]);
     const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
     const double s = column_scale(g, static_cast<std::size_t>(k));
     const double target = q[dof.index] + w.dq[k] * s * kDegPerRad;
@@ -368,10 +368,10 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
   g.movable = std::move(movable);
   g.stepped = stepped_dofs(model, g.movable);
   g.distributions = distributions_moving(model, g.movable);
-  g.column_of.assign(static_cast<std::size_t>(model.dof_count()), -1);
-  for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[static_cast<std::size_t>(g.movable[c])] = static_cast<int>(c);
+  g.column_of.assign(model.dofs.size(), -1);
+  for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[dof_at(g.movable[c])] = static_cast<int>(c);
   for (int k : g.movable) {
-    const int bone = model.dofs[static_cast<std::size_t>(k)].bone.index;
+    const skeleton::BoneId bone = model.dofs[dof_at(k)].bone;
     if (g.bones.empty() || g.bones.back() != bone) g.bones.push_back(bone);
   }
   std::sort(g.bones.begin(), g.bones.end());
@@ -401,15 +401,12 @@ Workspace::Workspace(const Group& g)
       locked(g.stepped.size(), 0),
       column_rows(g.stepped.size()) {}
 
-void add_bone_chain(const Model& model, skeleton::BoneId bone, std::vector<char>& bones) {
+void add_bone_chain(const Model& model, skeleton::BoneId bone, skeleton::PerBone<char>& bones) {
   // A marked bone's ancestors are marked already: every mark comes from here.
-  for (int k = bone.valid() ? bone.index : -1; k >= 0 && !bones[static_cast<std::size_t>(k)];
-       k = model.bone_parent[static_cast<std::size_t>(k)]) {
-    bones[static_cast<std::size_t>(k)] = 1;
-  }
+  for (skeleton::BoneId b = bone; b.valid() && !bones[b]; b = model.parent(b)) bones[b] = 1;
 }
 
-void add_bones_read(const Model& model, const Constraint& c, std::vector<char>& bones) {
+void add_bones_read(const Model& model, const Constraint& c, skeleton::PerBone<char>& bones) {
   add_bone_chain(model, c.subject.bone, bones);
   for (skeleton::BoneId b : c.target.reads) add_bone_chain(model, b, bones);
 }

@@ -30,9 +30,9 @@ struct Group {
   std::vector<const Constraint*> constraints;
   std::vector<int> movable;  // drawn in exploration, sorted
   std::vector<int> stepped;  // moved by a descent step (movable minus dependent DOFs)
-  std::vector<int> bones;    // bones owning a movable DOF (the posture distance)
-  std::vector<int> distributions;  // the model's distributions holding a movable DOF
-  std::vector<int> column_of;      // per model DOF: its column among `movable`, or -1
+  std::vector<skeleton::BoneId> bones;  // bones owning a movable DOF (the posture distance)
+  std::vector<skeleton::DistributionId> distributions;  // the model's distributions holding a movable DOF
+  skeleton::PerDof<int> column_of;  // per model DOF: its column among `movable`, or -1
   int rows = 0;              // residual rows
   // Per stepped DOF, the scale of its Jacobian column (1 when empty): a DOF
   // scaled by s < 1 is stiff, its move costing 1/s^2 as much in the
@@ -72,7 +72,7 @@ struct Workspace {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> column_rows;  // per Jacobian column: its non-zero rows' span
   // The bones forward kinematics computes (forward_kinematics' `bones`):
   // the group's reads (bones_read); empty, every bone.
-  std::vector<char> fk_bones;
+  skeleton::PerBone<char> fk_bones;
   bool all_met = false;  // every constraint within its tolerance at the last assembled posture
   bool band = false;     // OrientAlong residuals with their dead band (refine's second phase)
 };
@@ -80,9 +80,9 @@ struct Workspace {
 // Adds to `bones` (sized bone_count) every bone that `c` reads (its subject's
 // and its target's), with their ancestors: what forward kinematics must
 // compute for the constraint to be evaluated and differentiated.
-void add_bones_read(const Model& model, const Constraint& c, std::vector<char>& bones);
+void add_bones_read(const Model& model, const Constraint& c, skeleton::PerBone<char>& bones);
 // Adds `bone` and its ancestors.
-void add_bone_chain(const Model& model, skeleton::BoneId bone, std::vector<char>& bones);
+void add_bone_chain(const Model& model, skeleton::BoneId bone, skeleton::PerBone<char>& bones);
 
 // Forward kinematics of `posture` and the IK score (product of the scores);
 // sets w.all_met.

@@ -38,7 +38,7 @@ Posture draw(const Model& model, const Group& g, const Posture& base, std::uint6
   RandomStream rng(seed);
   Posture q = base;
   for (int k : g.movable) {
-    const skeleton::Dof& d = model.dofs[static_cast<std::size_t>(k)];
+    const skeleton::Dof& d = model.dofs[dof_at(k)];
     q[k] = rng.uniform(d.min_deg, d.max_deg);
     if (natural && (*natural->axial)[static_cast<std::size_t>(k)]) {
       q[k] = (*natural->rest)[k] + kAxialSpread * (q[k] - (*natural->rest)[k]);
@@ -138,7 +138,7 @@ class GroupSolve {
   const Model& m_;
   const Group& g_;
   const SolverParams& p_;
-  const std::vector<char> fk_bones_;
+  const skeleton::PerBone<char> fk_bones_;
   std::vector<std::unique_ptr<Workspace>> spaces_;  // per thread
   std::vector<std::unique_ptr<Workspace>> own_;     // per refined candidate
   std::vector<std::unique_ptr<Refinement>> runs_;
@@ -318,8 +318,8 @@ double collision_depth(const Model& model, const Collisions* c, const kinematics
   return c ? penetration(*c->capsules, model, data, c->constraints).total : 0.0;
 }
 
-std::vector<char> bones_read(const Model& model, const Group& g, const Collisions* collisions) {
-  std::vector<char> bones(static_cast<std::size_t>(model.bone_count()), 0);
+skeleton::PerBone<char> bones_read(const Model& model, const Group& g, const Collisions* collisions) {
+  skeleton::PerBone<char> bones(model.bone_name.size(), 0);
   for (const Constraint* c : g.constraints) add_bones_read(model, *c, bones);
   if (collisions) {
     for (const Capsule& capsule : collisions->capsules->capsules) add_bone_chain(model, capsule.bone, bones);

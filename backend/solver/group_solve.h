@@ -27,7 +27,7 @@ double collision_depth(const Model& model, const Collisions* c, const kinematics
 // The bones a group's workspaces must compute: what its constraints read,
 // and with collisions the capsules' bones and what the contacts read
 // (penetration evaluates every Place of the problem).
-std::vector<char> bones_read(const Model& model, const Group& g, const Collisions* collisions);
+skeleton::PerBone<char> bones_read(const Model& model, const Group& g, const Collisions* collisions);
 
 // Refinement batches of M candidates each while none is settled: a group
 // that the best M explored postures do not solve often has a solution among

@@ -32,7 +32,7 @@ constexpr int kProjections = 3;
 constexpr double kNegligible = 1e-6;
 
 double limit_margin(const Group& g, const EffortContext& c, int dof, const Posture& q, double& slope) {
-  const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, skeleton::DofId(dof));
+  const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof_at(dof));
   const double margin = std::min(c.weights.margin_deg, 0.2 * (b.max - b.min));
   slope = 0;
   if (!(margin > 0)) return 0;
@@ -110,7 +110,7 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
     step = task ? Eigen::VectorXd(t - llt.solve(j.transpose() * (j * t))) : Eigen::VectorXd(llt.solve(j.transpose() * w.residual));
     bool locked = false;
     for (Eigen::Index k = 0; k < step.size(); ++k) {
-      const skeleton::DofId dof(g.stepped[static_cast<std::size_t>(k)]);
+      const skeleton::DofId dof = dof_at(g.stepped[static_cast<std::size_t>(k)]);
       const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
       const double to = q[dof.index] + step[k] * column_scale(g, static_cast<std::size_t>(k)) * kDegPerRad;
       if ((to > b.max && q[dof.index] >= b.max - kOnBound) || (to < b.min && q[dof.index] <= b.min + kOnBound)) {

@@ -8,11 +8,11 @@
 namespace zebc::solver {
 
 Eigen::Matrix3Xd directing_vectors(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   const std::vector<int>& bones) {
+                                   const std::vector<skeleton::BoneId>& bones) {
   Eigen::Matrix3Xd t(3, static_cast<Eigen::Index>(bones.size()));
   for (std::size_t i = 0; i < bones.size(); ++i) {
     t.col(static_cast<Eigen::Index>(i)) =
-        kinematics::local_rotation(model, posture, skeleton::BoneId(bones[i])) * Eigen::Vector3d::UnitX();
+        kinematics::local_rotation(model, posture, bones[i]) * Eigen::Vector3d::UnitX();
   }
   return t;
 }
@@ -27,8 +27,8 @@ double posture_distance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
 }
 
 double posture_distance(const skeleton::Model& model, const skeleton::Posture& a, const skeleton::Posture& b) {
-  std::vector<int> bones(static_cast<std::size_t>(model.bone_count()));
-  for (int i = 0; i < model.bone_count(); ++i) bones[static_cast<std::size_t>(i)] = i;
+  const auto all = model.bones();
+  const std::vector<skeleton::BoneId> bones(all.begin(), all.end());
   return posture_distance(directing_vectors(model, a, bones), directing_vectors(model, b, bones));
 }
 

@@ -14,7 +14,7 @@ namespace zebc::solver {
 
 // The directing vector of each listed bone under `posture` (3 x bones).
 Eigen::Matrix3Xd directing_vectors(const skeleton::Model& model, const skeleton::Posture& posture,
-                                   const std::vector<int>& bones);
+                                   const std::vector<skeleton::BoneId>& bones);
 
 double posture_distance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b);
 

@@ -12,10 +12,8 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // DOFs of `bone` and its ancestors, stopping above `stop` (exclusive) if valid.
 void add_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, std::vector<int>& out) {
-  for (int b = bone.index; b >= 0 && skeleton::BoneId(b) != stop; b = model.bone_parent[static_cast<std::size_t>(b)]) {
-    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
-      out.push_back(k);
-    }
+  for (skeleton::BoneId b = bone; b.valid() && b != stop; b = model.parent(b)) {
+    for (skeleton::DofId k : model.bone_dofs[b]) out.push_back(column(k));
   }
 }
 
@@ -32,14 +30,14 @@ void add_read_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId 
 }
 
 void close_under_distributions(const Model& model, std::vector<int>& dofs) {
-  std::vector<char> in(static_cast<std::size_t>(model.dof_count()), 0);
-  for (int k : dofs) in[static_cast<std::size_t>(k)] = 1;
+  skeleton::PerDof<char> in(model.dofs.size(), 0);
+  for (int k : dofs) in[dof_at(k)] = 1;
   for (int k : std::vector<int>(dofs)) {
-    for (int d : model.distributions_of[static_cast<std::size_t>(k)]) {
-      for (skeleton::DofId o : model.distributions[static_cast<std::size_t>(d)].dofs) {
-        if (!in[o.index]) {
-          in[o.index] = 1;
-          dofs.push_back(o.index);
+    for (skeleton::DistributionId d : model.distributions_of[dof_at(k)]) {
+      for (skeleton::DofId o : model.distributions[d].dofs) {
+        if (!in[o]) {
+          in[o] = 1;
+          dofs.push_back(column(o));
         }
       }
     }
@@ -170,7 +168,7 @@ std::vector<char> subject_dofs(const Model& model, const Problem& problem) {
   std::vector<int> dofs;
   for (const Constraint& c : problem.constraints) add_chain(model, c.subject.bone, skeleton::BoneId(), dofs);
   close_under_distributions(model, dofs);
-  std::vector<char> owned(static_cast<std::size_t>(model.dof_count()), 0);
+  std::vector<char> owned(model.dofs.size(), 0);
   for (int k : dofs) owned[static_cast<std::size_t>(k)] = 1;
   return owned;
 }

@@ -22,6 +22,10 @@ namespace zebc::solver {
 using skeleton::Model;
 using skeleton::Posture;
 
+// The solver's DOF lists (movable, stepped, a group's DOFs) hold the model's
+// DOFs as the posture's and the Jacobians' Eigen indices; these convert.
+inline int column(skeleton::DofId k) { return static_cast<int>(k.index); }
+inline skeleton::DofId dof_at(int column) { return skeleton::DofId{static_cast<std::uint32_t>(column)}; }
 
 // What a constraint moves: a site (Place) or a vector fixed in a bone (Orient).
 struct Subject {

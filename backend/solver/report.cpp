@@ -14,17 +14,15 @@ constexpr double kLimitTolerance = 1e-7;  // degrees: "on the bound"
 bool reach_of(const Model& model, const kinematics::Data& data, const Constraint& c, const std::vector<char>& moves,
               double& reach, Eigen::Vector3d& root) {
   reach = model.site(c.subject.site).offset.norm();
-  int top = -1;
-  for (int b = c.subject.bone.index; b >= 0; b = model.bone_parent[static_cast<std::size_t>(b)]) {
-    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
-      if (moves[static_cast<std::size_t>(k)]) top = b;
+  skeleton::BoneId top;
+  for (skeleton::BoneId b = c.subject.bone; b.valid(); b = model.parent(b)) {
+    for (skeleton::DofId k : model.bone_dofs[b]) {
+      if (moves[k.index]) top = b;
     }
   }
-  if (top < 0) return false;
-  for (int b = c.subject.bone.index; b != top; b = model.bone_parent[static_cast<std::size_t>(b)]) {
-    reach += model.bone_offset[static_cast<std::size_t>(b)].norm();
-  }
-  root = data.joint_position[static_cast<std::size_t>(top)];
+  if (!top.valid()) return false;
+  for (skeleton::BoneId b = c.subject.bone; b != top; b = model.parent(b)) reach += model.bone_offset[b].norm();
+  root = data.joint_position[top];
   return true;
 }
 
@@ -61,12 +59,12 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
     s.ik_score *= v.score;
     s.constraints.push_back(std::move(r));
   }
-  for (int k = 0; k < model.dof_count(); ++k) {
-    if (!moves[static_cast<std::size_t>(k)]) continue;
-    const dependencies::DofBounds b = dependencies::dof_bounds(model, posture, skeleton::DofId(k));
+  for (skeleton::DofId k : model.dofs.ids()) {
+    if (!moves[k.index]) continue;
+    const dependencies::DofBounds b = dependencies::dof_bounds(model, posture, k);
     if (b.max - b.min > kLimitTolerance &&
-        (posture[k] <= b.min + kLimitTolerance || posture[k] >= b.max - kLimitTolerance)) {
-      s.at_limit.push_back(skeleton::DofId(k));
+        (posture[k.index] <= b.min + kLimitTolerance || posture[k.index] >= b.max - kLimitTolerance)) {
+      s.at_limit.push_back(k);
     }
   }
   s.accepted = s.ik_score >= p.acceptance ||

@@ -35,15 +35,13 @@ constexpr double kTrunkBoxesDeg[] = {1.0, 3.0, 8.0};
 // upright attempt holds still (SolverParams::upright_first); `spine`, the
 // trunk, neck and head, which the least effort moves by the least angle.
 std::vector<char> block_dofs(const Model& model, const char* name) {
-  std::vector<char> out(static_cast<std::size_t>(model.dof_count()), 0);
+  std::vector<char> out(model.dofs.size(), 0);
   const auto block = skeleton::find_block(model, name);
   if (!block) return out;
-  for (int b = 0; b < model.bone_count(); ++b) {
-    for (skeleton::BlockId k = model.bone_block[static_cast<std::size_t>(b)]; k.valid(); k = model.blocks[k].parent) {
+  for (skeleton::BoneId b : model.bones()) {
+    for (skeleton::BlockId k = model.bone_block[b]; k.valid(); k = model.blocks[k].parent) {
       if (k != *block) continue;
-      for (int d = model.bone_dof_begin[static_cast<std::size_t>(b)]; d < model.bone_dof_end[static_cast<std::size_t>(b)]; ++d) {
-        out[static_cast<std::size_t>(d)] = 1;
-      }
+      for (skeleton::DofId d : model.bone_dofs[b]) out[d.index] = 1;
       break;
     }
   }
@@ -59,7 +57,7 @@ class ProblemSolve {
       : m_(model), problem_(problem), p_(params), hook_(comfort ? comfort : Comfort(neutral_comfort)),
         start_(start_of(model, problem)), rest_(skeleton::rest_posture(model)), capsules_(capsules_from_model(model)),
         trunk_(block_dofs(model, "trunk")), axial_(block_dofs(model, "spine")), owned_(subject_dofs(model, problem)),
-        current_(start_), moves_(static_cast<std::size_t>(model.dof_count()), 0) {
+        current_(start_), moves_(model.dofs.size(), 0) {
     collisions_.capsules = &capsules_;
     for (const Constraint& c : problem.constraints) collisions_.constraints.push_back(&c);
     natural_.axial = &axial_;
@@ -156,7 +154,7 @@ Group ProblemSolve::stiffened(Group g) const {
 bool ProblemSolve::can_collide(const Group& g) const {
   return p_.avoid_collisions && moves_capsules(capsules_, m_, g.movable) &&
          std::any_of(g.constraints.begin(), g.constraints.end(), [&](const Constraint* c) {
-           return c->subject.bone.valid() && capsules_.moves_capsule[c->subject.bone.index];
+           return c->subject.bone.valid() && capsules_.moves_capsule[c->subject.bone];
          });
 }
 
@@ -239,8 +237,8 @@ std::optional<Group> ProblemSolve::arms_group(const ConstraintGroup& cg, const s
 // `bend`'s (0: the trunk upright, 1: as `bend`), the dependencies applied.
 Posture ProblemSolve::bent_by(const Posture& arms, const Posture& bend, double fraction) const {
   Posture q = arms;
-  for (int k = 0; k < m_.dof_count(); ++k) {
-    if (trunk_[static_cast<std::size_t>(k)]) q[k] = rest_[k] + fraction * (bend[k] - rest_[k]);
+  for (skeleton::DofId k : m_.dofs.ids()) {
+    if (trunk_[k.index]) q[k.index] = rest_[k.index] + fraction * (bend[k.index] - rest_[k.index]);
   }
   dependencies::apply_all_dependencies(m_, q);
   return q;
@@ -268,11 +266,11 @@ GroupOutcome ProblemSolve::trunk_free(const Group& g, const std::optional<Uprigh
 // The model with each trunk DOF's range narrowed to rest +- half_deg.
 Model ProblemSolve::trunk_boxed(double half_deg) const {
   Model boxed = m_;
-  for (int k = 0; k < boxed.dof_count(); ++k) {
-    if (!trunk_[static_cast<std::size_t>(k)]) continue;
-    skeleton::Dof& d = boxed.dofs[static_cast<std::size_t>(k)];
-    d.min_deg = std::max(d.min_deg, rest_[k] - half_deg);
-    d.max_deg = std::min(d.max_deg, rest_[k] + half_deg);
+  for (skeleton::DofId k : boxed.dofs.ids()) {
+    if (!trunk_[k.index]) continue;
+    skeleton::Dof& d = boxed.dofs[k];
+    d.min_deg = std::max(d.min_deg, rest_[k.index] - half_deg);
+    d.max_deg = std::min(d.max_deg, rest_[k.index] + half_deg);
   }
   return boxed;
 }

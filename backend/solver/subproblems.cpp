@@ -15,17 +15,17 @@ int find_root(std::vector<int>& parent, int i) {
 
 // Per bone, the hand whose finger or thumb it belongs to (the bone lies in a
 // sub-block of `hand_l`/`hand_r` other than the hand's entry, the wrist and
-// palm), as that hand block's index; -1 for every other bone.
-std::vector<int> finger_hand(const Model& model) {
-  std::vector<int> out(static_cast<std::size_t>(model.bone_count()), -1);
+// palm), as that hand's block; none for every other bone.
+skeleton::PerBone<skeleton::BlockId> finger_hand(const Model& model) {
+  skeleton::PerBone<skeleton::BlockId> out(model.bone_name.size());
   for (const char* name : {"hand_l", "hand_r"}) {
     const auto hand = skeleton::find_block(model, name);
     if (!hand) continue;
-    for (int b = 0; b < model.bone_count(); ++b) {
+    for (skeleton::BoneId b : model.bones()) {
       skeleton::BlockId below;
-      for (skeleton::BlockId k = model.bone_block[static_cast<std::size_t>(b)]; k.valid(); k = model.blocks[k].parent) {
+      for (skeleton::BlockId k = model.bone_block[b]; k.valid(); k = model.blocks[k].parent) {
         if (k == *hand) {
-          if (below.valid() && below != model.blocks[*hand].entry) out[static_cast<std::size_t>(b)] = static_cast<int>(hand->index);
+          if (below.valid() && below != model.blocks[*hand].entry) out[b] = *hand;
           break;
         }
         below = k;
@@ -58,7 +58,7 @@ std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& pr
   // Union-find over constraints sharing a DOF (through its first owner).
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<int> owner(static_cast<std::size_t>(model.dof_count()), -1);
+  std::vector<int> owner(model.dofs.size(), -1);
   for (int i = 0; i < n; ++i) {
     for (int k : dofs[static_cast<std::size_t>(i)]) {
       int& o = owner[static_cast<std::size_t>(k)];
@@ -89,18 +89,16 @@ std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& pr
 namespace {
 
 // Per constraint of a group: the finger stage it goes to (a hand block, or
-// -1 for the arm), the DOFs it moves, and of those its own hand's fingers'.
+// none for the arm), the DOFs it moves, and of those its own hand's fingers'.
 struct HandAssignment {
-  std::vector<int> hand;
+  std::vector<skeleton::BlockId> hand;
   std::vector<std::vector<int>> dofs, finger_dofs;
 };
 
-std::vector<int> dof_hands(const Model& model, const std::vector<int>& hand_of) {
-  std::vector<int> dof_hand(static_cast<std::size_t>(model.dof_count()), -1);
-  for (int b = 0; b < model.bone_count(); ++b) {
-    for (int k = model.bone_dof_begin[static_cast<std::size_t>(b)]; k < model.bone_dof_end[static_cast<std::size_t>(b)]; ++k) {
-      dof_hand[static_cast<std::size_t>(k)] = hand_of[static_cast<std::size_t>(b)];
-    }
+skeleton::PerDof<skeleton::BlockId> dof_hands(const Model& model, const skeleton::PerBone<skeleton::BlockId>& hand_of) {
+  skeleton::PerDof<skeleton::BlockId> dof_hand(model.dofs.size());
+  for (skeleton::BoneId b : model.bones()) {
+    for (skeleton::DofId k : model.bone_dofs[b]) dof_hand[k] = hand_of[b];
   }
   return dof_hand;
 }
@@ -108,21 +106,21 @@ std::vector<int> dof_hands(const Model& model, const std::vector<int>& hand_of) 
 // A constraint on a finger goes to its hand's stage when its hand's finger
 // DOFs alone can meet it.
 HandAssignment assign_to_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                               const std::vector<char>* owned, const std::vector<int>& hand_of) {
-  const std::vector<int> dof_hand = dof_hands(model, hand_of);
+                               const std::vector<char>* owned, const skeleton::PerBone<skeleton::BlockId>& hand_of) {
+  const skeleton::PerDof<skeleton::BlockId> dof_hand = dof_hands(model, hand_of);
   const std::size_t n = group.constraints.size();
-  HandAssignment a{std::vector<int>(n, -1), std::vector<std::vector<int>>(n), std::vector<std::vector<int>>(n)};
+  HandAssignment a{std::vector<skeleton::BlockId>(n), std::vector<std::vector<int>>(n), std::vector<std::vector<int>>(n)};
   for (std::size_t i = 0; i < n; ++i) {
     const Constraint& c = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
     a.dofs[i] = constraint_dofs(model, c, owned);
     if (!c.subject.bone.valid()) continue;
-    const int h = hand_of[c.subject.bone.index];
-    if (h < 0) continue;
+    const skeleton::BlockId h = hand_of[c.subject.bone];
+    if (!h.valid()) continue;
     bool other_fingers = false;
     for (int k : a.dofs[i]) {
-      const int dh = dof_hand[static_cast<std::size_t>(k)];
+      const skeleton::BlockId dh = dof_hand[dof_at(k)];
       if (dh == h) a.finger_dofs[i].push_back(k);
-      other_fingers = other_fingers || (dh >= 0 && dh != h);
+      other_fingers = other_fingers || (dh.valid() && dh != h);
     }
     // A Place that needs more than the fingers (a fingertip on the body, on
     // the other hand) is the arm's; so is anything reading the other hand's
@@ -136,13 +134,13 @@ HandAssignment assign_to_hands(const Model& model, const Problem& problem, const
 
 // Whether the group orients the palm of `hand_block` by two vectors that
 // are not parallel (DIR! and NRM!): the palm's whole frame is then set.
-bool palm_framed(const Model& model, const Problem& problem, const ConstraintGroup& group, int hand_block) {
-  const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(hand_block));
+bool palm_framed(const Model& model, const Problem& problem, const ConstraintGroup& group, skeleton::BlockId hand) {
+  const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, hand);
   std::vector<Eigen::Vector3d> palm_vectors;
   for (int ci : group.constraints) {
     const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
     if (c.kind != ConstraintKind::Place && c.subject.bone.valid() &&
-        model.bone_block[c.subject.bone.index] == palm_block) {
+        model.bone_block[c.subject.bone] == palm_block) {
       palm_vectors.push_back(c.subject.local);
     }
   }
@@ -161,16 +159,16 @@ bool palm_framed(const Model& model, const Problem& problem, const ConstraintGro
 // is one. A target that reads the hand (DIR!palm with the given NRM!palm's
 // target substituted, [ARBRE]) follows the palm wherever the arm puts it.
 void keep_framed(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                 const std::vector<int>& hand_of, HandAssignment& a) {
+                 const skeleton::PerBone<skeleton::BlockId>& hand_of, HandAssignment& a) {
   for (std::size_t i = 0; i < a.hand.size(); ++i) {
-    if (a.hand[i] < 0) continue;
-    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, skeleton::BlockId(a.hand[i]));
+    if (!a.hand[i].valid()) continue;
+    const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, a.hand[i]);
     const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
     const bool reads_hand =
         fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
-          return hand_of[b.index] == a.hand[i] || model.bone_block[b.index] == palm_block;
+          return hand_of[b] == a.hand[i] || model.bone_block[b] == palm_block;
         });
-    if (!reads_hand && !palm_framed(model, problem, group, a.hand[i])) a.hand[i] = -1;
+    if (!reads_hand && !palm_framed(model, problem, group, a.hand[i])) a.hand[i] = skeleton::BlockId();
   }
 }
 
@@ -180,16 +178,16 @@ void join_arm_moved(const Model& model, HandAssignment& a) {
   const std::size_t n = a.hand.size();
   for (bool changed = true; changed;) {
     changed = false;
-    std::vector<char> arm_moves(static_cast<std::size_t>(model.dof_count()), 0);
+    skeleton::PerDof<char> arm_moves(model.dofs.size(), 0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (a.hand[i] >= 0) continue;
-      for (int k : a.dofs[i]) arm_moves[static_cast<std::size_t>(k)] = 1;
+      if (a.hand[i].valid()) continue;
+      for (int k : a.dofs[i]) arm_moves[dof_at(k)] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (a.hand[i] < 0) continue;
+      if (!a.hand[i].valid()) continue;
       if (std::any_of(a.finger_dofs[i].begin(), a.finger_dofs[i].end(),
-                      [&](int k) { return arm_moves[static_cast<std::size_t>(k)] != 0; })) {
-        a.hand[i] = -1;
+                      [&](int k) { return arm_moves[dof_at(k)] != 0; })) {
+        a.hand[i] = skeleton::BlockId();
         changed = true;
       }
     }
@@ -199,10 +197,10 @@ void join_arm_moved(const Model& model, HandAssignment& a) {
 // The stages, the hands in the order their first constraint comes.
 StagedGroup stages_of(const ConstraintGroup& group, const HandAssignment& a) {
   StagedGroup staged;
-  std::vector<int> hand_stage;  // hand block index of each stage in staged.hands
+  std::vector<skeleton::BlockId> hand_stage;  // the hand of each stage in staged.hands
   for (std::size_t i = 0; i < a.hand.size(); ++i) {
     const int c = group.constraints[i];
-    if (a.hand[i] < 0) {
+    if (!a.hand[i].valid()) {
       staged.arm.constraints.push_back(c);
       staged.arm.dofs.insert(staged.arm.dofs.end(), a.dofs[i].begin(), a.dofs[i].end());
       continue;
@@ -224,7 +222,7 @@ StagedGroup stages_of(const ConstraintGroup& group, const HandAssignment& a) {
 
 std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
                                        const std::vector<char>* owned) {
-  const std::vector<int> hand_of = finger_hand(model);
+  const skeleton::PerBone<skeleton::BlockId> hand_of = finger_hand(model);
   HandAssignment a = assign_to_hands(model, problem, group, owned, hand_of);
   keep_framed(model, problem, group, hand_of, a);
   join_arm_moved(model, a);

@@ -38,25 +38,26 @@ json metres(const json& cm) {
 
 json skeleton_view(const skeleton::Model& model) {
   const double m = model.unit_cm / 100.0;
-  const std::vector<Eigen::Vector3d> offsets = animation::rest_offsets(model);
+  const skeleton::PerBone<Eigen::Vector3d> offsets = animation::rest_offsets(model);
   json bones = json::array();
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
+  for (skeleton::BoneId i : offsets.ids()) {
+    const skeleton::BoneId parent = model.bone_parent[i];
     bones.push_back({{"name", model.bone_name[i]},
-                     {"parent", model.bone_parent[i]},
+                     {"parent", parent.valid() ? json(parent.index) : json(-1)},
                      {"offset", vec3(offsets[i], 1.0)},
                      {"side", std::string(ir::side_word(model.bone_side[i]))}});
   }
   // A part's ends in its bone's joint frame: at rest every frame is aligned
   // with the world, so that is the world point less the joint's position.
-  std::vector<Eigen::Vector3d> joint(offsets.size());
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
-    const int p = model.bone_parent[i];
-    joint[i] = offsets[i] + (p < 0 ? Eigen::Vector3d::Zero() : joint[static_cast<std::size_t>(p)]);
+  skeleton::PerBone<Eigen::Vector3d> joint(offsets.size());
+  for (skeleton::BoneId i : offsets.ids()) {
+    const skeleton::BoneId p = model.bone_parent[i];
+    joint[i] = offsets[i] + (p.valid() ? joint[p] : Eigen::Vector3d::Zero());
   }
   json parts = json::array();
   for (const animation::BodyPart& part : animation::body_parts(model)) {
-    const Eigen::Vector3d at = joint[static_cast<std::size_t>(part.bone)] / m;  // units
-    parts.push_back({{"bone", part.bone},
+    const Eigen::Vector3d at = joint[part.bone] / m;  // units
+    parts.push_back({{"bone", part.bone.index},
                      {"a", vec3(part.a - at, m)},
                      {"b", vec3(part.b - at, m)},
                      {"radius", rounded(part.radius * m)},

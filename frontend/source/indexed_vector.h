@@ -68,7 +68,8 @@ class IndexedVector {
   using const_iterator = typename Items::const_iterator;
 
   IndexedVector() = default;
-  explicit IndexedVector(std::size_t count, const T& value = T()) : items_(count, value) {}
+  explicit IndexedVector(std::size_t count) : items_(count) {}
+  IndexedVector(std::size_t count, const T& value) : items_(count, value) {}
 
   typename Items::reference operator[](Id id) { return items_[id.index]; }
   typename Items::const_reference operator[](Id id) const { return items_[id.index]; }

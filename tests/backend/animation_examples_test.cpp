@@ -74,7 +74,7 @@ TEST(AnimationExamples, NoJointFlipsBetweenFrames) {
                                                          a.solved.key_postures[t + 1].solution.posture, defaults);
       bound *= kDependencyFactor;
       if (!tr.arcs.empty() || !tr.kept.empty()) bound += 2 * defaults.frame_iterations * defaults.frame_step_deg;
-      EXPECT_LE(step, bound) << a.file << " frame " << f << " " << stdlib_skeleton().dofs[static_cast<std::size_t>(dof)].name
+      EXPECT_LE(step, bound) << a.file << " frame " << f << " " << stdlib_skeleton().dofs[skeleton::DofId{static_cast<std::uint32_t>(dof)}].name
                              << (tr.arcs.empty() && tr.kept.empty() ? "" : " (solved)") << " from " << prev.posture[dof]
                              << " to " << cur.posture[dof] << " bound " << bound;
       if (step - bound > worst_excess) {

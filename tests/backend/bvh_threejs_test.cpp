@@ -42,7 +42,7 @@ TEST(BvhThreeJs, BvhLoaderSeesOurJointsOnEveryExample) {
   const nlohmann::json report = nlohmann::json::parse(read_file(out));
 
   std::size_t leaves = 0;
-  for (int b = 0; b < model.bone_count(); ++b) {
+  for (skeleton::BoneId b : model.bones()) {
     leaves += std::find(model.bone_parent.begin(), model.bone_parent.end(), b) == model.bone_parent.end();
   }
   kinematics::Data data(model);
@@ -60,20 +60,20 @@ TEST(BvhThreeJs, BvhLoaderSeesOurJointsOnEveryExample) {
       const std::size_t f = std::min(requested, a.animation.frames.size() - 1);
       kinematics::forward_kinematics(model, data, a.animation.frames[f].posture);
       const nlohmann::json& joints = r["positions"][std::to_string(requested)];
-      ASSERT_EQ(joints.size(), static_cast<std::size_t>(model.bone_count()) + leaves) << "joints and end sites";
-      for (int b = 0; b < model.bone_count(); ++b) {
-        const std::string& name = model.bone_name[static_cast<std::size_t>(b)];
+      ASSERT_EQ(joints.size(), model.bone_name.size() + leaves) << "joints and end sites";
+      for (skeleton::BoneId b : model.bones()) {
+        const std::string& name = model.bone_name[b];
         ASSERT_TRUE(joints.contains(name)) << key << ": no joint " << name;
         const auto& p = joints[name];
         const Eigen::Vector3d theirs(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-        const double d = (data.joint_position[static_cast<std::size_t>(b)] - theirs / model.unit_cm).norm();
+        const double d = (data.joint_position[b] - theirs / model.unit_cm).norm();
         worst = std::max(worst, d);
         ++compared;
         EXPECT_LT(d, 1e-4) << key << " frame " << f << " joint " << name;
         if (joints.contains(name + ".end")) {
           const auto& e = joints[name + ".end"];
           const Eigen::Vector3d end(e[0].get<double>(), e[1].get<double>(), e[2].get<double>());
-          const double de = (kinematics::bone_end(model, data, skeleton::BoneId(b)) - end / model.unit_cm).norm();
+          const double de = (kinematics::bone_end(model, data, b) - end / model.unit_cm).norm();
           worst = std::max(worst, de);
           EXPECT_LT(de, 1e-4) << key << " frame " << f << " end of " << name;
         }

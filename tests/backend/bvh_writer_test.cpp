@@ -106,7 +106,7 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
     const bvh::ReadResult read = bvh::read_bvh_text(animation::write_bvh(model, a.animation));
     ASSERT_TRUE(read.document) << a.file << ": " << read.error->message;
     const bvh::Bvh& doc = *read.document;
-    ASSERT_EQ(doc.joints.size(), static_cast<std::size_t>(model.bone_count()));
+    ASSERT_EQ(doc.joints.size(), model.bone_name.size());
     EXPECT_NEAR(doc.frame_time, a.animation.frame_time_s, 1e-10);
     ASSERT_EQ(doc.frame_count, a.animation.frames.size());
     bvh::Pose pose;
@@ -118,23 +118,23 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
         worst = std::max(worst, d);
         EXPECT_LT(d, 1e-6) << a.file << " frame " << f << " " << what;
       };
-      for (int b = 0; b < model.bone_count(); ++b) {
-        const auto i = static_cast<std::size_t>(b);
-        ASSERT_EQ(doc.joints[i].name, model.bone_name[i]);
-        check(data.joint_position[i], pose.world_position[i], model.bone_name[i]);
+      for (skeleton::BoneId b : model.bones()) {
+        const std::size_t i = b.index;  // joint i of the BVH is bone i
+        ASSERT_EQ(doc.joints[i].name, model.bone_name[b]);
+        check(data.joint_position[b], pose.world_position[i], model.bone_name[b]);
         if (doc.joints[i].end_site) {
-          check(kinematics::bone_end(model, data, skeleton::BoneId(b)),
-                pose.world_position[i] + pose.world_rotation[i] * *doc.joints[i].end_site, model.bone_name[i] + " end");
+          check(kinematics::bone_end(model, data, b),
+                pose.world_position[i] + pose.world_rotation[i] * *doc.joints[i].end_site, model.bone_name[b] + " end");
         }
       }
       // A site is rigid in its bone: at rest its offset in world axes is
       // R_rest * offset, and the BVH joint's world rotation carries it.
-      for (int s = 0; s < model.site_count(); ++s) {
-        const skeleton::Site& site = model.sites[static_cast<std::size_t>(s)];
-        const auto b = site.bone.index;
-        const Eigen::Vector3d rest_offset_cm = rest.joint_rotation[b] * site.offset * model.unit_cm;
-        check(kinematics::site_position(model, data, skeleton::SiteId(s)),
-              pose.world_position[b] + pose.world_rotation[b] * rest_offset_cm, site.name);
+      for (zebc::skeleton::SiteId s : model.sites.ids()) {
+        const skeleton::Site& site = model.sites[s];
+        const std::size_t joint = site.bone.index;
+        const Eigen::Vector3d rest_offset_cm = rest.joint_rotation[site.bone] * site.offset * model.unit_cm;
+        check(kinematics::site_position(model, data, s),
+              pose.world_position[joint] + pose.world_rotation[joint] * rest_offset_cm, site.name);
       }
     }
   }

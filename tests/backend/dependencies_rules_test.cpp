@@ -112,7 +112,7 @@ TEST_F(Rules, SpineDistributionKeepsTheTotalWithItsWeights) {
 }
 
 TEST_F(Rules, ApplyAllMakesARandomPostureConsistent) {
-  for (int k = 0; k < m.dof_count(); ++k) q[k] = 200.0 * std::sin(k * 1.7);  // far out of range
+  for (zebc::skeleton::DofId k : m.dofs.ids()) q[k.index] = 200.0 * std::sin(k.index * 1.7);  // far out of range
   apply_all_dependencies(m, q);
   EXPECT_TRUE(zebc::dependencies::within_ranges(m, q));
   EXPECT_NEAR(at("index_3_l.flexion"), at("index_2_l.flexion") * 2.0 / 3.0, 1e-9);

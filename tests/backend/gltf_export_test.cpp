@@ -58,21 +58,20 @@ TEST(GltfExport, NodesFollowTheSkeletonAndTheBindPoseIsRest) {
   kinematics::Data rest(m);
   kinematics::forward_kinematics(m, rest, skeleton::rest_posture(m));
   const std::vector<float> inverse_bind = glb.floats(glb.doc["skins"][0]["inverseBindMatrices"].get<int>());
-  for (int b = 0; b < m.bone_count(); ++b) {
-    const auto i = static_cast<std::size_t>(b);
-    const json& node = glb.doc["nodes"][i];
-    EXPECT_EQ(node["name"], m.bone_name[i]);
-    EXPECT_FALSE(node.contains("rotation")) << m.bone_name[i];
+  for (skeleton::BoneId b : m.bones()) {
+    const json& node = glb.doc["nodes"][b.index];  // node i is bone i
+    EXPECT_EQ(node["name"], m.bone_name[b]);
+    EXPECT_FALSE(node.contains("rotation")) << m.bone_name[b];
     // The translations down the chain add up to the rest joint (metres).
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
-    for (int k = b; k >= 0; k = m.bone_parent[static_cast<std::size_t>(k)]) {
-      const json& t = glb.doc["nodes"][static_cast<std::size_t>(k)]["translation"];
+    for (skeleton::BoneId k = b; k.valid(); k = m.parent(k)) {
+      const json& t = glb.doc["nodes"][k.index]["translation"];
       at += Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
     }
-    EXPECT_LT((at * 100 / m.unit_cm - rest.joint_position[i]).norm(), 1e-9) << m.bone_name[i];
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(inverse_bind[16 * i + 12 + static_cast<std::size_t>(k)], -at[k], 1e-6);
+    EXPECT_LT((at * 100 / m.unit_cm - rest.joint_position[b]).norm(), 1e-9) << m.bone_name[b];
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(inverse_bind[16 * b.index + 12 + static_cast<std::size_t>(k)], -at[k], 1e-6);
   }
-  EXPECT_EQ(glb.doc["nodes"][static_cast<std::size_t>(m.bone_count())]["mesh"], 0);
+  EXPECT_EQ(glb.doc["nodes"][m.bone_name.size()]["mesh"], 0);
   // Frame 0 is the rest pose: every rotation the identity; frame 1 turns
   // the bones that moved.
   const json& animation = glb.doc["animations"][0];
@@ -94,7 +93,7 @@ TEST(GltfExport, ASkeletonWithoutTheSignersCapsulesDrawsItsBones) {
   const Glb glb(animation::write_glb(arm, {{"arm", &a, {}}}));
   ASSERT_EQ(glb.doc["meshes"].size(), 1u);
   EXPECT_GT(glb.doc["accessors"][glb.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<std::size_t>()]["count"], 0);
-  EXPECT_EQ(glb.doc["skins"][0]["joints"].size(), static_cast<std::size_t>(arm.bone_count()));
+  EXPECT_EQ(glb.doc["skins"][0]["joints"].size(), arm.bone_name.size());
 }
 
 TEST(GltfExport, NoSignOrNoFrameIsAnError) {

@@ -87,12 +87,12 @@ TEST(GltfThreeJs, ValidatorAndGltfLoaderReadEveryExampleAsWritten) {
       const std::size_t f = std::min(requested, a->animation.frames.size() - 1);
       kinematics::forward_kinematics(model, data, a->animation.frames[f].posture);
       const nlohmann::json& joints = report[key]["positions"][std::to_string(requested)];
-      for (int b = 0; b < model.bone_count(); ++b) {
-        const auto& p = joints[model.bone_name[static_cast<std::size_t>(b)]];
+      for (skeleton::BoneId b : model.bones()) {
+        const auto& p = joints[model.bone_name[b]];
         const Eigen::Vector3d theirs(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-        const double d = (data.joint_position[static_cast<std::size_t>(b)] - theirs * 100.0 / model.unit_cm).norm();
+        const double d = (data.joint_position[b] - theirs * 100.0 / model.unit_cm).norm();
         worst = std::max(worst, d);
-        EXPECT_LT(d, 1e-4) << key << " frame " << f << " joint " << model.bone_name[static_cast<std::size_t>(b)];
+        EXPECT_LT(d, 1e-4) << key << " frame " << f << " joint " << model.bone_name[b];
       }
     }
   }

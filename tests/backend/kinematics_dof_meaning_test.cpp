@@ -112,9 +112,9 @@ Check rule_for(const std::string& bone, const std::string& movement, const std::
 
 TEST(KinematicsDofMeaning, EveryPositiveDofIsItsAnatomicalMovement) {
   const auto& m = stdlib_skeleton();
-  for (int k = 0; k < m.dof_count(); ++k) {
-    const auto& dof = m.dofs[static_cast<std::size_t>(k)];
-    const std::string bone = m.bone_name[dof.bone.index];
+  for (zebc::skeleton::DofId k : m.dofs.ids()) {
+    const auto& dof = m.dofs[k];
+    const std::string bone = m.bone_name[dof.bone];
     std::string side;
     std::string base = bone;
     if (bone.size() > 2 && (bone.substr(bone.size() - 2) == "_l" || bone.substr(bone.size() - 2) == "_r")) {
@@ -131,7 +131,7 @@ TEST(KinematicsDofMeaning, EveryPositiveDofIsItsAnatomicalMovement) {
       const auto elbow = zebc::testing::dof_id(m, "elbow_" + side + ".flexion");
       p.rest.posture[elbow.index] = p.moved.posture[elbow.index] = 90;
     }
-    p.moved.posture[k] += std::min(20.0, dof.max_deg);
+    p.moved.posture[k.index] += std::min(20.0, dof.max_deg);
     zebc::kinematics::forward_kinematics(m, p.rest);
     zebc::kinematics::forward_kinematics(m, p.moved);
     check(p);

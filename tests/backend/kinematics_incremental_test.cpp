@@ -12,8 +12,7 @@ namespace zebc::testing {
 namespace {
 
 void expect_same_frames(const skeleton::Model& m, const kinematics::Data& a, const kinematics::Data& b) {
-  for (int i = 0; i < m.bone_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
+  for (skeleton::BoneId k : m.bones()) {
     EXPECT_EQ(a.joint_position[k], b.joint_position[k]) << m.bone_name[k];
     EXPECT_EQ(a.joint_rotation[k].coeffs(), b.joint_rotation[k].coeffs()) << m.bone_name[k];
   }
@@ -29,9 +28,9 @@ TEST(IncrementalKinematics, MatchesAFullPassBitForBit) {
     // One DOF (a finger, the trunk, anything), sometimes several, sometimes none.
     const int changes = step % 7 == 0 ? 0 : 1 + step % 3;
     for (int c = 0; c < changes; ++c) {
-      const int k = static_cast<int>(rng.uniform(0, m.dof_count() - 1e-9));
-      const skeleton::Dof& d = m.dofs[static_cast<std::size_t>(k)];
-      q[k] = rng.uniform(d.min_deg, d.max_deg);
+      const skeleton::DofId k{static_cast<std::uint32_t>(rng.uniform(0, m.dof_count() - 1e-9))};
+      const skeleton::Dof& d = m.dofs[k];
+      q[k.index] = rng.uniform(d.min_deg, d.max_deg);
     }
     kinematics::forward_kinematics(m, reused, q);
     kinematics::Data fresh(m);
@@ -58,30 +57,29 @@ TEST(IncrementalKinematics, AFullPassResetsWhatTheNextCallComparesAgainst) {
 }
 
 // The bones from the right wrist up, and their ancestors: an arm stage's.
-std::vector<char> right_arm_up_to_the_wrist(const skeleton::Model& m) {
-  std::vector<char> bones(static_cast<std::size_t>(m.bone_count()), 0);
+skeleton::PerBone<char> right_arm_up_to_the_wrist(const skeleton::Model& m) {
+  skeleton::PerBone<char> bones(m.bone_name.size(), 0);
   const auto wrist = skeleton::find_bone(m, "wrist_r");
   EXPECT_TRUE(wrist.has_value());
-  for (skeleton::BoneId b = wrist ? *wrist : skeleton::BoneId(); b.valid(); b = m.parent(b)) bones[b.index] = 1;
+  for (skeleton::BoneId b = wrist ? *wrist : skeleton::BoneId(); b.valid(); b = m.parent(b)) bones[b] = 1;
   return bones;
 }
 
 TEST(IncrementalKinematics, RestrictedToSomeBonesComputesThoseBitForBitAndPoisonsTheRest) {
   const skeleton::Model& m = stdlib_skeleton();
-  const std::vector<char> arm = right_arm_up_to_the_wrist(m);
+  const skeleton::PerBone<char> arm = right_arm_up_to_the_wrist(m);
   kinematics::Data reused(m);
   kinematics::forward_kinematics(m, reused, random_posture(m, 5));
   for (int step = 0; step < 20; ++step) {
     const skeleton::Posture q = random_posture(m, static_cast<std::uint64_t>(10 + step));
     // Every other call asks for every bone: the stale ones come back.
     const bool all = step % 2 == 1;
-    kinematics::forward_kinematics(m, reused, q, all ? std::vector<char>{} : arm);
+    kinematics::forward_kinematics(m, reused, q, all ? skeleton::PerBone<char>{} : arm);
     kinematics::Data fresh(m);
     kinematics::forward_kinematics(m, fresh, q);
     SCOPED_TRACE(step);
     int poisoned = 0;
-    for (int i = 0; i < m.bone_count(); ++i) {
-      const auto k = static_cast<std::size_t>(i);
+    for (skeleton::BoneId k : m.bones()) {
       if (all || arm[k]) {
         EXPECT_EQ(reused.joint_position[k], fresh.joint_position[k]) << m.bone_name[k];
         EXPECT_EQ(reused.joint_rotation[k].coeffs(), fresh.joint_rotation[k].coeffs()) << m.bone_name[k];

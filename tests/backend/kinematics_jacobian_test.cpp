@@ -22,9 +22,9 @@ constexpr double kStepDeg = 1e-3;
 
 zebc::skeleton::Posture random_posture(const zebc::skeleton::Model& m, std::mt19937& rng) {
   zebc::skeleton::Posture q(m.dof_count());
-  for (int k = 0; k < m.dof_count(); ++k) {
-    const auto& d = m.dofs[static_cast<std::size_t>(k)];
-    q[k] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
+  for (zebc::skeleton::DofId k : m.dofs.ids()) {
+    const auto& d = m.dofs[k];
+    q[k.index] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
   }
   return q;
 }
@@ -42,38 +42,36 @@ TEST(KinematicsJacobian, SitesAndBoneVectorsMatchCentralDifferences) {
     Data data(m), plus(m), minus(m);
     forward_kinematics(m, data, q);
     // Finite differences of every site and bone vector, one DOF at a time.
-    std::vector<Matrix3Xd> site_fd(static_cast<std::size_t>(m.site_count()), Matrix3Xd(3, n));
-    std::vector<Matrix3Xd> dir_fd(static_cast<std::size_t>(m.bone_count()), Matrix3Xd(3, n));
-    std::vector<Matrix3Xd> nrm_fd = dir_fd;
+    zebc::IndexedVector<zebc::skeleton::SiteTag, Matrix3Xd> site_fd(m.sites.size(), Matrix3Xd(3, n));
+    zebc::skeleton::PerBone<Matrix3Xd> dir_fd(m.bone_name.size(), Matrix3Xd(3, n));
+    zebc::skeleton::PerBone<Matrix3Xd> nrm_fd = dir_fd;
     for (int k = 0; k < n; ++k) {
       auto qp = q, qm = q;
       qp[k] += kStepDeg;
       qm[k] -= kStepDeg;
       forward_kinematics(m, plus, qp);
       forward_kinematics(m, minus, qm);
-      for (int s = 0; s < m.site_count(); ++s) {
-        const zebc::skeleton::SiteId id(s);
-        site_fd[static_cast<std::size_t>(s)].col(k) =
+      for (zebc::skeleton::SiteId id : m.sites.ids()) {
+        site_fd[id].col(k) =
             (zebc::kinematics::site_position(m, plus, id) - zebc::kinematics::site_position(m, minus, id)) / (2 * kStepDeg);
       }
-      for (int b = 0; b < m.bone_count(); ++b) {
-        const zebc::skeleton::BoneId id(b);
-        dir_fd[static_cast<std::size_t>(b)].col(k) =
+      for (zebc::skeleton::BoneId id : m.bones()) {
+        dir_fd[id].col(k) =
             (zebc::kinematics::bone_direction(plus, id) - zebc::kinematics::bone_direction(minus, id)) / (2 * kStepDeg);
-        nrm_fd[static_cast<std::size_t>(b)].col(k) =
+        nrm_fd[id].col(k) =
             (zebc::kinematics::bone_normal(plus, id) - zebc::kinematics::bone_normal(minus, id)) / (2 * kStepDeg);
       }
     }
     Matrix3Xd j;
-    for (int s = 0; s < m.site_count(); ++s) {
-      zebc::kinematics::site_jacobian(m, data, zebc::skeleton::SiteId(s), j);
-      EXPECT_LT(relative_error(j, site_fd[static_cast<std::size_t>(s)]), 1e-6) << m.sites[static_cast<std::size_t>(s)].name;
+    for (zebc::skeleton::SiteId s : m.sites.ids()) {
+      zebc::kinematics::site_jacobian(m, data, s, j);
+      EXPECT_LT(relative_error(j, site_fd[s]), 1e-6) << m.sites[s].name;
     }
-    for (int b = 0; b < m.bone_count(); ++b) {
-      zebc::kinematics::bone_vector_jacobian(m, data, zebc::skeleton::BoneId(b), Eigen::Vector3d::UnitX(), j);
-      EXPECT_LT(relative_error(j, dir_fd[static_cast<std::size_t>(b)]), 1e-6) << "DIR " << m.bone_name[static_cast<std::size_t>(b)];
-      zebc::kinematics::bone_vector_jacobian(m, data, zebc::skeleton::BoneId(b), Eigen::Vector3d::UnitY(), j);
-      EXPECT_LT(relative_error(j, nrm_fd[static_cast<std::size_t>(b)]), 1e-6) << "NRM " << m.bone_name[static_cast<std::size_t>(b)];
+    for (zebc::skeleton::BoneId b : m.bones()) {
+      zebc::kinematics::bone_vector_jacobian(m, data, b, Eigen::Vector3d::UnitX(), j);
+      EXPECT_LT(relative_error(j, dir_fd[b]), 1e-6) << "DIR " << m.bone_name[b];
+      zebc::kinematics::bone_vector_jacobian(m, data, b, Eigen::Vector3d::UnitY(), j);
+      EXPECT_LT(relative_error(j, nrm_fd[b]), 1e-6) << "NRM " << m.bone_name[b];
     }
   }
 }
@@ -95,28 +93,27 @@ TEST(KinematicsJacobian, SomeColumnsOnlyAreTheFullJacobiansColumnsBitForBit) {
   // DOF's column of the full Jacobian, whether that DOF moves the point or not.
   const auto& m = stdlib_skeleton();
   std::mt19937 rng(7);
-  std::vector<int> dofs;
-  for (int k = 0; k < m.dof_count(); k += 3) dofs.push_back(k);
+  std::vector<zebc::skeleton::DofId> dofs;
+  for (zebc::skeleton::DofId k : m.dofs.ids())
+    if (k.index % 3 == 0) dofs.push_back(k);
   std::shuffle(dofs.begin(), dofs.end(), rng);
-  std::vector<int> column_of(static_cast<std::size_t>(m.dof_count()), -1);
-  for (std::size_t c = 0; c < dofs.size(); ++c) column_of[static_cast<std::size_t>(dofs[c])] = static_cast<int>(c);
+  zebc::skeleton::PerDof<int> column_of(m.dofs.size(), -1);
+  for (std::size_t c = 0; c < dofs.size(); ++c) column_of[dofs[c]] = static_cast<int>(c);
   Data data(m);
   forward_kinematics(m, data, random_posture(m, rng));
   Matrix3Xd full, some(3, static_cast<Eigen::Index>(dofs.size()));
   const auto expect_columns = [&](const char* what) {
     for (std::size_t c = 0; c < dofs.size(); ++c) {
-      EXPECT_EQ(some.col(static_cast<Eigen::Index>(c)), full.col(dofs[c])) << what << " DOF " << dofs[c];
+      EXPECT_EQ(some.col(static_cast<Eigen::Index>(c)), full.col(dofs[c].index)) << what << " DOF " << dofs[c].index;
     }
   };
-  for (int s = 0; s < m.site_count(); ++s) {
-    const zebc::skeleton::SiteId site(s);
+  for (zebc::skeleton::SiteId site : m.sites.ids()) {
     zebc::kinematics::site_jacobian(m, data, site, full);
     some.setConstant(7.0);  // no stale column may survive
     zebc::kinematics::site_jacobian(m, data, site, column_of, some);
     expect_columns("site");
   }
-  for (int b = 0; b < m.bone_count(); ++b) {
-    const zebc::skeleton::BoneId bone(b);
+  for (zebc::skeleton::BoneId bone : m.bones()) {
     const Eigen::Vector3d local = Eigen::Vector3d(0.3, 1, -0.2).normalized();
     zebc::kinematics::bone_vector_jacobian(m, data, bone, local, full);
     some.setConstant(7.0);

@@ -14,23 +14,22 @@ TEST(KinematicsJointAngles, LocalRotationRoundTripsThroughTheDofs) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 50; ++trial) {
     zebc::skeleton::Posture q(m.dof_count());
-    for (int k = 0; k < m.dof_count(); ++k) {
-      const auto& d = m.dofs[static_cast<std::size_t>(k)];
-      q[k] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
+    for (zebc::skeleton::DofId k : m.dofs.ids()) {
+      const auto& d = m.dofs[k];
+      q[k.index] = std::uniform_real_distribution<double>(d.min_deg, d.max_deg)(rng);
       // Away from the gimbal lock of the z-y-x split, where the angles are not unique.
-      if (d.axis == zebc::skeleton::Axis::y && std::abs(std::abs(q[k]) - 90) < 1) q[k] = 80;
+      if (d.axis == zebc::skeleton::Axis::y && std::abs(std::abs(q[k.index]) - 90) < 1) q[k.index] = 80;
     }
     zebc::skeleton::Posture back = zebc::skeleton::Posture::Zero(m.dof_count());
-    for (int b = 0; b < m.bone_count(); ++b) {
-      const zebc::skeleton::BoneId bone(b);
+    for (zebc::skeleton::BoneId bone : m.bones()) {
       zebc::kinematics::dofs_from_local_rotation(m, bone, zebc::kinematics::local_rotation(m, q, bone), back);
       const auto want = zebc::kinematics::local_rotation(m, q, bone);
       const auto got = zebc::kinematics::local_rotation(m, back, bone);
-      EXPECT_LT(want.angularDistance(got), 1e-9) << m.bone_name[static_cast<std::size_t>(b)];
+      EXPECT_LT(want.angularDistance(got), 1e-9) << m.bone_name[bone];
     }
-    for (int k = 0; k < m.dof_count(); ++k) {
-      const auto& d = m.dofs[static_cast<std::size_t>(k)];
-      EXPECT_NEAR(back[k], q[k], 1e-6) << d.name;  // the solution within the ranges is the original
+    for (zebc::skeleton::DofId k : m.dofs.ids()) {
+      const auto& d = m.dofs[k];
+      EXPECT_NEAR(back[k.index], q[k.index], 1e-6) << d.name;  // the solution within the ranges is the original
     }
   }
 }

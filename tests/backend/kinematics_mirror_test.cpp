@@ -20,23 +20,23 @@ TEST(KinematicsMirror, SameAnglesOnBothSidesGiveMirroredSites) {
     Data data(m);
     // Random angles for the left side, copied to the right; the spine stays at
     // rest (it is one midline chain, not mirrored).
-    for (int k = 0; k < m.dof_count(); ++k) {
-      const auto& dof = m.dofs[static_cast<std::size_t>(k)];
+    for (zebc::skeleton::DofId k : m.dofs.ids()) {
+      const auto& dof = m.dofs[k];
       if (dof.name.find("_l.") == std::string::npos) continue;
       std::uniform_real_distribution<double> u(dof.min_deg, dof.max_deg);
-      data.posture[k] = u(rng);
+      data.posture[k.index] = u(rng);
       std::string right = dof.name;
       right[right.find("_l.") + 1] = 'r';
-      data.posture[zebc::testing::dof_id(m, right).index] = data.posture[k];
+      data.posture[zebc::testing::dof_id(m, right).index] = data.posture[k.index];
     }
     zebc::kinematics::forward_kinematics(m, data);
-    for (int s = 0; s < m.site_count(); ++s) {
-      const std::string& name = m.sites[static_cast<std::size_t>(s)].name;
+    for (zebc::skeleton::SiteId s : m.sites.ids()) {
+      const std::string& name = m.sites[s].name;
       const auto open = name.find("(l");
       if (open == std::string::npos) continue;
       std::string other = name;
       other[open + 1] = 'r';
-      Eigen::Vector3d p = zebc::kinematics::site_position(m, data, zebc::skeleton::SiteId(s));
+      Eigen::Vector3d p = zebc::kinematics::site_position(m, data, s);
       p.x() = -p.x();
       EXPECT_LT((zebc::kinematics::site_position(m, data, zebc::testing::site_id(m, other)) - p).norm(), 1e-9)
           << name << " trial " << trial;

@@ -92,9 +92,9 @@ TEST_F(RestPose, ThumbTip) {
 
 TEST_F(RestPose, EverySidedSiteAndBoneIsTheMirrorOfItsOtherSide) {
   int pairs = 0;
-  for (int s = 0; s < m.site_count(); ++s) {
-    const std::string& name = m.sites[static_cast<std::size_t>(s)].name;
-    const Vector3d p = site_position(m, data, zebc::skeleton::SiteId(s));
+  for (zebc::skeleton::SiteId s : m.sites.ids()) {
+    const std::string& name = m.sites[s].name;
+    const Vector3d p = site_position(m, data, s);
     const auto open = name.find("(l");
     if (open == std::string::npos) {
       if (name.find("(r") == std::string::npos) {
@@ -108,8 +108,8 @@ TEST_F(RestPose, EverySidedSiteAndBoneIsTheMirrorOfItsOtherSide) {
     ++pairs;
   }
   EXPECT_EQ(pairs, (m.site_count() - 11) / 2);  // 11 unsided sites
-  for (int b = 0; b < m.bone_count(); ++b) {
-    const std::string& name = m.bone_name[static_cast<std::size_t>(b)];
+  for (zebc::skeleton::BoneId b : m.bones()) {
+    const std::string& name = m.bone_name[b];
     if (name.size() < 2 || name.substr(name.size() - 2) != "_l") continue;
     const std::string other = name.substr(0, name.size() - 2) + "_r";
     EXPECT_LT((joint(other.c_str()) - mirror(joint(name.c_str()))).norm(), 1e-9) << name;

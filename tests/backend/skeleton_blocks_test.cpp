@@ -13,6 +13,7 @@ namespace {
 
 using zebc::skeleton::BlockHierarchy;
 using zebc::skeleton::BlockId;
+using zebc::skeleton::BoneId;
 using zebc::skeleton::build_bone_tree;
 using zebc::skeleton::walk_blocks;
 
@@ -72,9 +73,9 @@ TEST(SkeletonBlocks, DepthFirstWalkHandlesTerminalsAndTheirConnectionsFirst) {
 TEST(SkeletonBlocks, BoneTreeLinksEachTerminalToItsAntecedentsExitTerminal) {
   Sample s;
   const auto tree = build_bone_tree(s.h);
-  EXPECT_EQ(s.names(tree.node_block), (std::vector<std::string>{"A", "B1", "B2", "B3", "C"}));
+  EXPECT_EQ(s.names(tree.node_block.items()), (std::vector<std::string>{"A", "B1", "B2", "B3", "C"}));
   // B1 (entry of G) hangs from A; C hangs from G's exit B2, not from B3.
-  EXPECT_EQ(tree.node_parent, (std::vector<int>{-1, 0, 1, 2, 2}));
+  EXPECT_EQ(tree.node_parent.items(), (std::vector<BoneId>{BoneId(), BoneId{0}, BoneId{1}, BoneId{2}, BoneId{2}}));
 }
 
 TEST(SkeletonBlocks, NestedEntriesAreFollowedRecursively) {
@@ -95,14 +96,14 @@ TEST(SkeletonBlocks, NestedEntriesAreFollowedRecursively) {
   EXPECT_EQ(zebc::skeleton::antecedent_terminal(b.h, u), t2);
   EXPECT_FALSE(zebc::skeleton::antecedent_terminal(b.h, t1).valid());
   const auto tree = build_bone_tree(b.h);
-  EXPECT_EQ(b.names(tree.node_block), (std::vector<std::string>{"T1", "T2", "U"}));
-  EXPECT_EQ(tree.node_parent, (std::vector<int>{-1, 0, 1}));
+  EXPECT_EQ(b.names(tree.node_block.items()), (std::vector<std::string>{"T1", "T2", "U"}));
+  EXPECT_EQ(tree.node_parent.items(), (std::vector<BoneId>{BoneId(), BoneId{0}, BoneId{1}}));
 }
 
 TEST(SkeletonBlocks, StandardSkeletonJoinsTheRightBones) {
   const auto& m = zebc::testing::stdlib_skeleton();
   auto parent_of = [&](const char* bone) {
-    return m.bone_name[static_cast<std::size_t>(m.bone_parent[zebc::testing::bone_id(m, bone).index])];
+    return m.bone_name[m.parent(zebc::testing::bone_id(m, bone))];
   };
   EXPECT_EQ(parent_of("clavicle_r"), "thorax");  // spine -> arm: the spine's exit (thorax) to the clavicle
   EXPECT_EQ(parent_of("clavicle_l"), "thorax");
@@ -112,7 +113,7 @@ TEST(SkeletonBlocks, StandardSkeletonJoinsTheRightBones) {
   EXPECT_EQ(parent_of("index_1_l"), "wrist_l");
   EXPECT_EQ(parent_of("scaphoid_l"), "wrist_l");
   EXPECT_EQ(parent_of("thumb_1_l"), "trapezium_l");  // CMC complex -> metacarpal: its exit
-  EXPECT_EQ(m.bone_name[0], "belly");
+  EXPECT_EQ(m.bone_name[zebc::skeleton::BoneId{0}], "belly");
 }
 
 }  // namespace

@@ -24,8 +24,12 @@ TEST(SkeletonLoad, StandardSkeletonHasTheThesisStructure) {
   EXPECT_EQ(m.dof_count(), 75);
   EXPECT_EQ(m.thumbs.size(), 2u);
   // Parents come before children in the flat arrays.
-  for (int b = 0; b < m.bone_count(); ++b) EXPECT_LT(m.bone_parent[static_cast<std::size_t>(b)], b);
-  EXPECT_EQ(m.bone_parent[0], -1);
+  for (zebc::skeleton::BoneId b : m.bones()) {
+    if (m.bone_parent[b].valid()) {
+      EXPECT_LT(m.bone_parent[b].index, b.index);
+    }
+  }
+  EXPECT_FALSE(m.bone_parent[zebc::skeleton::BoneId{0}].valid());
 }
 
 TEST(SkeletonLoad, EveryUnsidedAndSidedTorsoAndHeadSiteExists) {
@@ -58,9 +62,9 @@ TEST(SkeletonLoad, EveryFingerSiteExistsForEachHandAndPhalanx) {
     }
   }
   // Sited on the bone of its phalanx.
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "I_KN(l,2)")).bone.index], "index_2_l");
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "T_BACK(r,1)")).bone.index], "thumb_1_r");
-  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "PA(r)")).bone.index], "wrist_r");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "I_KN(l,2)")).bone], "index_2_l");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "T_BACK(r,1)")).bone], "thumb_1_r");
+  EXPECT_EQ(m.bone_name[m.site(*find_site(m, "PA(r)")).bone], "wrist_r");
 }
 
 TEST(SkeletonLoad, LanguageBonesMapToSkeletonBones) {
@@ -74,15 +78,15 @@ TEST(SkeletonLoad, LanguageBonesMapToSkeletonBones) {
       for (int n = 1; n <= 3; ++n) EXPECT_TRUE(find_bone_vector(m, language_key(f, s, n))) << f;
     }
   }
-  EXPECT_EQ(m.bone_name[find_bone_vector(m, "index(l,3)")->bone.index], "index_3_l");
-  EXPECT_EQ(m.bone_name[find_bone_vector(m, "palm(r)")->bone.index], "wrist_r");
+  EXPECT_EQ(m.bone_name[find_bone_vector(m, "index(l,3)")->bone], "index_3_l");
+  EXPECT_EQ(m.bone_name[find_bone_vector(m, "palm(r)")->bone], "wrist_r");
 }
 
 TEST(SkeletonLoad, TheVocabularyIsTheOnlyOriginOfSiteNames) {
   const auto& m = stdlib_skeleton();
   std::set<std::string> names;
   for (const auto& s : m.sites) EXPECT_TRUE(names.insert(s.name).second) << s.name;
-  EXPECT_EQ(names.size(), static_cast<std::size_t>(m.site_count()));
+  EXPECT_EQ(names.size(), m.sites.size());
 }
 
 }  // namespace

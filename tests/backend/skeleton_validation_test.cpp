@@ -72,7 +72,8 @@ TEST(SkeletonValidation, TheMiniSkeletonLoads) {
   EXPECT_EQ(m.bone_count(), 3);
   EXPECT_EQ(m.dof_count(), 4);
   EXPECT_EQ(m.site_count(), 1);
-  EXPECT_EQ(m.bone_parent, (std::vector<int>{-1, 0, 1}));
+  using zebc::skeleton::BoneId;
+  EXPECT_EQ(m.bone_parent.items(), (std::vector<BoneId>{BoneId(), BoneId{0}, BoneId{1}}));
 }
 
 TEST(SkeletonValidation, BadJson) {

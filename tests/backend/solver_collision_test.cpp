@@ -147,7 +147,7 @@ TEST(Collision, EveryPairsDepthIsTheDeepestOverlapOfItsCapsules) {
         for (const solver::Capsule& cj : set.capsules) {
           if (cj.part != pb) continue;
           const auto world = [&](const solver::Capsule& c, const Vector3d& v) {
-            return Vector3d(p.data.joint_position[c.bone.index] + p.data.joint_rotation[c.bone.index] * v);
+            return Vector3d(p.data.joint_position[c.bone] + p.data.joint_rotation[c.bone] * v);
           };
           const double d = ci.radius + cj.radius - soft -
                            solver::segment_distance(world(ci, ci.a), world(ci, ci.b), world(cj, cj.a), world(cj, cj.b));

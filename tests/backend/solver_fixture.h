@@ -40,8 +40,8 @@ inline skeleton::BoneAxes bone_axes(const skeleton::Model& m, const std::string&
 inline skeleton::Posture random_posture(const skeleton::Model& m, std::uint64_t seed) {
   solver::RandomStream rng(seed);
   skeleton::Posture q(m.dof_count());
-  for (int k = 0; k < m.dof_count(); ++k) {
-    q[k] = rng.uniform(m.dofs[static_cast<std::size_t>(k)].min_deg, m.dofs[static_cast<std::size_t>(k)].max_deg);
+  for (zebc::skeleton::DofId k : m.dofs.ids()) {
+    q[k.index] = rng.uniform(m.dofs[k].min_deg, m.dofs[k].max_deg);
   }
   dependencies::apply_all_dependencies(m, q);
   return q;

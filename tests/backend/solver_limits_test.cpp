@@ -42,10 +42,10 @@ TEST(SolverLimits, RandomProblemsNeverLeaveTheRanges) {
     params.seed = static_cast<std::uint64_t>(trial);
     const solver::Solution s = solver::solve(m, p, params);
     ASSERT_TRUE(dependencies::within_ranges(m, s.posture)) << "trial " << trial;
-    for (int k = 0; k < m.dof_count(); ++k) {
-      const skeleton::Dof& d = m.dofs[static_cast<std::size_t>(k)];
-      ASSERT_GE(s.posture[k], d.min_deg) << d.name << " trial " << trial;
-      ASSERT_LE(s.posture[k], d.max_deg) << d.name << " trial " << trial;
+    for (zebc::skeleton::DofId k : m.dofs.ids()) {
+      const skeleton::Dof& d = m.dofs[k];
+      ASSERT_GE(s.posture[k.index], d.min_deg) << d.name << " trial " << trial;
+      ASSERT_LE(s.posture[k.index], d.max_deg) << d.name << " trial " << trial;
     }
   }
 }

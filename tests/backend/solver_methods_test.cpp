@@ -18,7 +18,7 @@ TEST_P(SolverMethods, ConvergesFromANearbyStartWithoutExploration) {
     const skeleton::Posture goal = random_posture(m, seed);
     skeleton::Posture start = goal;
     solver::RandomStream rng(seed);
-    for (int k = 0; k < m.dof_count(); ++k) start[k] += rng.uniform() < 0.5 ? -15 : 15;
+    for (skeleton::DofId k : m.dofs.ids()) start[k.index] += rng.uniform() < 0.5 ? -15 : 15;
     dependencies::apply_all_dependencies(m, start);
     const KnownPosture known(m, goal);
     solver::Problem p;
@@ -135,7 +135,7 @@ TEST(SolverSubproblems, FingersRelativeToThePalmSplitFromTheArm) {
   const auto groups = solver::split_problem(m, p, true, true);
   ASSERT_EQ(groups.size(), 2u);  // both arms (they share the spine), the right index
   EXPECT_EQ(groups[1].constraints, std::vector<int>{1});
-  for (int k : groups[1].dofs) EXPECT_NE(m.dofs[static_cast<std::size_t>(k)].name.find("index"), std::string::npos);
+  for (int k : groups[1].dofs) EXPECT_NE(m.dofs[solver::dof_at(k)].name.find("index"), std::string::npos);
   EXPECT_EQ(solver::split_problem(m, p, false, true).size(), 1u);
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   EXPECT_EQ(s.stats.subproblems, 2);

@@ -14,8 +14,8 @@ namespace {
 std::vector<int> dofs_of(const skeleton::Model& m, std::initializer_list<const char*> bones) {
   std::vector<int> out;
   for (const char* b : bones) {
-    for (int k = 0; k < m.dof_count(); ++k) {
-      if (m.dofs[static_cast<std::size_t>(k)].name.rfind(std::string(b) + ".", 0) == 0) out.push_back(k);
+    for (skeleton::DofId k : m.dofs.ids()) {
+      if (m.dofs[k].name.rfind(std::string(b) + ".", 0) == 0) out.push_back(solver::column(k));
     }
   }
   return out;
@@ -52,7 +52,7 @@ TEST(SolverReferences, ASiteReadAsTargetLeavesItsArmAtRest) {
   const skeleton::Posture rest = rest_of(m);
   const solver::Solution held = solver::solve(m, palm_on_other_shoulder(m), solver::SolverParams{});
   ASSERT_TRUE(held.accepted);
-  for (int k : weak_arm(m)) EXPECT_EQ(held.posture[k], rest[k]) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (int k : weak_arm(m)) EXPECT_EQ(held.posture[k], rest[k]) << m.dofs[solver::dof_at(k)].name;
   // The same problem with the reference as a handle: the left arm moves to
   // meet the hand (what the rule prevents).
   solver::SolverParams handles;
@@ -77,7 +77,7 @@ TEST(SolverReferences, TheHeadReadAsTargetStaysAtRest) {
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   ASSERT_TRUE(s.accepted);
   const skeleton::Posture rest = rest_of(m);
-  for (int k : dofs_of(m, {"neck", "head"})) EXPECT_EQ(s.posture[k], rest[k]) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (int k : dofs_of(m, {"neck", "head"})) EXPECT_EQ(s.posture[k], rest[k]) << m.dofs[solver::dof_at(k)].name;
 }
 
 TEST(SolverReferences, SubjectDofsAreTheSubjectsChains) {
@@ -94,13 +94,13 @@ TEST(SolverLeastEffort, ADofNoConstraintNeedsKeepsItsStart) {
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   // Everything but the right arm and the trunk (held upright first: it is
   // put back at rest, not kept bent) keeps its start.
-  std::vector<char> moved(static_cast<std::size_t>(m.dof_count()), 0);
+  skeleton::PerDof<char> moved(m.dofs.size(), 0);
   for (int k : dofs_of(m, {"clavicle_r", "shoulder_r", "elbow_r", "wrist_r", "belly", "waist", "thorax"})) {
-    moved[static_cast<std::size_t>(k)] = 1;
+    moved[solver::dof_at(k)] = 1;
   }
-  for (int k = 0; k < m.dof_count(); ++k) {
-    if (!moved[static_cast<std::size_t>(k)]) {
-      EXPECT_EQ(s.posture[k], p.start[k]) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (skeleton::DofId k : m.dofs.ids()) {
+    if (!moved[k]) {
+      EXPECT_EQ(s.posture[k.index], p.start[k.index]) << m.dofs[k].name;
     }
   }
 }
@@ -126,7 +126,7 @@ struct SettleCase {
   const solver::Problem p = palm_down_in_front(m);
   solver::Solution raw;
   std::vector<const solver::Constraint*> members;
-  const std::vector<char> axial = std::vector<char>(static_cast<std::size_t>(m.dof_count()), 0);
+  const std::vector<char> axial = std::vector<char>(m.dofs.size(), 0);
   const skeleton::Posture rest = skeleton::rest_posture(m);
   const solver::Comfort neutral = solver::neutral_comfort;
   solver::EffortContext context;

@@ -13,7 +13,7 @@ namespace zebc::testing {
 namespace {
 
 bool is_finger_dof(const skeleton::Model& m, int k) {
-  const std::string& name = m.dofs[static_cast<std::size_t>(k)].name;
+  const std::string& name = m.dofs[solver::dof_at(k)].name;
   for (const char* finger : {"index", "middle", "ring", "little", "thumb", "scaphoid"}) {
     if (name.rfind(finger, 0) == 0) return true;
   }
@@ -45,11 +45,11 @@ TEST(HandStages, FingersAimedInTheWorldFollowThePalm) {
   const auto staged = solver::stage_hands(m, p, whole(m, p), nullptr);
   ASSERT_TRUE(staged.has_value());
   EXPECT_EQ(staged->arm.constraints, (std::vector<int>{0, 1, 2}));
-  for (int k : staged->arm.dofs) EXPECT_FALSE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (int k : staged->arm.dofs) EXPECT_FALSE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
   ASSERT_EQ(staged->hands.size(), 1u);
   EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{3, 4, 5, 6}));
   ASSERT_FALSE(staged->hands[0].dofs.empty());
-  for (int k : staged->hands[0].dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (int k : staged->hands[0].dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
 
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   EXPECT_EQ(s.stats.subproblems, 2);  // the arm, then the right hand's fingers
@@ -110,7 +110,7 @@ TEST(HandStages, AFingertipPlacedOnTheBodyKeepsItsFingerWithTheArm) {
   ASSERT_EQ(staged->hands.size(), 1u);
   EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{5, 6}));  // the middle finger's
   for (int k : staged->hands[0].dofs) {
-    EXPECT_EQ(m.dofs[static_cast<std::size_t>(k)].name.rfind("middle", 0), 0u) << m.dofs[static_cast<std::size_t>(k)].name;
+    EXPECT_EQ(m.dofs[solver::dof_at(k)].name.rfind("middle", 0), 0u) << m.dofs[solver::dof_at(k)].name;
   }
 }
 
@@ -122,9 +122,9 @@ TEST(HandStages, AThumbPadOnTheIndexPadMovesTheHandOnly) {
       solver::place(m, site_id(m, "T_PAD(r)"), solver::Target::site_of(m, site_id(m, "I_PAD(r)")), "pinch");
   const std::vector<int> dofs = solver::constraint_dofs(m, c);
   ASSERT_FALSE(dofs.empty());
-  for (int k : dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[static_cast<std::size_t>(k)].name;
+  for (int k : dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
   EXPECT_TRUE(std::any_of(dofs.begin(), dofs.end(), [&](int k) {
-    return m.dofs[static_cast<std::size_t>(k)].name.rfind("index", 0) == 0;
+    return m.dofs[solver::dof_at(k)].name.rfind("index", 0) == 0;
   }));
 }
 

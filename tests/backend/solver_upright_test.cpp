@@ -12,7 +12,7 @@ double largest_trunk_angle(const skeleton::Model& m, const skeleton::Posture& q)
   for (const char* bone : {"belly", "waist", "thorax"}) {
     for (const char* dof : {"flexion", "bend", "rotation"}) {
       const auto k = m.dof_index.find(std::string(bone) + "." + dof);
-      if (k != m.dof_index.end()) largest = std::max(largest, std::abs(q[k->second]));
+      if (k != m.dof_index.end()) largest = std::max(largest, std::abs(q[k->second.index]));
     }
   }
   return largest;

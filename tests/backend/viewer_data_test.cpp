@@ -54,7 +54,7 @@ TEST(ViewerData, BoneOffsetsAndRotationTracksComposeToTheForwardKinematics) {
   const json v = view_of(output_of(json::array()), frames_of({skeleton::rest_posture(m), p}));
   const json& bones = v["skeleton"]["bones"];
   const json& sign = v["signs"][0];
-  ASSERT_EQ(bones.size(), static_cast<std::size_t>(m.bone_count()));
+  ASSERT_EQ(bones.size(), m.bone_name.size());
   kinematics::Data data(m);
   kinematics::forward_kinematics(m, data, p);
   // What the page does: each node at its parent's, moved by the offset
@@ -74,7 +74,8 @@ TEST(ViewerData, BoneOffsetsAndRotationTracksComposeToTheForwardKinematics) {
       at[i] = at[pi] + turn[pi] * vec(bones[i]["offset"]);
       turn[i] = turn[pi] * local;
     }
-    EXPECT_LT((at[i] - data.joint_position[i] * (m.unit_cm / 100.0)).norm(), 1e-4) << m.bone_name[i];
+    const skeleton::BoneId bone{static_cast<std::uint32_t>(i)};  // the page's bone i
+    EXPECT_LT((at[i] - data.joint_position[bone] * (m.unit_cm / 100.0)).norm(), 1e-4) << m.bone_name[bone];
   }
   EXPECT_EQ(sign["times"].size(), 2u);
   EXPECT_EQ(v["skeleton"]["parts"].size(), animation::body_parts(m).size());
@@ -103,9 +104,9 @@ TEST(ViewerData, FramesAreReadBackFromAJsonOutput) {
   EXPECT_THROW(viewer::animations_of_output(m, output), viewer::ViewError);  // no --frames
   json names = json::array(), angles = json::array();
   const skeleton::Posture p = random_posture(m, 3);
-  for (int d = 0; d < m.dof_count(); ++d) {
-    names.push_back(m.dof(skeleton::DofId(d)).name);
-    angles.push_back(p[d]);
+  for (zebc::skeleton::DofId d : m.dofs.ids()) {
+    names.push_back(m.dof(d).name);
+    angles.push_back(p[d.index]);
   }
   output["signs"][0]["animation"] = {{"fps", 25.0}, {"frame_time_s", 0.04}, {"dofs", names},
                                      {"frames", json::array({{{"time_s", 0.0}, {"angles", angles}}})}};

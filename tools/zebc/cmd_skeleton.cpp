@@ -32,9 +32,7 @@ void print_block(const Model& m, BlockId id, int depth, std::ostream& os) {
   if (b.terminal()) {
     line += ", bone";
     const auto bone = skeleton::find_bone(m, b.name);
-    for (int k = m.bone_dof_begin[bone->index]; k < m.bone_dof_end[bone->index]; ++k) {
-      line += fmt::format(" {}", m.dofs[static_cast<std::size_t>(k)].movement);
-    }
+    for (skeleton::DofId k : m.bone_dofs[*bone]) line += fmt::format(" {}", m.dofs[k].movement);
   }
   line += "]";
   if (b.entry.valid()) line += fmt::format(" entry {}", m.blocks[b.entry].name);
@@ -57,10 +55,10 @@ void print_text(const Model& m, const kinematics::Data& rest, std::ostream& os) 
                       d.min_deg, d.max_deg, d.summary);
   }
   os << "\nsites (rest pose, world units; +Y up, +Z forward, +X the signer's left):\n";
-  for (int s = 0; s < m.site_count(); ++s) {
-    const skeleton::Site& site = m.sites[static_cast<std::size_t>(s)];
-    os << fmt::format("  {:<12} {:<12} {}\n", site.name, m.bone_name[site.bone.index],
-                      vec(kinematics::site_position(m, rest, skeleton::SiteId(s))));
+  for (skeleton::SiteId s : m.sites.ids()) {
+    const skeleton::Site& site = m.sites[s];
+    os << fmt::format("  {:<12} {:<12} {}\n", site.name, m.bone_name[site.bone],
+                      vec(kinematics::site_position(m, rest, s)));
   }
   os << "\nrest pose proportions (cm; typical adult range):\n";
   for (const auto& meas : kinematics::measure_rest_pose(m)) {
@@ -108,12 +106,12 @@ json hands_json(const Model& m) {
 
 json bones_json(const Model& m, const kinematics::Data& rest) {
   json bones = json::array();
-  for (int i = 0; i < m.bone_count(); ++i) {
-    const auto b = static_cast<std::size_t>(i);
+  for (skeleton::BoneId b : m.bones()) {
     json dofs = json::array();
-    for (int k = m.bone_dof_begin[b]; k < m.bone_dof_end[b]; ++k) dofs.push_back(m.dofs[static_cast<std::size_t>(k)].name);
+    for (skeleton::DofId k : m.bone_dofs[b]) dofs.push_back(m.dofs[k].name);
+    const skeleton::BoneId parent = m.bone_parent[b];
     bones.push_back({{"name", m.bone_name[b]},
-                     {"parent", m.bone_parent[b] < 0 ? json(nullptr) : json(m.bone_name[static_cast<std::size_t>(m.bone_parent[b])])},
+                     {"parent", parent.valid() ? json(m.bone_name[parent]) : json(nullptr)},
                      {"length", m.bone_length[b]},
                      {"rest_position", vec_json(rest.joint_position[b])},
                      {"dofs", dofs}});
@@ -125,15 +123,15 @@ json bones_json(const Model& m, const kinematics::Data& rest) {
 void add_dofs_sites_measurements(const Model& m, const kinematics::Data& rest, json& out) {
   json dofs = json::array();
   for (const skeleton::Dof& d : m.dofs) {
-    dofs.push_back({{"name", d.name}, {"bone", m.bone_name[d.bone.index]}, {"axis", axis_name(d.axis)},
+    dofs.push_back({{"name", d.name}, {"bone", m.bone_name[d.bone]}, {"axis", axis_name(d.axis)},
                     {"sign", d.sign}, {"min", d.min_deg}, {"max", d.max_deg}, {"summary", d.summary}});
   }
   out["dofs"] = dofs;
   json sites = json::array();
-  for (int s = 0; s < m.site_count(); ++s) {
-    const skeleton::Site& site = m.sites[static_cast<std::size_t>(s)];
-    sites.push_back({{"name", site.name}, {"bone", m.bone_name[site.bone.index]},
-                     {"position", vec_json(kinematics::site_position(m, rest, skeleton::SiteId(s)))}});
+  for (skeleton::SiteId s : m.sites.ids()) {
+    const skeleton::Site& site = m.sites[s];
+    sites.push_back({{"name", site.name}, {"bone", m.bone_name[site.bone]},
+                     {"position", vec_json(kinematics::site_position(m, rest, s))}});
   }
   out["sites"] = sites;
   json measurements = json::array();

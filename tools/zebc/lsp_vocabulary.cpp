@@ -23,7 +23,7 @@ std::optional<skeleton::BoneId> vector_bone(const skeleton::Model& m, std::strin
 
 std::string bone_text(const skeleton::Model& m, BoneOf bone_of, const std::string& key) {
   const auto bone = bone_of(m, key);
-  return bone ? fmt::format("`{}`", m.bone_name[bone->index]) : "?";
+  return bone ? fmt::format("`{}`", m.bone_name[*bone]) : "?";
 }
 
 // "`@I_KN(h, 1..3)`: on `index_1_l` `index_2_l` `index_3_l` (l), ... (r)".
