@@ -6,6 +6,7 @@
 // expression (`@I_KN($h,2)`, `<0,0,0>`); one space after the commas of a
 // statement (`#wrench($h, small)`, `For $h = s, w`, `MACRO m($a, $b)`).
 #include "frontend/format/layout.h"
+#include "frontend/source/overloaded.h"
 
 #include <algorithm>
 #include <variant>
@@ -15,12 +16,6 @@
 namespace zebc::format {
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 class Layout {
  public:

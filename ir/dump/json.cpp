@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "frontend/source/overloaded.h"
 #include "frontend/source/stdlib_name.h"
 #include "ir/passes/names.h"
 
@@ -12,12 +13,6 @@ namespace zebc::ir {
 namespace {
 using nlohmann::json;
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 class Dumper {
  public:

@@ -5,17 +5,12 @@
 #include <optional>
 
 #include "ir/passes/expression_program.h"
+#include "frontend/source/overloaded.h"
 #include "ir/passes/expressions.h"
 
 namespace zebc::ir {
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 using Slot = std::optional<std::uint32_t>;  // nullopt: malformed
 

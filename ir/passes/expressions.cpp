@@ -4,16 +4,11 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "frontend/source/overloaded.h"
 #include "ir/passes/expression_program.h"
 
 namespace zebc::ir {
 namespace {
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 bool same_ref(const Sign& sign, ExprId a, ExprId b, int depth);
 

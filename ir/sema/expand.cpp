@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "ir/sema/lowerer.h"
+#include "frontend/source/overloaded.h"
 
 namespace zebc::sema {
 namespace {
@@ -15,12 +16,6 @@ namespace {
 // so loops that produce nothing (aliases only) are bounded too.
 constexpr std::size_t kStatementsPerConstraint = 10;
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace
 
