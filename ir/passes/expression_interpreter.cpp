@@ -123,41 +123,46 @@ Value step(const Instruction& in, const Value& a, const Value& b, const Value& c
   return v;
 }
 
-Value evaluate(const Program& p, const Leaves& leaves) {
+namespace {
+
+// The one walk over a program, for the value alone and for the value with
+// its Jacobian: `leaf(in)` reads a leaf's value, `after(in, v)` follows each
+// operation (its derivative, or nothing).
+template <class Leaf, class After>
+Value run(const Program& p, Leaf leaf, After after) {
   std::vector<Value>& v = slots(p.code.size());
   for (std::size_t i = 0; i < p.code.size(); ++i) {
     const Instruction& in = p.code[i];
     if (in.code == Code::Constant) {
       v[i] = p.constants[in.a];
     } else if (in.code == Code::Leaf) {
-      v[i].vector = leaves.value(in.a);
+      v[i].vector = leaf(in);
     } else {
       v[i] = step(in, v[in.a], v[in.b], v[in.c]);
+      after(in, v);
     }
   }
   return v[p.code.size() - 1];
 }
 
+}  // namespace
+
+Value evaluate(const Program& p, const Leaves& leaves) {
+  return run(
+      p, [&](const Instruction& in) { return leaves.value(in.a); }, [](const Instruction&, std::vector<Value>&) {});
+}
+
 Value evaluate(const Program& p, const Leaves& leaves, const std::vector<int>& cols, Eigen::Index dofs,
                Eigen::Matrix3Xd& jacobian) {
   const Registers regs(p.registers, dofs, jacobian);
-  std::vector<Value>& v = slots(p.code.size());
-  for (std::size_t i = 0; i < p.code.size(); ++i) {
-    const Instruction& in = p.code[i];
-    if (in.code == Code::Constant) {
-      v[i] = p.constants[in.a];
-    } else if (in.code == Code::Leaf) {
-      v[i].vector = leaves.value(in.a, regs[in.jacobian]);
-    } else {
-      v[i] = step(in, v[in.a], v[in.b], v[in.c]);
-      derive(p, in, v, cols, regs);
-    }
-  }
+  const Value value = run(
+      p, [&](const Instruction& in) { return leaves.value(in.a, regs[in.jacobian]); },
+      [&](const Instruction& in, std::vector<Value>& v) { derive(p, in, v, cols, regs); });
   // A constant: no derivative.
   if (p.code.size() == 1 && p.code[0].code == Code::Constant) {
     for (int k : cols) jacobian.col(k).setZero();
   }
-  return v[p.code.size() - 1];
+  return value;
 }
 
 }  // namespace zebc::ir
