@@ -27,6 +27,7 @@
 
 #include "frontend/sigml/non_manual.h"
 #include "frontend/source/index.h"
+#include "frontend/source/indexed_vector.h"
 #include "frontend/source/source_range.h"
 #include "ir/kinds.h"
 
@@ -65,6 +66,12 @@ struct BoneVectorRef {
 
 using ExprId = Index<struct ExprTag>;              // into Sign::exprs
 using ConstraintId = Index<struct ConstraintTag>;  // into Sign::constraints
+
+// A sign's tables, and what a pass keeps beside them: exprs[id], posture_of[constraint].
+template <class T>
+using PerExpr = IndexedVector<ExprTag, T>;
+template <class T>
+using PerConstraint = IndexedVector<ConstraintTag, T>;
 
 // A constant: a number, a length in skeleton units (size words already
 // converted: small 0.5, medium 1, large 2), a unit direction, a vector.
@@ -168,12 +175,12 @@ struct Sign {
   std::vector<DepBinding> deps;
   std::vector<KeyPosture> key_postures;  // key_postures.size() == transitions.size() + 1
   std::vector<Transition> transitions;   // transitions[i] joins key_postures[i] and [i+1]
-  std::vector<Constraint> constraints;
-  std::vector<Expr> exprs;
+  PerConstraint<Constraint> constraints;
+  PerExpr<Expr> exprs;
   std::optional<ImportedFrom> imported;  // a sign read from a `.sigml` file
 
-  const Expr& expr(ExprId id) const { return exprs[id.index]; }
-  const Constraint& constraint(ConstraintId id) const { return constraints[id.index]; }
+  const Expr& expr(ExprId id) const { return exprs[id]; }
+  const Constraint& constraint(ConstraintId id) const { return constraints[id]; }
 };
 
 struct Module {

@@ -43,9 +43,8 @@ Eigen::Vector3d bulge_at(const Model& model, const ir::Sign& sign, const ir::Arc
   c.kind = ir::ConstraintKind::Place;
   c.subject = arc.site;
   c.target = arc.bulge;
-  probe.constraints.push_back(c);
   ir::KeyPosture key;
-  key.constraints.push_back(ir::ConstraintId{static_cast<std::uint32_t>(probe.constraints.size() - 1)});
+  key.constraints.push_back(probe.constraints.push_back(c));
   const solver::IrProblem p = solver::problem_from_key_posture(model, probe, key);
   if (p.problem.constraints.empty()) return Eigen::Vector3d::Zero();  // unknown names: reported by the passes
   return p.problem.constraints[0].target.evaluate(model, data);

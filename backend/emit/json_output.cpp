@@ -37,7 +37,7 @@ std::optional<json> constant_value(const ir::Sign& sign, ir::ExprId id, int dept
     Eigen::Vector3d vec = Eigen::Vector3d::Zero();
   };
   std::function<std::optional<Value>(ir::ExprId, int)> eval = [&](ir::ExprId e, int d) -> std::optional<Value> {
-    if (!e.valid() || e.index >= sign.exprs.size() || d > 64) return std::nullopt;
+    if (!sign.exprs.contains(e) || d > 64) return std::nullopt;
     const ir::Expr& x = sign.expr(e);
     std::optional<Value> v = Value{};
     if (const auto* n = std::get_if<ir::ConstNumber>(&x.node)) {
@@ -185,7 +185,7 @@ class Writer {
     for (const ir::DepBinding& d : s.deps) {
       const std::optional<json> value = constant_value(s, d.value);
       std::string expression;
-      if (d.value.valid() && d.value.index < s.exprs.size()) expression = covered_text(c_.sources, s.expr(d.value).range);
+      if (s.exprs.contains(d.value)) expression = covered_text(c_.sources, s.expr(d.value).range);
       j["dependencies"].push_back({{"name", d.name},
                                    {"type", ir::type_name(d.type)},
                                    {"value", value ? *value : json(nullptr)},

@@ -14,7 +14,7 @@ std::string file_name(const SourceManager& sources, FileId f, const std::string&
 }
 
 bool known(const SourceManager& sources, const SourceRange& range) {
-  return range.valid() && range.file.index < sources.file_count();
+  return sources.files().contains(range.file);
 }
 
 }  // namespace

@@ -36,12 +36,19 @@
 #include <vector>
 
 #include "frontend/source/index.h"
+#include "frontend/source/indexed_vector.h"
 #include "frontend/source/source_range.h"
 
 namespace zebc::ast {
 
 using ExprId = Index<struct ExprTag>;  // into File::exprs
 using StmtId = Index<struct StmtTag>;  // into File::stmts
+
+// The file's tables, and what a stage keeps beside them (the parser's depth per expression).
+template <class T>
+using PerExpr = IndexedVector<ExprTag, T>;
+template <class T>
+using PerStmt = IndexedVector<StmtTag, T>;
 
 // ---------------------------------------------------------------- expressions
 
@@ -253,19 +260,13 @@ struct File {
   FileId file;
   SourceRange range;  // the whole file
   std::vector<Item> items;
-  std::vector<Expr> exprs;
-  std::vector<Stmt> stmts;
+  PerExpr<Expr> exprs;
+  PerStmt<Stmt> stmts;
 
-  const Expr& expr(ExprId id) const { return exprs[id.index]; }
-  const Stmt& stmt(StmtId id) const { return stmts[id.index]; }
-  ExprId add(Expr e) {
-    exprs.push_back(std::move(e));
-    return ExprId{static_cast<std::uint32_t>(exprs.size() - 1)};
-  }
-  StmtId add(Stmt s) {
-    stmts.push_back(std::move(s));
-    return StmtId{static_cast<std::uint32_t>(stmts.size() - 1)};
-  }
+  const Expr& expr(ExprId id) const { return exprs[id]; }
+  const Stmt& stmt(StmtId id) const { return stmts[id]; }
+  ExprId add(Expr e) { return exprs.push_back(std::move(e)); }
+  StmtId add(Stmt s) { return stmts.push_back(std::move(s)); }
 };
 
 // Node kind names as they appear in the JSON dump ("Place", "BoneVector", ...).

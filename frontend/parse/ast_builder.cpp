@@ -427,7 +427,7 @@ class Builder {
     depth_.push_back(static_cast<std::uint32_t>(depth));
     return id;
   }
-  std::size_t depth(ast::ExprId id) const { return depth_[id.index]; }
+  std::size_t depth(ast::ExprId id) const { return depth_[id]; }
   ast::ExprId error_expr(std::uint32_t at) { return add(r_.range(at, at), ast::ErrorExpr{}, 1); }
 
   // Guards recursive walkers downstream: an expression deeper than the limit
@@ -567,7 +567,7 @@ class Builder {
   Reporter& r_;
   std::size_t max_depth_;
   ast::File file_;
-  std::vector<std::uint32_t> depth_;  // per expression, parallel to file_.exprs
+  ast::PerExpr<std::uint32_t> depth_;  // per expression, parallel to file_.exprs
   bool reported_depth_ = false;
 };
 

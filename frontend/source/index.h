@@ -7,6 +7,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <functional>
 
 namespace zebc {
 
@@ -21,3 +22,9 @@ struct Index {
 };
 
 }  // namespace zebc
+
+// Ids key hash maps as they key ordered ones (a pass's memo by ExprId).
+template <class Tag>
+struct std::hash<zebc::Index<Tag>> {
+  std::size_t operator()(zebc::Index<Tag> id) const noexcept { return std::hash<std::uint32_t>{}(id.index); }
+};

@@ -34,8 +34,7 @@ FileId SourceManager::add_file(std::string name, std::string contents) {
   const std::string& c = f->contents;
   for (std::size_t i = 0; i < c.size(); ++i)
     if (c[i] == '\n') f->line_starts.push_back(static_cast<std::uint32_t>(i + 1));
-  files_.push_back(std::move(f));
-  return FileId{static_cast<std::uint32_t>(files_.size() - 1)};
+  return files_.push_back(std::move(f));
 }
 
 FileId SourceManager::add_translation(std::string name, std::string contents, std::vector<TextOrigin> origins) {
@@ -45,8 +44,8 @@ FileId SourceManager::add_translation(std::string name, std::string contents, st
 }
 
 std::optional<SourceRange> SourceManager::origin(SourceRange r) const {
-  if (!r.valid() || r.file.index >= files_.size()) return std::nullopt;
-  const std::vector<TextOrigin>& origins = files_[r.file.index]->origins;
+  if (!files_.contains(r.file)) return std::nullopt;
+  const std::vector<TextOrigin>& origins = files_[r.file]->origins;
   auto after = std::upper_bound(origins.begin(), origins.end(), r.begin,
                                 [](std::uint32_t at, const TextOrigin& o) { return at < o.begin; });
   if (after == origins.begin()) return std::nullopt;
@@ -86,9 +85,11 @@ LoadResult SourceManager::load_file(const std::string& path) {
 
 std::size_t SourceManager::file_count() const { return files_.size(); }
 
+IndexRange<FileTag> SourceManager::files() const { return files_.ids(); }
+
 const SourceManager::File& SourceManager::file(FileId id) const {
-  if (!id.valid() || id.index >= files_.size()) throw std::out_of_range("invalid FileId");
-  return *files_[id.index];
+  if (!files_.contains(id)) throw std::out_of_range("invalid FileId");
+  return *files_[id];
 }
 
 const std::string& SourceManager::name(FileId id) const { return file(id).name; }
@@ -99,7 +100,8 @@ const std::string& SourceManager::display_name(FileId id) const {
 }
 
 void SourceManager::set_display_name(FileId id, std::string name) {
-  files_.at(id.index)->display_name = std::move(name);
+  if (!files_.contains(id)) throw std::out_of_range("invalid FileId");
+  files_[id]->display_name = std::move(name);
 }
 
 std::string_view SourceManager::contents(FileId id) const { return file(id).contents; }

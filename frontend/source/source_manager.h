@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "frontend/source/indexed_vector.h"
 #include "frontend/source/source_range.h"
 
 namespace zebc {
@@ -67,6 +68,8 @@ class SourceManager {
   LoadResult load_file(const std::string& path);
 
   std::size_t file_count() const;
+  // Every registered file's id, in the order they were added.
+  IndexRange<FileTag> files() const;
   // The name the file was registered under: the path it was read from.
   const std::string& name(FileId file) const;
   // The name diagnostics print: `name` unless set_display_name gave another
@@ -86,7 +89,7 @@ class SourceManager {
  private:
   struct File;
   const File& file(FileId id) const;
-  std::vector<std::unique_ptr<File>> files_;
+  IndexedVector<FileTag, std::unique_ptr<File>> files_;
 };
 
 }  // namespace zebc

@@ -4,18 +4,13 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
+
+#include "frontend/source/index.h"
 
 namespace zebc {
 
 // A file registered with a SourceManager; an index into its file table.
-struct FileId {
-  std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
-
-  static constexpr FileId none() { return FileId{}; }
-  constexpr bool valid() const { return index != std::numeric_limits<std::uint32_t>::max(); }
-  friend constexpr bool operator==(FileId, FileId) = default;
-};
+using FileId = Index<struct FileTag>;
 
 // A half-open byte range [begin, end) in one file. An empty range (begin ==
 // end) is a point, e.g. where a missing token should be inserted.

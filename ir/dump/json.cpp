@@ -20,7 +20,7 @@ class Dumper {
       : sign_(sign), sources_(sources), options_(options), posture_of_(sign.constraints.size(), nullptr) {
     for (std::size_t k = sign.key_postures.size(); k-- > 0;)
       for (ConstraintId c : sign.key_postures[k].constraints)
-        if (c.index < posture_of_.size()) posture_of_[c.index] = k;
+        if (posture_of_.contains(c)) posture_of_[c] = k;
   }
 
   json sign() const {
@@ -35,7 +35,7 @@ class Dumper {
     s["transitions"] = json::array();
     for (std::size_t t = 0; t < sign_.transitions.size(); ++t) s["transitions"].push_back(transition(t));
     s["constraints"] = json::array();
-    for (std::size_t c = 0; c < sign_.constraints.size(); ++c) s["constraints"].push_back(constraint(c));
+    for (ConstraintId c : sign_.constraints.ids()) s["constraints"].push_back(constraint(c));
     return s;
   }
 
@@ -53,7 +53,7 @@ class Dumper {
   }
 
   json range(const SourceRange& r) const {
-    if (!r.valid() || r.file.index >= sources_.file_count()) return nullptr;
+    if (!sources_.files().contains(r.file)) return nullptr;
     LineColumn b = sources_.line_column(r.file, r.begin), e = sources_.line_column(r.file, r.end);
     return fmt::format("{}:{}:{}-{}:{}", file_name(r.file), b.line, b.column, e.line, e.column);
   }
@@ -84,7 +84,7 @@ class Dumper {
 
   // Depth is the expression's; the parser bounds it.
   json expr(ExprId e) const {
-    if (!e.valid() || e.index >= sign_.exprs.size()) return nullptr;
+    if (!sign_.exprs.contains(e)) return nullptr;
     const Expr& x = sign_.expr(e);
     json j = std::visit(
         Overloaded{
@@ -144,11 +144,11 @@ class Dumper {
             {"range", range(tr.range)}, {"arcs", arcs},                    {"kept", ids(tr.kept)}};
   }
 
-  json constraint(std::size_t index) const {
-    const Constraint& c = sign_.constraints[index];
+  json constraint(ConstraintId at) const {
+    const Constraint& c = sign_.constraint(at);
     json j;
-    j["id"] = index;
-    j["key_posture"] = posture_of_[index];
+    j["id"] = at.index;
+    j["key_posture"] = posture_of_[at];
     j["kind"] = kind_name(c.kind);
     j["scope"] = scope_name(c.scope);
     j["subject"] = std::visit(Overloaded{[](const SiteRef& s) { return json{{"site", site(s)}}; },
@@ -168,7 +168,7 @@ class Dumper {
   const Sign& sign_;
   const SourceManager& sources_;
   const DumpOptions& options_;
-  std::vector<json> posture_of_;  // constraint index -> the key posture listing it (the first), or null
+  PerConstraint<json> posture_of_;  // the key posture listing each constraint (the first), or null
 };
 }  // namespace
 

@@ -84,7 +84,7 @@ std::vector<diag::Diagnostic> find_conflicts(const Sign& sign) {
     // Constraints of this key posture by subject, in posture order.
     std::map<std::string, std::vector<ConstraintId>> by_subject;
     for (ConstraintId id : sign.key_postures[k].constraints) {
-      if (id.index >= sign.constraints.size()) continue;
+      if (!sign.constraints.contains(id)) continue;
       const Constraint& c = sign.constraint(id);
       if (c.scope == Scope::Kept) continue;
       by_subject[subject_key(c.subject)].push_back(id);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -17,18 +18,21 @@
 namespace zebc::ir {
 namespace {
 
-constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+// A constraint's position in its key posture's list (before reordering):
+// the graph's nodes, dense where constraint ids are not.
+using Position = Index<struct PositionTag>;
+template <class T>
+using PerPosition = IndexedVector<PositionTag, T>;
 
-// One key posture's graph, with constraints addressed by their position in
-// the posture's list (before reordering).
+// One key posture's graph, with constraints addressed by their position.
 struct PostureGraph {
-  std::vector<ConstraintId> ids;
-  std::unordered_map<std::uint32_t, std::size_t> position;  // constraint index -> position
-  std::map<std::string, std::size_t> determiner;            // value read -> position of C2
-  // position -> positions it depends on, distinct, sorted; and for each, the
+  PerPosition<ConstraintId> ids;
+  std::unordered_map<ConstraintId, Position> position;
+  std::map<std::string, Position> determiner;  // value read -> position of C2
+  // The positions each depends on, distinct, sorted; and for each, the
   // value read (for the cycle's notes; "" for a TargetOf already there).
-  std::vector<std::vector<std::size_t>> reads;
-  std::vector<std::map<std::size_t, std::string>> read_what;
+  PerPosition<std::vector<Position>> reads;
+  PerPosition<std::map<Position, std::string>> read_what;
 };
 
 // The value a node reads, as a key of PostureGraph::determiner.
@@ -41,53 +45,50 @@ std::optional<std::string> read_key(const Expr& e) {
 PostureGraph build_graph(const Sign& sign, const KeyPosture& kp) {
   PostureGraph g;
   for (ConstraintId id : kp.constraints)
-    if (id.index < sign.constraints.size() && !g.position.count(id.index)) {
-      g.position[id.index] = g.ids.size();
-      g.ids.push_back(id);
-    }
-  for (std::size_t p = 0; p < g.ids.size(); ++p) {
+    if (sign.constraints.contains(id) && !g.position.count(id)) g.position[id] = g.ids.push_back(id);
+  for (Position p : g.ids.ids()) {
     const Constraint& c = sign.constraint(g.ids[p]);
     if (c.kind == ConstraintKind::OrientPerp) continue;
     g.determiner.emplace(subject_key(c.subject), p);  // emplace keeps the first
   }
-  g.reads.resize(g.ids.size());
-  g.read_what.resize(g.ids.size());
-  for (std::size_t p = 0; p < g.ids.size(); ++p) {
+  g.reads.assign(g.ids.size(), {});
+  g.read_what.assign(g.ids.size(), {});
+  for (Position p : g.ids.ids()) {
     const Constraint& c = sign.constraint(g.ids[p]);
     auto& what = g.read_what[p];
     for_each_node(sign, c.target, [&](ExprId, const Expr& e) {
       if (auto key = read_key(e)) {
         if (auto it = g.determiner.find(*key); it != g.determiner.end()) what.emplace(it->second, *key);
       } else if (auto* t = std::get_if<TargetOf>(&e.node)) {
-        if (auto it = g.position.find(t->constraint.index); it != g.position.end()) what.emplace(it->second, "");
+        if (auto it = g.position.find(t->constraint); it != g.position.end()) what.emplace(it->second, "");
       }
     });
     // An earlier run's dependencies (a folded orientation leaves no node).
     for (ConstraintId d : c.depends_on)
-      if (auto it = g.position.find(d.index); it != g.position.end()) what.emplace(it->second, "");
+      if (auto it = g.position.find(d); it != g.position.end()) what.emplace(it->second, "");
     for (const auto& [q, key] : what) g.reads[p].push_back(q);
   }
   return g;
 }
 
 // Kahn's algorithm from the nodes of out-degree 0; ties by position.
-std::vector<std::size_t> topological_order(const PostureGraph& g) {
-  std::size_t n = g.ids.size();
-  std::vector<std::size_t> pending(n);
-  std::vector<std::vector<std::size_t>> readers(n);
-  for (std::size_t p = 0; p < n; ++p) {
+std::vector<Position> topological_order(const PostureGraph& g) {
+  const std::size_t n = g.ids.size();
+  PerPosition<std::size_t> pending(n);
+  PerPosition<std::vector<Position>> readers(n);
+  for (Position p : g.ids.ids()) {
     pending[p] = g.reads[p].size();
-    for (std::size_t q : g.reads[p]) readers[q].push_back(p);
+    for (Position q : g.reads[p]) readers[q].push_back(p);
   }
-  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
-  for (std::size_t p = 0; p < n; ++p)
+  std::priority_queue<Position, std::vector<Position>, std::greater<>> ready;
+  for (Position p : g.ids.ids())
     if (pending[p] == 0) ready.push(p);
-  std::vector<std::size_t> order;
+  std::vector<Position> order;
   while (!ready.empty()) {
-    std::size_t p = ready.top();
+    Position p = ready.top();
     ready.pop();
     order.push_back(p);
-    for (std::size_t r : readers[p])
+    for (Position r : readers[p])
       if (--pending[r] == 0) ready.push(r);
   }
   return order;
@@ -97,19 +98,20 @@ std::vector<std::size_t> topological_order(const PostureGraph& g) {
 // (Tarjan's algorithm, iterative: a generated chain may be long). Returns the
 // cycles: components of several nodes, or of one node that reads itself;
 // each sorted by position, the list sorted by first position.
-std::vector<std::vector<std::size_t>> find_cycles(const PostureGraph& g, const std::vector<bool>& ordered) {
-  std::size_t n = g.ids.size();
-  std::vector<std::size_t> index(n, kNone), low(n, 0);
-  std::vector<bool> on_stack(n, false);
-  std::vector<std::size_t> stack;
-  std::vector<std::vector<std::size_t>> cycles;
+std::vector<std::vector<Position>> find_cycles(const PostureGraph& g, const PerPosition<bool>& ordered) {
+  constexpr std::size_t kUnvisited = std::numeric_limits<std::size_t>::max();
+  const std::size_t n = g.ids.size();
+  PerPosition<std::size_t> index(n, kUnvisited), low(n, 0);
+  PerPosition<bool> on_stack(n, false);
+  std::vector<Position> stack;
+  std::vector<std::vector<Position>> cycles;
   std::size_t counter = 0;
   struct Frame {
-    std::size_t node;
+    Position node;
     std::size_t next_edge;
   };
-  for (std::size_t root = 0; root < n; ++root) {
-    if (ordered[root] || index[root] != kNone) continue;
+  for (Position root : g.ids.ids()) {
+    if (ordered[root] || index[root] != kUnvisited) continue;
     std::vector<Frame> frames{{root, 0}};
     index[root] = low[root] = counter++;
     stack.push_back(root);
@@ -118,9 +120,9 @@ std::vector<std::vector<std::size_t>> find_cycles(const PostureGraph& g, const s
       Frame& f = frames.back();
       const auto& edges = g.reads[f.node];
       if (f.next_edge < edges.size()) {
-        std::size_t w = edges[f.next_edge++];
+        Position w = edges[f.next_edge++];
         if (ordered[w]) continue;
-        if (index[w] == kNone) {
+        if (index[w] == kUnvisited) {
           index[w] = low[w] = counter++;
           stack.push_back(w);
           on_stack[w] = true;
@@ -130,12 +132,12 @@ std::vector<std::vector<std::size_t>> find_cycles(const PostureGraph& g, const s
         }
         continue;
       }
-      std::size_t v = f.node;
+      Position v = f.node;
       frames.pop_back();
       if (!frames.empty()) low[frames.back().node] = std::min(low[frames.back().node], low[v]);
       if (low[v] != index[v]) continue;
-      std::vector<std::size_t> component;
-      std::size_t w;
+      std::vector<Position> component;
+      Position w;
       do {
         w = stack.back();
         stack.pop_back();
@@ -154,8 +156,8 @@ std::vector<std::vector<std::size_t>> find_cycles(const PostureGraph& g, const s
 }
 
 diag::Diagnostic report_cycle(const Sign& sign, std::size_t k, const PostureGraph& g,
-                              const std::vector<std::size_t>& members) {
-  std::set<std::size_t> in_cycle(members.begin(), members.end());
+                              const std::vector<Position>& members) {
+  std::set<Position> in_cycle(members.begin(), members.end());
   std::string list;
   constexpr std::size_t kNamed = 5;
   for (std::size_t i = 0; i < members.size() && i < kNamed; ++i)
@@ -165,7 +167,7 @@ diag::Diagnostic report_cycle(const Sign& sign, std::size_t k, const PostureGrap
   const auto at = first.range.valid() ? std::optional<SourceRange>(first.range) : std::nullopt;
   auto d = members.size() == 1 ? diag::msg::CycleThroughItself(at, posture_label(sign, k), list)
                                : diag::msg::CycleBetween(at, posture_label(sign, k), members.size(), list);
-  for (std::size_t p : members) {
+  for (Position p : members) {
     const Constraint& c = sign.constraint(g.ids[p]);
     std::string reads;
     for (const auto& [q, key] : g.read_what[p]) {
@@ -188,17 +190,17 @@ class Substitution {
  public:
   Substitution(Sign& sign, const PostureGraph& g) : sign_(sign), g_(g), live_(g.ids.size(), false) {}
 
-  void run(std::size_t p) {
-    Constraint& c = sign_.constraints[g_.ids[p].index];
+  void run(Position p) {
+    Constraint& c = sign_.constraints[g_.ids[p]];
     c.target = rewrite(c.target);
     c.depends_on.clear();
-    for (std::size_t q : g_.reads[p]) c.depends_on.push_back(g_.ids[q]);
+    for (Position q : g_.reads[p]) c.depends_on.push_back(g_.ids[q]);
     std::sort(c.depends_on.begin(), c.depends_on.end());
     bool live = false;
     for_each_node(sign_, c.target, [&](ExprId, const Expr& e) {
       if (read_key(e)) live = true;
       if (auto* t = std::get_if<TargetOf>(&e.node))
-        if (auto it = g_.position.find(t->constraint.index); it == g_.position.end() || live_[it->second])
+        if (auto it = g_.position.find(t->constraint); it == g_.position.end() || live_[it->second])
           live = true;
     });
     live_[p] = live;
@@ -206,10 +208,10 @@ class Substitution {
   }
 
   // A constraint in or behind a cycle: no substitution, reads stay live.
-  void leave(std::size_t p) {
-    Constraint& c = sign_.constraints[g_.ids[p].index];
+  void leave(Position p) {
+    Constraint& c = sign_.constraints[g_.ids[p]];
     c.depends_on.clear();
-    for (std::size_t q : g_.reads[p]) c.depends_on.push_back(g_.ids[q]);
+    for (Position q : g_.reads[p]) c.depends_on.push_back(g_.ids[q]);
     std::sort(c.depends_on.begin(), c.depends_on.end());
     bool live = false;
     for_each_node(sign_, c.target, [&](ExprId, const Expr& e) {
@@ -233,30 +235,30 @@ class Substitution {
   }
 
   ExprId rewrite(ExprId id) {
-    if (!valid_expr(sign_, id)) return id;
-    if (auto it = memo_.find(id.index); it != memo_.end()) return it->second;
+    if (!sign_.exprs.contains(id)) return id;
+    if (auto it = memo_.find(id); it != memo_.end()) return it->second;
     Expr e = sign_.expr(id);  // a copy: add_expr may reallocate
     ExprId result = id;
     if (auto key = read_key(e)) {
-      if (auto sub = substitute(e, *key)) result = add_expr(sign_, std::move(*sub));
+      if (auto sub = substitute(e, *key)) result = sign_.exprs.push_back(std::move(*sub));
     } else if (auto* v = std::get_if<VectorOf>(&e.node)) {
       VectorOf n{rewrite(v->x), rewrite(v->y), rewrite(v->z)};
-      if (!(n.x == v->x && n.y == v->y && n.z == v->z)) result = add_expr(sign_, {e.type, n, e.range});
+      if (!(n.x == v->x && n.y == v->y && n.z == v->z)) result = sign_.exprs.push_back({e.type, n, e.range});
     } else if (auto* s = std::get_if<Scaled>(&e.node)) {
       Scaled n{rewrite(s->vector), rewrite(s->length)};
-      if (!(n.vector == s->vector && n.length == s->length)) result = add_expr(sign_, {e.type, n, e.range});
+      if (!(n.vector == s->vector && n.length == s->length)) result = sign_.exprs.push_back({e.type, n, e.range});
     } else if (auto* a = std::get_if<Arith>(&e.node)) {
       Arith n{a->op, rewrite(a->lhs), a->op == Op::Neg ? a->rhs : rewrite(a->rhs)};
-      if (!(n.lhs == a->lhs && n.rhs == a->rhs)) result = add_expr(sign_, {e.type, n, e.range});
+      if (!(n.lhs == a->lhs && n.rhs == a->rhs)) result = sign_.exprs.push_back({e.type, n, e.range});
     }
-    memo_[id.index] = result;
+    memo_[id] = result;
     return result;
   }
 
   Sign& sign_;
   const PostureGraph& g_;
-  std::vector<bool> live_;
-  std::unordered_map<std::uint32_t, ExprId> memo_;
+  PerPosition<bool> live_;
+  std::unordered_map<ExprId, ExprId> memo_;
 };
 
 }  // namespace
@@ -265,18 +267,18 @@ std::vector<diag::Diagnostic> order_constraints(Sign& sign) {
   std::vector<diag::Diagnostic> out;
   for (std::size_t k = 0; k < sign.key_postures.size(); ++k) {
     PostureGraph g = build_graph(sign, sign.key_postures[k]);
-    std::vector<std::size_t> order = topological_order(g);
-    std::vector<bool> ordered(g.ids.size(), false);
-    for (std::size_t p : order) ordered[p] = true;
+    std::vector<Position> order = topological_order(g);
+    PerPosition<bool> ordered(g.ids.size(), false);
+    for (Position p : order) ordered[p] = true;
     for (const auto& cycle : find_cycles(g, ordered)) out.push_back(report_cycle(sign, k, g, cycle));
 
     Substitution substitution(sign, g);
     std::vector<ConstraintId> result;
-    for (std::size_t p : order) {
+    for (Position p : order) {
       substitution.run(p);
       result.push_back(g.ids[p]);
     }
-    for (std::size_t p = 0; p < g.ids.size(); ++p) {
+    for (Position p : g.ids.ids()) {
       if (ordered[p]) continue;
       substitution.leave(p);
       result.push_back(g.ids[p]);

@@ -30,7 +30,7 @@ class Compiler {
  private:
   // Emits the tree of `id`, operands first; its value's slot.
   Slot emit(ExprId id, int depth) {
-    if (!valid_expr(sign_, id) || depth > kMaxExpressionDepth) return std::nullopt;
+    if (!sign_.exprs.contains(id) || depth > kMaxExpressionDepth) return std::nullopt;
     const Expr& e = sign_.expr(id);
     Slot s = std::visit(Overloaded{
                             [&](const ConstNumber& n) { return constant(true, Value{n.value, {}}); },
@@ -53,7 +53,7 @@ class Compiler {
 
   Slot target_of(ExprId id, const TargetOf& t, int depth) {
     if (reading_ == Reading::Constant) return leaf(id);  // reads another target: no constant
-    if (!t.constraint.valid() || t.constraint.index >= sign_.constraints.size()) return std::nullopt;
+    if (!sign_.constraints.contains(t.constraint)) return std::nullopt;
     return emit(sign_.constraint(t.constraint).target, depth + 1);
   }
 
@@ -116,19 +116,19 @@ class Compiler {
   // Appends an operation on `arity` operands; executed now when they are
   // all constants, which are then the last instructions (each constant
   // subtree folded to one), replaced by its value.
-  Slot push(const Instruction& in, int arity) {
+  Slot push(const Instruction& in, std::size_t arity) {
     const std::uint32_t ops[3] = {in.a, in.b, in.c};
-    for (int i = 0; i < arity; ++i) {
+    for (std::size_t i = 0; i < arity; ++i) {
       if (program_.code[ops[i]].code != Code::Constant) return append(in);
     }
     const Value none;
     const Value* v[3] = {&none, &none, &none};
-    for (int i = 0; i < arity; ++i) v[i] = &program_.constants[program_.code[ops[i]].a];
+    for (std::size_t i = 0; i < arity; ++i) v[i] = &program_.constants[program_.code[ops[i]].a];
     if (in.code == Code::Scaled && !normalised(Vec3{v[0]->vector.x(), v[0]->vector.y(), v[0]->vector.z()}))
       program_.defined = false;
     const Value folded = step(in, *v[0], *v[1], *v[2]);
-    program_.code.resize(program_.code.size() - static_cast<std::size_t>(arity));
-    program_.constants.resize(program_.constants.size() - static_cast<std::size_t>(arity));
+    program_.code.resize(program_.code.size() - arity);
+    program_.constants.resize(program_.constants.size() - arity);
     return constant(in.number, folded);
   }
 
@@ -143,7 +143,7 @@ class Compiler {
     auto give = [&](std::uint32_t s, std::uint16_t reg, std::uint16_t above) {
       program_.code[s].jacobian = reg;
       next[s] = above;
-      program_.registers = std::max<int>(program_.registers, above);
+      program_.registers = std::max(program_.registers, above);
     };
     for (std::size_t i = program_.code.size(); i-- > 0;) {
       const Instruction& in = program_.code[i];

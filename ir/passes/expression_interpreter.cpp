@@ -19,11 +19,11 @@ std::vector<Value>& slots(std::size_t n) {
 // per-thread scratch of the same size.
 class Registers {
  public:
-  Registers(int count, Eigen::Index dofs, Eigen::Matrix3Xd& out) : out_(out) {
+  Registers(std::uint16_t count, Eigen::Index dofs, Eigen::Matrix3Xd& out) : out_(out) {
     thread_local std::vector<Eigen::Matrix3Xd> pool;
-    if (pool.size() < static_cast<std::size_t>(count)) pool.resize(static_cast<std::size_t>(count));
-    for (int r = 1; r < count; ++r) {
-      if (pool[static_cast<std::size_t>(r)].cols() != dofs) pool[static_cast<std::size_t>(r)].setZero(3, dofs);
+    if (pool.size() < count) pool.resize(count);
+    for (std::uint16_t r = 1; r < count; ++r) {
+      if (pool[r].cols() != dofs) pool[r].setZero(3, dofs);
     }
     if (out.cols() != dofs) out.setZero(3, dofs);
     pool_ = &pool;

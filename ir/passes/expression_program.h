@@ -73,7 +73,7 @@ struct Program {
   std::vector<Instruction> code;
   std::vector<Value> constants;
   std::vector<ExprId> leaves;  // the SiteValue or BoneVectorValue node each Leaf reads, in order
-  int registers = 1;           // Jacobians the interpreter needs at once
+  std::uint16_t registers = 1;  // Jacobians the interpreter needs at once (Instruction::jacobian < registers)
   // False for an invalid id, nesting past kMaxExpressionDepth, or operands
   // an operator does not take (`leaves` then holds those read before); with
   // Reading::Constant, also for an expression that reads anything.

@@ -41,7 +41,7 @@ bool same_node(const Sign& sign, const Expr& x, const Expr& y, int depth) {
 
 bool same_ref(const Sign& sign, ExprId a, ExprId b, int depth) {
   if (a == b) return true;
-  if (!valid_expr(sign, a) || !valid_expr(sign, b)) return false;
+  if (!sign.exprs.contains(a) || !sign.exprs.contains(b)) return false;
   // Expression trees from sema are shallow; a bound keeps a pathological
   // input from exhausting the stack (deeper trees compare as different).
   if (depth > 512) return false;
@@ -57,8 +57,6 @@ bool same_ref(const Sign& sign, ExprId a, ExprId b, int depth) {
 }
 }  // namespace
 
-bool valid_expr(const Sign& sign, ExprId id) { return id.valid() && id.index < sign.exprs.size(); }
-
 std::vector<ExprId> children(const Expr& expr) {
   return std::visit(Overloaded{
                         [](const VectorOf& v) { return std::vector<ExprId>{v.x, v.y, v.z}; },
@@ -73,12 +71,12 @@ std::vector<ExprId> children(const Expr& expr) {
 }
 
 void for_each_node(const Sign& sign, ExprId root, const std::function<void(ExprId, const Expr&)>& visit) {
-  std::unordered_set<std::uint32_t> seen;
+  std::unordered_set<ExprId> seen;
   std::vector<ExprId> stack{root};
   while (!stack.empty()) {
     ExprId id = stack.back();
     stack.pop_back();
-    if (!valid_expr(sign, id) || !seen.insert(id.index).second) continue;
+    if (!sign.exprs.contains(id) || !seen.insert(id).second) continue;
     const Expr& e = sign.expr(id);
     visit(id, e);
     auto kids = children(e);
@@ -89,7 +87,7 @@ void for_each_node(const Sign& sign, ExprId root, const std::function<void(ExprI
 std::optional<ConstantValue> fold_constant(const Sign& sign, ExprId id) {
   // The passes ask about every node: a leaf is answered as its program
   // would be, without compiling one (a constant is its value, a read none).
-  if (!valid_expr(sign, id)) return std::nullopt;
+  if (!sign.exprs.contains(id)) return std::nullopt;
   const ExprNode& node = sign.expr(id).node;
   if (const auto* n = std::get_if<ConstNumber>(&node)) return ConstantValue(n->value);
   if (const auto* v = std::get_if<ConstVector>(&node)) return ConstantValue(v->value);
@@ -130,10 +128,5 @@ bool nearly_equal(const Vec3& a, const Vec3& b) {
 }
 
 bool same_expression(const Sign& sign, ExprId a, ExprId b) { return same_ref(sign, a, b, 0); }
-
-ExprId add_expr(Sign& sign, Expr expr) {
-  sign.exprs.push_back(std::move(expr));
-  return ExprId{static_cast<std::uint32_t>(sign.exprs.size() - 1)};
-}
 
 }  // namespace zebc::ir

@@ -13,9 +13,6 @@
 
 namespace zebc::ir {
 
-// An expression's id is usable in this sign (semantic analysis after an
-// error may leave holes; the passes skip them rather than crash).
-bool valid_expr(const Sign& sign, ExprId id);
 
 // The direct sub-expressions of a node, in order (x, y, z; vector, length;
 // lhs, rhs).
@@ -51,8 +48,5 @@ bool nearly_equal(const Vec3& a, const Vec3& b);
 // otherwise the same node kind reading the same things with equal children.
 // Source ranges and types are ignored.
 bool same_expression(const Sign& sign, ExprId a, ExprId b);
-
-// Appends a node to the sign's expression array and returns its id.
-ExprId add_expr(Sign& sign, Expr expr);
 
 }  // namespace zebc::ir

@@ -18,12 +18,12 @@ std::vector<diag::Diagnostic> propagate_keeps(Sign& sign) {
     // What key posture k+1 constrains itself, and what it already keeps
     // (from an earlier run of this pass).
     std::set<std::string> replaced;
-    std::set<std::uint32_t> already_kept;
+    std::set<ConstraintId> already_kept;
     for (ConstraintId id : sign.key_postures[k + 1].constraints) {
-      if (id.index >= sign.constraints.size()) continue;
+      if (!sign.constraints.contains(id)) continue;
       const Constraint& c = sign.constraint(id);
       if (c.scope == Scope::Kept) {
-        already_kept.insert(c.origin.index);
+        already_kept.insert(c.origin);
         continue;
       }
       replaced.insert(subject_key(c.subject));
@@ -33,19 +33,18 @@ std::vector<diag::Diagnostic> propagate_keeps(Sign& sign) {
     // Index loop: push_back below may reallocate sign.constraints.
     const std::vector<ConstraintId> here = sign.key_postures[k].constraints;
     for (ConstraintId id : here) {
-      if (id.index >= sign.constraints.size()) continue;
+      if (!sign.constraints.contains(id)) continue;
       if (sign.constraint(id).scope != Scope::Keep) continue;
       if (replaced.count(subject_key(sign.constraint(id).subject))) continue;
       if (k < sign.transitions.size() && !listed(sign.transitions[k].kept, id))
         sign.transitions[k].kept.push_back(id);
-      if (already_kept.count(id.index)) continue;
+      if (already_kept.count(id)) continue;
       Constraint copy = sign.constraint(id);
       copy.scope = Scope::Kept;
       copy.origin = id;
       copy.depends_on.clear();
       copy.live = false;
-      sign.constraints.push_back(std::move(copy));
-      copies.push_back(ConstraintId{static_cast<std::uint32_t>(sign.constraints.size() - 1)});
+      copies.push_back(sign.constraints.push_back(std::move(copy)));
     }
     auto& next = sign.key_postures[k + 1].constraints;
     next.insert(next.begin(), copies.begin(), copies.end());

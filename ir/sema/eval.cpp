@@ -52,8 +52,7 @@ const char* op_verb(ast::BinaryOp op) {
 // ------------------------------------------------------------ construction
 
 ir::ExprId Lowerer::add(Type type, ir::ExprNode node, SourceRange range) {
-  sign_.exprs.push_back(ir::Expr{type, std::move(node), range});
-  return ir::ExprId{static_cast<std::uint32_t>(sign_.exprs.size() - 1)};
+  return sign_.exprs.push_back(ir::Expr{type, std::move(node), range});
 }
 
 // Folded by the IR's constant folding, that is by the expression
@@ -61,18 +60,18 @@ ir::ExprId Lowerer::add(Type type, ir::ExprNode node, SourceRange range) {
 // arithmetic is the solver's, written once.
 ir::ExprId Lowerer::add_folded(Type type, ir::ExprNode node, SourceRange range) {
   const ir::ExprId id = add(type, std::move(node), range);
-  for (ir::ExprId c : ir::children(sign_.exprs[id.index])) {
+  for (ir::ExprId c : ir::children(sign_.exprs[id])) {
     if (!as_number(c) && !as_vector(c)) return id;
   }
   if (auto v = ir::fold_constant(sign_, id)) {
-    if (const double* n = std::get_if<double>(&*v)) sign_.exprs[id.index].node = ir::ConstNumber{*n};
-    else sign_.exprs[id.index].node = ir::ConstVector{std::get<ir::Vec3>(*v)};
+    if (const double* n = std::get_if<double>(&*v)) sign_.exprs[id].node = ir::ConstNumber{*n};
+    else sign_.exprs[id].node = ir::ConstVector{std::get<ir::Vec3>(*v)};
   }
   return id;
 }
 
 ir::ExprId Lowerer::copy(ir::ExprId id) {
-  ir::Expr e = sign_.exprs[id.index];
+  ir::Expr e = sign_.exprs[id];
   std::visit(
       [&](auto& n) {
         using N = std::decay_t<decltype(n)>;
@@ -100,10 +99,10 @@ Value Lowerer::fresh(const Value& v, SourceRange at) {
 }
 
 const ir::ConstNumber* Lowerer::as_number(ir::ExprId id) const {
-  return std::get_if<ir::ConstNumber>(&sign_.exprs[id.index].node);
+  return std::get_if<ir::ConstNumber>(&sign_.exprs[id].node);
 }
 const ir::ConstVector* Lowerer::as_vector(ir::ExprId id) const {
-  return std::get_if<ir::ConstVector>(&sign_.exprs[id.index].node);
+  return std::get_if<ir::ConstVector>(&sign_.exprs[id].node);
 }
 
 // ------------------------------------------------------------ scope
@@ -165,7 +164,7 @@ std::optional<Value> Lowerer::coerce(Value v, Type expected, const std::string& 
   Type found = v.type;
   auto retag = [&](Type t) {
     v.type = t;
-    if (v.expr.valid()) sign_.exprs[v.expr.index].type = t;
+    if (v.expr.valid()) sign_.exprs[v.expr].type = t;
     return v;
   };
   if (found == expected) return v;
@@ -179,7 +178,7 @@ std::optional<Value> Lowerer::coerce(Value v, Type expected, const std::string& 
         report(diag::msg::ZeroVectorDirection(v.range, what));
         return std::nullopt;
       }
-      auto& value = std::get<ir::ConstVector>(sign_.exprs[v.expr.index].node).value;
+      auto& value = std::get<ir::ConstVector>(sign_.exprs[v.expr].node).value;
       for (double& x : value) x /= n;
     }
     return retag(Type::Direction);

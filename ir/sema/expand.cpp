@@ -54,7 +54,7 @@ void Lowerer::add_constraint(ir::ConstraintKind kind, ir::Scope scope, Value sub
   ir::Constraint c;
   c.kind = kind;
   c.scope = scope;
-  const ir::ExprNode& node = sign_.exprs[subject.expr.index].node;
+  const ir::ExprNode& node = sign_.exprs[subject.expr].node;
   if (const auto* s = std::get_if<ir::SiteValue>(&node)) c.subject = s->site;
   else c.subject = std::get<ir::BoneVectorValue>(node).vector;
   c.target = target.expr;
@@ -117,7 +117,7 @@ void Lowerer::expand_stmt(ast::StmtId id, ir::Scope scope) {
             if (bulge) bulge = coerce(*bulge, ir::Type::Vector, diag::msg::BulgeOfArc());
             if (!site || !bulge) return;
             ir::Arc arc;
-            arc.site = std::get<ir::SiteValue>(sign_.exprs[site->expr.index].node).site;
+            arc.site = std::get<ir::SiteValue>(sign_.exprs[site->expr].node).site;
             arc.bulge = bulge->expr;
             arc.range = at;
             transition_->arcs.push_back(std::move(arc));

@@ -142,7 +142,8 @@ static void attach_origins(ir::Module& module, const sigml::ImportedFile& import
   for (ir::Sign& sign : module.signs) {
     const auto after = std::upper_bound(starts.begin(), starts.end(), sign.range.begin);
     if (after == starts.begin()) continue;
-    const sigml::ImportedSign& from = *written[static_cast<std::size_t>(after - starts.begin() - 1)];
+    // written and starts are parallel: the sign starting last before this one's range.
+    const sigml::ImportedSign& from = **std::next(written.begin(), std::prev(after) - starts.begin());
     sign.imported = ir::ImportedFrom{from.range, from.gloss, from.non_manual, from.missing};
   }
 }

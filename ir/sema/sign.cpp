@@ -209,9 +209,9 @@ std::optional<ir::Sign> Lowerer::lower_sequence(const ast::File& file, const ast
 // the DEPs (evaluation leaves the values of variables and aliases behind),
 // renumbered in order of first use.
 void Lowerer::compact() {
-  std::vector<ir::Expr> kept;
+  ir::PerExpr<ir::Expr> kept;
   std::function<ir::ExprId(ir::ExprId)> move = [&](ir::ExprId id) -> ir::ExprId {
-    ir::Expr e = sign_.exprs[id.index];
+    ir::Expr e = sign_.exprs[id];
     std::visit(
         [&](auto& n) {
           using N = std::decay_t<decltype(n)>;
@@ -228,8 +228,7 @@ void Lowerer::compact() {
           }
         },
         e.node);
-    kept.push_back(std::move(e));
-    return ir::ExprId{static_cast<std::uint32_t>(kept.size() - 1)};
+    return kept.push_back(std::move(e));
   };
   for (ir::DepBinding& d : sign_.deps) d.value = move(d.value);
   for (ir::Constraint& c : sign_.constraints) c.target = move(c.target);

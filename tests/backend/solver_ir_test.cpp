@@ -10,8 +10,7 @@ namespace zebc::testing {
 namespace {
 
 ir::ExprId add(ir::Sign& s, ir::Type type, ir::ExprNode node) {
-  s.exprs.push_back(ir::Expr{type, std::move(node), {}});
-  return ir::ExprId{static_cast<std::uint32_t>(s.exprs.size() - 1)};
+  return s.exprs.push_back(ir::Expr{type, std::move(node), {}});
 }
 ir::ConstraintId add(ir::Sign& s, ir::ConstraintKind kind, std::variant<ir::SiteRef, ir::BoneVectorRef> subject,
                      ir::ExprId target) {
@@ -19,8 +18,7 @@ ir::ConstraintId add(ir::Sign& s, ir::ConstraintKind kind, std::variant<ir::Site
   c.kind = kind;
   c.subject = std::move(subject);
   c.target = target;
-  s.constraints.push_back(std::move(c));
-  return ir::ConstraintId{static_cast<std::uint32_t>(s.constraints.size() - 1)};
+  return s.constraints.push_back(std::move(c));
 }
 
 TEST(SolverIr, KeyPostureBecomesAProblemAndSolves) {

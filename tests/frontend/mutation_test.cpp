@@ -71,10 +71,10 @@ double check_input(const std::string& input, bool render_all) {
         [&](const auto& node) {
           using T = std::decay_t<decltype(node)>;
           if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
-            EXPECT_LT(node.lhs.index, file.exprs.size());
-            EXPECT_LT(node.rhs.index, file.exprs.size());
+            EXPECT_TRUE(file.exprs.contains(node.lhs));
+            EXPECT_TRUE(file.exprs.contains(node.rhs));
           } else if constexpr (std::is_same_v<T, ast::SiteExpr> || std::is_same_v<T, ast::BoneVectorExpr>) {
-            for (auto a : node.args) EXPECT_LT(a.index, file.exprs.size());
+            for (auto a : node.args) EXPECT_TRUE(file.exprs.contains(a));
           }
         },
         e.node);

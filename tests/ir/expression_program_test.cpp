@@ -61,8 +61,7 @@ struct Fixture {
   ir::ExprId bone = typed(ir::Type::BoneVector, ir::BoneVectorValue{dir("bone", R)});
 
   [[gnu::noinline]] ir::ExprId typed(ir::Type t, ir::ExprNode n) {
-    s.sign.exprs.push_back({t, std::move(n), {}});
-    return ir::ExprId{static_cast<std::uint32_t>(s.sign.exprs.size() - 1)};
+    return s.sign.exprs.push_back({t, std::move(n), {}});
   }
   ir::ExprId number(double v) { return typed(ir::Type::Number, ir::ConstNumber{v}); }
   ir::ExprId vec(double x, double y, double z, ir::Type t = ir::Type::Vector) {
@@ -184,8 +183,8 @@ TEST(ExpressionProgram, NestingPastTheLimitIsMalformed) {
   // Too deep a constant is no constant.
   EXPECT_FALSE(ir::fold_vector(s.sign, negated(f, f.vec(1, 0, 0), ir::kMaxExpressionDepth + 1)));
   // A TargetOf that reads itself never ends: malformed.
-  const ir::ExprId self = f.typed(ir::Type::Point, ir::TargetOf{ir::ConstraintId{
-                                                       static_cast<std::uint32_t>(s.sign.constraints.size())}});
+  const ir::ConstraintId next{static_cast<std::uint32_t>(s.sign.constraints.size())};  // the id place() gives
+  const ir::ExprId self = f.typed(ir::Type::Point, ir::TargetOf{next});
   s.place(site("PA", R), self);
   EXPECT_FALSE(ir::compile(s.sign, self, ir::Reading::Posture).well_formed);
 }

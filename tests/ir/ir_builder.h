@@ -81,10 +81,7 @@ class SignBuilder {
   ir::Sign sign;
 
  private:
-  ir::ExprId add(ir::Expr e) {
-    sign.exprs.push_back(std::move(e));
-    return ir::ExprId{static_cast<std::uint32_t>(sign.exprs.size() - 1)};
-  }
+  ir::ExprId add(ir::Expr e) { return sign.exprs.push_back(std::move(e)); }
 
   ir::ConstraintId constrain(ir::ConstraintKind kind, std::variant<ir::SiteRef, ir::BoneVectorRef> subject,
                              ir::ExprId target, ir::Scope scope) {
@@ -94,8 +91,7 @@ class SignBuilder {
     c.subject = std::move(subject);
     c.target = target;
     c.range = line_range(sign.constraints.size());
-    sign.constraints.push_back(std::move(c));
-    ir::ConstraintId id{static_cast<std::uint32_t>(sign.constraints.size() - 1)};
+    const ir::ConstraintId id = sign.constraints.push_back(std::move(c));
     sign.key_postures.back().constraints.push_back(id);
     return id;
   }

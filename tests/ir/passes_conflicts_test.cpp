@@ -142,8 +142,8 @@ TEST(Conflicts, AConstraintFromAMacroPointsAtTheCall) {
   SignBuilder b(sm);
   b.along(dir("index", R, 1), b.direction(0, 1, 0));
   auto second = b.along(dir("index", R, 1), b.direction(0, 0, 1));
-  b.sign.constraints[second.index].expansion.push_back({"I_closed", b.line_range(10)});
-  b.sign.constraints[second.index].expansion.push_back({"", b.line_range(11)});
+  b.sign.constraints[second].expansion.push_back({"I_closed", b.line_range(10)});
+  b.sign.constraints[second].expansion.push_back({"", b.line_range(11)});
   auto ds = ir::find_conflicts(b.sign);
   ASSERT_EQ(ds.size(), 1u);
   ASSERT_EQ(ds[0].notes.size(), 3u);

@@ -217,9 +217,9 @@ End "t")");
   ASSERT_TRUE(l.module && l.module->signs.size() == 1) << l.diagnostics;
   const ir::Sign& s = l.module->signs[0];
   ASSERT_EQ(s.constraints.size(), 2u);
-  EXPECT_EQ(std::get<ir::SiteRef>(s.constraints[0].subject).side, ir::Side::Left);
-  EXPECT_EQ(std::get<ir::SiteRef>(s.constraints[1].subject).side, ir::Side::Right);
-  EXPECT_EQ(s.constraints[0].expansion.size(), 2u);
+  EXPECT_EQ(std::get<ir::SiteRef>(s.constraints[ir::ConstraintId{0}].subject).side, ir::Side::Left);
+  EXPECT_EQ(std::get<ir::SiteRef>(s.constraints[ir::ConstraintId{1}].subject).side, ir::Side::Right);
+  EXPECT_EQ(s.constraints[ir::ConstraintId{0}].expansion.size(), 2u);
 }
 
 TEST(SemaLower, MacroParametersShadowTheCallersNamesAndArgumentsUseTheCallersScope) {
@@ -256,9 +256,9 @@ End "t")");
   const ir::Sign& s = ok.module->signs[0];
   ASSERT_EQ(s.constraints.size(), 2u);
   // The macro's alias is its own; the sign's `spot` is untouched.
-  const auto& inner = s.expr(s.constraints[0].target);
+  const auto& inner = s.expr(s.constraints[ir::ConstraintId{0}].target);
   EXPECT_TRUE(std::holds_alternative<ir::Arith>(inner.node));
-  const auto& outer = s.expr(s.constraints[1].target);
+  const auto& outer = s.expr(s.constraints[ir::ConstraintId{1}].target);
   ASSERT_TRUE(std::holds_alternative<ir::SiteValue>(outer.node));
   EXPECT_EQ(std::get<ir::SiteValue>(outer.node).site.name, "AB");
 }
@@ -273,13 +273,13 @@ SEQUENCE "t"
 End "t")");
   ASSERT_TRUE(l.module && l.module->signs.size() == 1) << l.diagnostics;
   const ir::Sign& s = l.module->signs[0];
-  const auto& d = std::get<ir::ConstVector>(s.expr(s.constraints[0].target).node).value;
+  const auto& d = std::get<ir::ConstVector>(s.expr(s.constraints[ir::ConstraintId{0}].target).node).value;
   EXPECT_DOUBLE_EQ(d[0], 0.6);
   EXPECT_DOUBLE_EQ(d[2], 0.8);
-  EXPECT_EQ(s.expr(s.constraints[0].target).type, ir::Type::Direction);
+  EXPECT_EQ(s.expr(s.constraints[ir::ConstraintId{0}].target).type, ir::Type::Direction);
   // @ST + (2,0,0) - (0,0.5,0): the site plus one folded vector... the parser
   // groups left to right, so ((@ST + v1) - v2) with both vectors constant.
-  const auto& top = std::get<ir::Arith>(s.expr(s.constraints[1].target).node);
+  const auto& top = std::get<ir::Arith>(s.expr(s.constraints[ir::ConstraintId{1}].target).node);
   EXPECT_EQ(top.op, ir::Op::Sub);
   EXPECT_EQ(std::get<ir::ConstVector>(s.expr(top.rhs).node).value, (std::array<double, 3>{0, 0.5, 0}));
   const auto& left = std::get<ir::Arith>(s.expr(top.lhs).node);
@@ -290,10 +290,10 @@ TEST(SemaLower, EveryExpressionIsReferencedOnce) {
   Lowered l = lower_text(kImmeuble);
   ASSERT_TRUE(l.module && l.module->signs.size() == 1) << l.diagnostics;
   const ir::Sign& s = l.module->signs[0];
-  std::vector<int> refs(s.exprs.size(), 0);
+  ir::PerExpr<int> refs(s.exprs.size(), 0);
   std::function<void(ir::ExprId)> walk = [&](ir::ExprId id) {
-    ASSERT_LT(id.index, s.exprs.size());
-    ++refs[id.index];
+    ASSERT_TRUE(s.exprs.contains(id));
+    ++refs[id];
     std::visit(
         [&](const auto& n) {
           using N = std::decay_t<decltype(n)>;
@@ -307,7 +307,7 @@ TEST(SemaLower, EveryExpressionIsReferencedOnce) {
   for (const auto& t : s.transitions)
     for (const auto& a : t.arcs) walk(a.bulge);
   for (const auto& d : s.deps) walk(d.value);
-  for (std::size_t i = 0; i < refs.size(); ++i) EXPECT_EQ(refs[i], 1) << "expression " << i;
+  for (ir::ExprId id : refs.ids()) EXPECT_EQ(refs[id], 1) << "expression " << id.index;
 }
 
 TEST(SemaLower, ASignWithErrorsIsLeftOutAndOthersKept) {

@@ -26,7 +26,7 @@ constexpr int kInputsPerShard = 1000;  // each mutant also loads and expands the
 
 bool inside(const SourceManager& sm, SourceRange r) {
   if (!r.valid()) return true;  // a diagnostic may have no location (e.g. a command-line override)
-  if (r.file.index >= sm.file_count()) return false;
+  if (!sm.files().contains(r.file)) return false;
   return r.begin <= r.end && r.end <= sm.contents(r.file).size();
 }
 
@@ -35,13 +35,13 @@ void check_module(const ir::Module& module) {
     ASSERT_EQ(sign.key_postures.size(), sign.transitions.size() + 1) << sign.name;
     for (const ir::KeyPosture& kp : sign.key_postures)
       for (ir::ConstraintId c : kp.constraints) {
-        ASSERT_LT(c.index, sign.constraints.size());
+        ASSERT_TRUE(sign.constraints.contains(c));
         const ir::Constraint& constraint = sign.constraint(c);
-        ASSERT_LT(constraint.target.index, sign.exprs.size());
-        for (ir::ConstraintId d : constraint.depends_on) EXPECT_LT(d.index, sign.constraints.size());
+        ASSERT_TRUE(sign.exprs.contains(constraint.target));
+        for (ir::ConstraintId d : constraint.depends_on) EXPECT_TRUE(sign.constraints.contains(d));
       }
     for (const ir::Transition& t : sign.transitions)
-      for (ir::ConstraintId c : t.kept) EXPECT_LT(c.index, sign.constraints.size());
+      for (ir::ConstraintId c : t.kept) EXPECT_TRUE(sign.constraints.contains(c));
   }
 }
 

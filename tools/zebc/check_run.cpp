@@ -44,10 +44,10 @@ bool inside(SourceRange inner, SourceRange outer) {
 std::vector<SignReport> sequences_of(const SourceManager& sources, const std::string& path) {
   std::vector<SignReport> out;
   const std::string zebedee = sigml::is_sigml_path(path) ? path + ".zbd" : path;
-  for (std::uint32_t i = 0; i < sources.file_count(); ++i) {
-    if (sources.name(FileId{i}) != zebedee) continue;
+  for (FileId f : sources.files()) {
+    if (sources.name(f) != zebedee) continue;
     diag::DiagnosticEngine quiet(sources);
-    const ast::File file = parse::parse_file(sources, FileId{i}, quiet);
+    const ast::File file = parse::parse_file(sources, f, quiet);
     for (const ast::Item& item : file.items)
       if (const auto* seq = std::get_if<ast::Sequence>(&item)) out.push_back(sign_report(seq->name, seq->range));
     break;

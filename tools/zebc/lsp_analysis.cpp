@@ -9,7 +9,7 @@ Analysis analyze(const pipeline::Toolchain& toolchain, const Document& doc) {
   const bool lowered = unit.lower_text(doc.text);
   Analysis out;
   const std::optional<FileId> file = file_named(unit.sources(), doc.path);
-  LocationMapper where(unit.sources(), file.value_or(FileId::none()), doc.uri);
+  LocationMapper where(unit.sources(), file.value_or(FileId{}), doc.uri);
   out.published = publishable(unit.diags().diagnostics(), where);
   if (lowered)
     for (const ir::Sign& sign : unit.module().signs)

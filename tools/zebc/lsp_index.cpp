@@ -61,7 +61,7 @@ const MacroDefinition* SyntaxIndex::macro(const std::string& name) const {
 }
 
 std::string_view SyntaxIndex::text(SourceRange r) const {
-  if (!r.valid() || r.file.index >= sources_.file_count()) return {};
+  if (!sources_.files().contains(r.file)) return {};
   const std::string_view all = sources_.contents(r.file);
   if (r.begin > all.size()) return {};
   return all.substr(r.begin, std::min<std::size_t>(r.end, all.size()) - r.begin);

@@ -5,7 +5,7 @@
 namespace zebc::lsp {
 
 const LineIndex& LocationMapper::lines(FileId file) {
-  auto& slot = lines_[file.index];
+  auto& slot = lines_[file];
   if (!slot) slot = std::make_unique<LineIndex>(sources_.contents(file));
   return *slot;
 }
@@ -19,8 +19,8 @@ std::string LocationMapper::uri(FileId file) const {
 json LocationMapper::location(SourceRange r) { return {{"uri", uri(r.file)}, {"range", range(r)}}; }
 
 std::optional<FileId> file_named(const SourceManager& sources, const std::string& path) {
-  for (std::uint32_t i = 0; i < sources.file_count(); ++i)
-    if (sources.name(FileId{i}) == path) return FileId{i};
+  for (FileId f : sources.files())
+    if (sources.name(f) == path) return f;
   return std::nullopt;
 }
 

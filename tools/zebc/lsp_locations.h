@@ -30,7 +30,7 @@ class LocationMapper {
   const SourceManager& sources_;
   FileId document_;
   std::string document_uri_;
-  std::map<std::uint32_t, std::unique_ptr<LineIndex>> lines_;
+  std::map<FileId, std::unique_ptr<LineIndex>> lines_;
 };
 
 // The file registered first under `path`: the document a unit lowered from

@@ -88,7 +88,7 @@ class OccurrenceWalker {
   }
 
   void expr(ast::ExprId id, std::uint32_t scope) {
-    if (id.index >= file_.exprs.size()) return;
+    if (!file_.exprs.contains(id)) return;
     const ast::Expr& e = file_.expr(id);
     std::visit([&](const auto& n) { this->expression(n, e.range, scope); }, e.node);
   }

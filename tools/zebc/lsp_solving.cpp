@@ -110,7 +110,7 @@ void BackgroundSolver::solve(const std::string& uri) {
   std::vector<SolvedKeyPosture> solved = figures(unit);
   const std::size_t count = solved.size();
   const bool published = store_.update_if_current(uri, doc->generation, [&](Document& d) {
-    LocationMapper where(unit.sources(), file_named(unit.sources(), d.path).value_or(FileId::none()), d.uri);
+    LocationMapper where(unit.sources(), file_named(unit.sources(), d.path).value_or(FileId{}), d.uri);
     Published p = publishable(unit.diags().diagnostics(), where);
     d.fixes = std::move(p.fixes);
     d.solved = std::move(solved);

@@ -74,7 +74,7 @@ class Outline {
   }
 
   std::string text(ast::ExprId id) const {
-    return id.index < file_.exprs.size() ? std::string(index_.text(file_.expr(id).range)) : std::string();
+    return file_.exprs.contains(id) ? std::string(index_.text(file_.expr(id).range)) : std::string();
   }
   static SourceRange keyword(SourceRange r, std::uint32_t length) {
     return {r.file, r.begin, std::min(r.end, r.begin + length)};

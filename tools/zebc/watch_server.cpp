@@ -69,8 +69,8 @@ void recompile(const std::string& file, const CompileSettings& settings, WatchSt
   diag::TextRenderer text(std::cerr);
   const auto compiled = lower_file(file, settings, &text);
   std::vector<FileStamp> files{stamp(file)};
-  for (std::size_t i = 0; i < compiled->unit.sources().file_count(); ++i) {
-    const std::string& name = compiled->unit.sources().name(FileId{static_cast<std::uint32_t>(i)});
+  for (FileId f : compiled->unit.sources().files()) {
+    const std::string& name = compiled->unit.sources().name(f);
     if (fs::path(name) != fs::path(file) && fs::exists(name)) files.push_back(stamp(name));
   }
   json view, errors = json::array();
