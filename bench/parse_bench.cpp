@@ -1,6 +1,7 @@
 // Parse throughput over a generated lexicon of 10,000 signs (more than 5 MB),
 // built deterministically in memory: the whole lexicon as one file, and one
-// file per sign (what `zebc check` over a sign database does).
+// file per sign (what `zebc check` over a sign database does); and the time
+// to refuse one generated expression of 200,000 terms (NestingTooDeep).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -102,8 +103,30 @@ void BM_ParseLexiconPerSign(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(bytes));
 }
 
+// One key posture placing a site at `@ST + <1,0,0> + ...`, `terms` terms.
+std::string long_expression(int terms) {
+  std::string s = "SEQUENCE \"long\"\n  KEY_POSTURE(0) {\n    Place @PA(s) at @ST";
+  for (int i = 1; i < terms; ++i) s += " + <1,0,0>";
+  return s + "\n  }\nEnd \"long\"\n";
+}
+
+void BM_RefuseLongExpression(benchmark::State& state) {
+  const std::string text = long_expression(200000);
+  for (auto _ : state) {
+    zebc::SourceManager sm;
+    zebc::diag::DiagnosticEngine diags(sm);
+    zebc::FileId f = sm.add_file("long.zbd", text);
+    auto file = zebc::parse::parse_file(sm, f, diags);
+    if (diags.diagnostics().size() != 1 || diags.diagnostics()[0].code != zebc::diag::Code::NestingTooDeep)
+      state.SkipWithError("the long expression is not refused as nesting too deep, alone");
+    benchmark::DoNotOptimize(file.items.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+}
+
 }  // namespace
 
 BENCHMARK(BM_ParseLexiconOneFile)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ParseLexiconPerSign)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RefuseLongExpression)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_MAIN();

@@ -235,6 +235,11 @@ std::vector<std::unique_ptr<antlr4::Token>> check_tokens(std::vector<std::unique
 bool check_depth(const std::vector<std::unique_ptr<antlr4::Token>>& tokens, std::size_t max_depth,
                  Reporter& reporter);
 
+// False (after reporting NestingTooDeep) if an operator chain of the tokens
+// certainly nests deeper than `max_depth` in the AST (operator_chains.cpp).
+bool check_chains(const std::vector<std::unique_ptr<antlr4::Token>>& tokens, std::size_t max_depth,
+                  Reporter& reporter);
+
 // Parse tree -> AST, reporting the structural errors the grammar lets
 // through, an item at a time (an item's parse tree may be freed once it is
 // added).

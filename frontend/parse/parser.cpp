@@ -77,7 +77,8 @@ std::optional<Lexed> lex(TokenList& source, std::uint32_t size, Reporter& report
   std::optional<std::uint32_t> unclosed_comment;
   Lexed out;
   out.tokens = check_tokens(lex_tokens(reporter.text(), source), reporter, unclosed_comment);
-  if (!check_depth(out.tokens, max_depth, reporter)) return std::nullopt;
+  if (!check_depth(out.tokens, max_depth, reporter) || !check_chains(out.tokens, max_depth, reporter))
+    return std::nullopt;
   if (!out.tokens.empty()) out.end_offset = static_cast<std::uint32_t>(out.tokens.back()->getStopIndex() + 1);
   if (unclosed_comment) out.end_offset = *unclosed_comment;
   out.tokens.push_back(std::make_unique<antlr4::CommonToken>(source.origin(), antlr4::Token::EOF,

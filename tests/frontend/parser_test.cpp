@@ -426,14 +426,66 @@ TEST(Parser, NestingJustUnderTheLimitParses) {
   expect_clean(p);
 }
 
-TEST(Parser, LongOperatorChainsAreCapped) {
-  std::string chain = "1";
-  for (int i = 0; i < 100000; ++i) chain += " + 1";
-  auto p = parse_text(in_key_posture("Place @A at " + chain));
-  EXPECT_TRUE(p.has_code(diag::Code::NestingTooDeep));
-  std::string ok = "1";
-  for (int i = 0; i < 200; ++i) ok += " + 1";
-  expect_clean(parse_text(in_key_posture("Place @A at " + ok)));
+// `first`, then `count` times `op` and `term`.
+std::string chain(const std::string& first, const std::string& op, const std::string& term, int count) {
+  std::string out = first;
+  for (int i = 0; i < count; ++i) out += " " + op + " " + term;
+  return out;
+}
+
+// The one diagnostic of a file refused for a chain too deep, before parsing.
+void expect_refused_chain(const Parsed& p, std::size_t operators, std::string_view starts_with) {
+  ASSERT_EQ(p.diagnostics().size(), 1u);
+  const diag::Diagnostic& d = p.diagnostics()[0];
+  EXPECT_EQ(d.code, diag::Code::NestingTooDeep);
+  EXPECT_EQ(d.message, "an expression chains " + std::to_string(operators) +
+                           " operators, nesting deeper than 256 levels; the file is not parsed");
+  ASSERT_TRUE(d.range.has_value());
+  EXPECT_EQ(p.sources->contents(p.id).substr(d.range->begin, starts_with.size()), starts_with);
+  EXPECT_TRUE(p.file.items.empty());
+}
+
+TEST(Parser, LongOperatorChainsAreRefusedBeforeParsing) {
+  expect_refused_chain(parse_text(in_key_posture("Place @A at " + chain("7", "+", "1", 100000))), 100000, "7 + 1");
+  // 256 sums nest 257 levels; 255 nest 256, the limit.
+  expect_refused_chain(parse_text(in_key_posture("Place @A at " + chain("7", "-", "1", 256))), 256, "7 - 1");
+  expect_clean(parse_text(in_key_posture("Place @A at " + chain("1", "+", "1", 255))));
+  expect_refused_chain(parse_text(in_key_posture("Place @A at " + chain("2", "*", "UP", 256))), 256, "2 * UP");
+  expect_clean(parse_text(in_key_posture("Place @A at " + chain("2", "*", "UP", 255))));
+}
+
+TEST(Parser, OperatorChainsAreCountedAtTheirOwnLevel) {
+  // Sites' and bone vectors' arguments continue their operand; a prefix
+  // minus starts the chain.
+  expect_refused_chain(parse_text(in_key_posture("Place @A at -@PA(s) " + chain("", "+", "!palm(s)", 300))), 300,
+                       "-@PA(s)");
+  expect_refused_chain(parse_text(in_key_posture("Place @A at <1, " + chain("x", "+", "1", 300) + ", 0>")), 300,
+                       "x + 1");
+  // Products of separate terms do not add up, nor do bracketed chains.
+  expect_clean(parse_text(in_key_posture("Place @A at " + chain("1", "+", "2 * UP", 200))));
+  const std::string inner = "(" + chain("1", "+", "1", 200) + ")";
+  expect_clean(parse_text(in_key_posture("Place @A at " + chain(inner, "+", inner, 2))));
+}
+
+TEST(Parser, ChainsThatAreNotOneExpressionAreNotAddedUp) {
+  // Two chains side by side: a syntax error, not a chain of 400.
+  auto p = parse_text(in_key_posture("Place @A at " + chain("1", "+", "1", 200) + " " + chain("1", "+", "1", 200)));
+  EXPECT_FALSE(p.has_code(diag::Code::NestingTooDeep));
+  EXPECT_TRUE(p.has_code(diag::Code::UnexpectedToken));
+  // Across statements, each chain counts alone.
+  const std::string two = "x := " + chain("1", "+", "1", 200) + "\ny := " + chain("1", "+", "1", 200);
+  EXPECT_FALSE(parse_text(in_key_posture(two)).has_code(diag::Code::NestingTooDeep));
+}
+
+TEST(Parser, DeepOperandsInALongChainAreCappedInTheAst) {
+  // 200 sums over a vector nested 60 deep: 261 levels, which only the AST
+  // measures; the file is parsed and the expression alone refused.
+  std::string vector = "1";
+  for (int i = 0; i < 60; ++i) vector = "<" + vector + ", 0, 0>";
+  auto p = parse_text(in_key_posture("Place @A at " + chain(vector, "+", "1", 200)));
+  ASSERT_EQ(p.diagnostics().size(), 1u);
+  EXPECT_EQ(p.diagnostics()[0].message, "expression nests deeper than 256 levels (a chain of 260 operators)");
+  EXPECT_EQ(p.file.items.size(), 1u);
 }
 
 TEST(Parser, FileRangeCoversTheWholeFile) {
