@@ -60,70 +60,72 @@ void Lowerer::add_constraint(ir::ConstraintKind kind, ir::Scope scope, Value sub
   c.target = target.expr;
   c.range = at;
   c.expansion.assign(stack_.rbegin(), stack_.rend());
-  sign_.constraints.push_back(std::move(c));
-  key_posture_->constraints.push_back(ir::ConstraintId{static_cast<std::uint32_t>(sign_.constraints.size() - 1)});
+  key_posture_->constraints.push_back(sign_.constraints.push_back(std::move(c)));
 }
 
 void Lowerer::expand_stmt(ast::StmtId id, ir::Scope scope) {
   const ast::Stmt& stmt = file_->stmt(id);
   SourceRange at = stmt.range;
-  std::visit(
-      Overloaded{
-          [&](const ast::PlaceStmt& s) {
-            if (!in_block(Block::KeyPosture, "Place", at) || !count_statement(at, true)) return;
-            auto site = eval(s.site);
-            auto point = eval(s.point);
-            if (site) site = coerce(*site, ir::Type::Site, diag::msg::SubjectOfPlace());
-            if (point) point = coerce(*point, ir::Type::Point, diag::msg::TargetOfPlace());
-            if (site && point) add_constraint(ir::ConstraintKind::Place, scope, *site, *point, at);
-          },
-          [&](const ast::OrientAlongStmt& s) {
-            if (!in_block(Block::KeyPosture, "Orient", at) || !count_statement(at, true)) return;
-            auto v = eval(s.vector);
-            auto d = eval(s.direction);
-            if (v) v = coerce(*v, ir::Type::BoneVector, diag::msg::SubjectOfOrient());
-            if (d) d = coerce(*d, ir::Type::Direction, diag::msg::DirectionOfOrientAlong());
-            if (v && d) add_constraint(ir::ConstraintKind::OrientAlong, scope, *v, *d, at);
-          },
-          [&](const ast::OrientPerpStmt& s) {
-            if (!in_block(Block::KeyPosture, "Orient", at) || !count_statement(at, true)) return;
-            auto v = eval(s.vector);
-            auto d = eval(s.direction);
-            if (v) v = coerce(*v, ir::Type::BoneVector, diag::msg::SubjectOfOrient());
-            if (d) d = coerce(*d, ir::Type::Direction, diag::msg::DirectionOfOrientPerpendicular());
-            if (v && d) add_constraint(ir::ConstraintKind::OrientPerp, scope, *v, *d, at);
-          },
-          [&](const ast::CallStmt& s) {
-            if (count_statement(at, false)) expand_call(s, at, scope);
-          },
-          [&](const ast::ForStmt& s) {
-            if (count_statement(at, false)) expand_for(s, at, scope);
-          },
-          [&](const ast::AliasStmt& s) {
-            if (!count_statement(at, false)) return;
-            bind_alias(s.name, eval(s.value));
-          },
-          [&](const ast::AccelStmt& s) {
-            if (!in_block(Block::Transition, "Accel", at) || !count_statement(at, false)) return;
-            auto v = eval(s.value);
-            if (!v) return;
-            if (auto k = constant_number(*v, diag::msg::ValueOfAccel())) transition_->accel = *k;
-          },
-          [&](const ast::ArcStmt& s) {
-            if (!in_block(Block::Transition, "Arc", at) || !count_statement(at, true)) return;
-            auto site = eval(s.site);
-            auto bulge = eval(s.bulge);
-            if (site) site = coerce(*site, ir::Type::Site, diag::msg::SubjectOfArc());
-            if (bulge) bulge = coerce(*bulge, ir::Type::Vector, diag::msg::BulgeOfArc());
-            if (!site || !bulge) return;
-            ir::Arc arc;
-            arc.site = std::get<ir::SiteValue>(sign_.exprs[site->expr].node).site;
-            arc.bulge = bulge->expr;
-            arc.range = at;
-            transition_->arcs.push_back(std::move(arc));
-          },
-      },
-      stmt.node);
+  using ir::ConstraintKind;
+  std::visit(Overloaded{
+                 [&](const ast::PlaceStmt& s) {
+                   expand_constraint(ConstraintKind::Place, s.site, s.point,
+                                     {diag::msg::SubjectOfPlace(), diag::msg::TargetOfPlace()}, at, scope);
+                 },
+                 [&](const ast::OrientAlongStmt& s) {
+                   expand_constraint(ConstraintKind::OrientAlong, s.vector, s.direction,
+                                     {diag::msg::SubjectOfOrient(), diag::msg::DirectionOfOrientAlong()}, at, scope);
+                 },
+                 [&](const ast::OrientPerpStmt& s) {
+                   expand_constraint(ConstraintKind::OrientPerp, s.vector, s.direction,
+                                     {diag::msg::SubjectOfOrient(), diag::msg::DirectionOfOrientPerpendicular()}, at,
+                                     scope);
+                 },
+                 [&](const ast::CallStmt& s) {
+                   if (count_statement(at, false)) expand_call(s, at, scope);
+                 },
+                 [&](const ast::ForStmt& s) {
+                   if (count_statement(at, false)) expand_for(s, at, scope);
+                 },
+                 [&](const ast::AliasStmt& s) {
+                   if (count_statement(at, false)) bind_alias(s.name, eval(s.value));
+                 },
+                 [&](const ast::AccelStmt& s) { expand_accel(s, at); },
+                 [&](const ast::ArcStmt& s) { expand_arc(s, at); },
+             },
+             stmt.node);
+}
+
+void Lowerer::expand_constraint(ir::ConstraintKind kind, ast::ExprId subject, ast::ExprId target,
+                                const Roles& roles, SourceRange at, ir::Scope scope) {
+  const bool place = kind == ir::ConstraintKind::Place;
+  if (!in_block(Block::KeyPosture, place ? "Place" : "Orient", at) || !count_statement(at, true)) return;
+  auto s = eval(subject);
+  auto t = eval(target);
+  if (s) s = coerce(*s, place ? ir::Type::Site : ir::Type::BoneVector, roles.subject);
+  if (t) t = coerce(*t, place ? ir::Type::Point : ir::Type::Direction, roles.target);
+  if (s && t) add_constraint(kind, scope, *s, *t, at);
+}
+
+void Lowerer::expand_accel(const ast::AccelStmt& accel, SourceRange at) {
+  if (!in_block(Block::Transition, "Accel", at) || !count_statement(at, false)) return;
+  auto v = eval(accel.value);
+  if (!v) return;
+  if (auto k = constant_number(*v, diag::msg::ValueOfAccel())) transition_->accel = *k;
+}
+
+void Lowerer::expand_arc(const ast::ArcStmt& s, SourceRange at) {
+  if (!in_block(Block::Transition, "Arc", at) || !count_statement(at, true)) return;
+  auto site = eval(s.site);
+  auto bulge = eval(s.bulge);
+  if (site) site = coerce(*site, ir::Type::Site, diag::msg::SubjectOfArc());
+  if (bulge) bulge = coerce(*bulge, ir::Type::Vector, diag::msg::BulgeOfArc());
+  if (!site || !bulge) return;
+  ir::Arc arc;
+  arc.site = std::get<ir::SiteValue>(sign_.exprs[site->expr].node).site;
+  arc.bulge = bulge->expr;
+  arc.range = at;
+  transition_->arcs.push_back(std::move(arc));
 }
 
 void Lowerer::expand_call(const ast::CallStmt& call, SourceRange at, ir::Scope scope) {

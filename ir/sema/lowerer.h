@@ -116,6 +116,15 @@ class Lowerer {
   // ---------------------------------------------------------- statements (expand.cpp)
   void expand(const std::vector<ast::StmtId>& stmts, ir::Scope scope);
   void expand_stmt(ast::StmtId id, ir::Scope scope);
+  // What a constraint's subject and target are, for a TypeMismatch ("the subject of `Place`").
+  struct Roles {
+    std::string subject, target;
+  };
+  // `Place` and `Orient`: subject and target evaluated, coerced, added.
+  void expand_constraint(ir::ConstraintKind kind, ast::ExprId subject, ast::ExprId target, const Roles& roles,
+                         SourceRange at, ir::Scope scope);
+  void expand_accel(const ast::AccelStmt& accel, SourceRange at);
+  void expand_arc(const ast::ArcStmt& arc, SourceRange at);
   void expand_call(const ast::CallStmt& call, SourceRange at, ir::Scope scope);
   void expand_for(const ast::ForStmt& loop, SourceRange at, ir::Scope scope);
   bool in_block(Block wanted, const char* what, SourceRange at);
