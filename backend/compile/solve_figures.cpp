@@ -32,7 +32,7 @@ std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::P
   std::vector<HeldJoint> out;
   if (solution.at_limit.empty() || solution.posture.size() != model.dof_count()) return out;
   const std::size_t n = std::min(problem.constraints.size(), solution.constraints.size());
-  std::vector<std::vector<int>> dofs_of(n);
+  std::vector<solver::DofList> dofs_of(n);
   std::vector<double> base(n, 0);
   kinematics::Data data(model);
   for (std::size_t i = 0; i < n; ++i) {
@@ -54,7 +54,7 @@ std::vector<HeldJoint> held_joints(const skeleton::Model& model, const solver::P
     past[dof.index] += held.bound == Bound::max ? kProbeDeg : -kProbeDeg;
     for (std::size_t i = 0; i < n; ++i) {
       if (solution.constraints[i].met) continue;
-      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), solver::column(dof))) continue;
+      if (!std::binary_search(dofs_of[i].begin(), dofs_of[i].end(), dof)) continue;
       const double beyond = score_at(model, data, past, problem.constraints[i]);
       if (beyond > base[i] * (1 + kPullGain)) {
         held.pulled_by.push_back(i);
@@ -73,9 +73,9 @@ Reach reach_of(const skeleton::Model& model, const solver::Problem& problem, con
   const solver::Constraint& c = problem.constraints[constraint];
   if (c.kind != solver::ConstraintKind::Place) return r;
   // The DOFs the solve moved: every group's, as the solver's own reach test counts them.
-  skeleton::PerDof<char> moves(model.dofs.size(), 0);
+  solver::DofMask moves(model.dofs.size(), 0);
   for (const solver::ConstraintGroup& g : solver::split_problem(model, problem, params.split_subproblems, params.hold_references))
-    for (int k : g.dofs) moves[solver::dof_at(k)] = 1;
+    for (skeleton::DofId k : g.dofs) moves[k] = 1;
   skeleton::BoneId top;
   for (skeleton::BoneId b = c.subject.bone; b.valid(); b = model.parent(b))
     for (skeleton::DofId k : model.bone_dofs[b])

@@ -279,10 +279,10 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
   return out;
 }
 
-bool moves_capsules(const CapsuleSet& set, const skeleton::Model& model, const std::vector<int>& dofs) {
-  for (int k : dofs) {
+bool moves_capsules(const CapsuleSet& set, const skeleton::Model& model, const DofList& dofs) {
+  for (skeleton::DofId k : dofs) {
     if (set.moves_capsule.empty()) return false;
-    if (set.moves_capsule[model.dofs[dof_at(k)].bone]) return true;
+    if (set.moves_capsule[model.dofs[k].bone]) return true;
   }
   return false;
 }

@@ -89,6 +89,6 @@ Penetration penetration(const CapsuleSet& set, const skeleton::Model& model, con
                         const std::vector<const Constraint*>& constraints);
 
 // True when moving `dofs` can change a penetration.
-bool moves_capsules(const CapsuleSet& set, const skeleton::Model& model, const std::vector<int>& dofs);
+bool moves_capsules(const CapsuleSet& set, const skeleton::Model& model, const DofList& dofs);
 
 }  // namespace zebc::solver

@@ -36,18 +36,18 @@ bool is_dependent(const skeleton::Model& model, skeleton::DofId dof) {
 }
 }  // namespace
 
-std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<int>& movable) {
-  std::vector<int> out;
-  for (int k : movable) {
-    if (!is_dependent(model, dof_at(k))) out.push_back(k);
+std::vector<skeleton::DofId> stepped_dofs(const skeleton::Model& model, const std::vector<skeleton::DofId>& movable) {
+  std::vector<skeleton::DofId> out;
+  for (skeleton::DofId k : movable) {
+    if (!is_dependent(model, k)) out.push_back(k);
   }
   return out;
 }
 
-std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs) {
+std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<skeleton::DofId>& dofs) {
   std::vector<skeleton::DistributionId> out;
-  for (int k : dofs) {
-    for (skeleton::DistributionId d : model.distributions_of[dof_at(k)]) out.push_back(d);
+  for (skeleton::DofId k : dofs) {
+    for (skeleton::DistributionId d : model.distributions_of[k]) out.push_back(d);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -61,7 +61,7 @@ void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton:
   struct Columns {
     Eigen::MatrixXd& m;
     const skeleton::PerDof<int>* map;
-    auto col(skeleton::DofId dof) { return m.col(map ? (*map)[dof] : column(dof)); }
+    auto col(skeleton::DofId dof) { return m.col(map ? (*map)[dof] : static_cast<int>(dof.index)); }
     Eigen::Index rows() const { return m.rows(); }
   } j{matrix, column_of};
   const std::size_t count = only ? only->size() : model.distributions.size();

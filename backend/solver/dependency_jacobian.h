@@ -17,7 +17,7 @@ namespace zebc::solver {
 // The DOFs a step moves directly: `movable` minus the dependent DOFs of the
 // distributions (ratio targets, the clavicle of the shoulder complex, the
 // upper segments of a weighted distribution).
-std::vector<int> stepped_dofs(const skeleton::Model& model, const std::vector<int>& movable);
+std::vector<skeleton::DofId> stepped_dofs(const skeleton::Model& model, const std::vector<skeleton::DofId>& movable);
 
 // Rewrites the columns of `jacobian` (rows x dof_count, any units) into the
 // total derivatives along the distributions, at `posture`: every
@@ -31,6 +31,6 @@ void apply_distribution_chain_rule(const skeleton::Model& model, const skeleton:
                                    const skeleton::PerDof<int>* column_of = nullptr);
 
 // The distributions that hold one of `dofs`.
-std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<int>& dofs);
+std::vector<skeleton::DistributionId> distributions_moving(const skeleton::Model& model, const std::vector<skeleton::DofId>& dofs);
 
 }  // namespace zebc::solver

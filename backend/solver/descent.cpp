@@ -41,9 +41,9 @@ const Eigen::Matrix3Xd* target_jacobian(const Group& g, Workspace& w, const Targ
   }
   if (t.source == Target::Source::expression && t.jacobian) {
     // An expression's, over the model's columns (exact in the movable ones).
-    t.jacobian(m, w.data, g.movable, w.point_jacobian);
+    t.jacobian(m, w.data, g.movable_columns, w.point_jacobian);
     for (std::size_t c = 0; c < g.movable.size(); ++c) {
-      w.compact.col(static_cast<Eigen::Index>(c)) = w.point_jacobian.col(g.movable[c]);
+      w.compact.col(static_cast<Eigen::Index>(c)) = w.point_jacobian.col(g.movable[c].index);
     }
     return &w.compact;
   }
@@ -116,7 +116,7 @@ void assemble_jacobian(const Group& g, Workspace& w, const Posture& q) {
   for (std::size_t k = 0; k < g.stepped.size(); ++k) {
     // Per degree in the model; per radian here, so the damping is unit-free.
     w.jacobian.col(static_cast<Eigen::Index>(k)) =
-        w.full_jacobian.col(g.column_of[dof_at(g.stepped[k])]) * (kDegPerRad * column_scale(g, k));
+        w.full_jacobian.col(g.column_of[g.stepped[k]]) * (kDegPerRad * column_scale(g, k));
   }
 }
 
@@ -163,7 +163,7 @@ Posture apply_step(const Group& g, const Posture& q, const Eigen::VectorXd& dq, 
   const double scale = largest > p.max_step_deg ? p.max_step_deg / largest : 1.0;
   Posture next = q;
   for (std::size_t k = 0; k < g.stepped.size(); ++k) {
-    next[g.stepped[k]] += scale * dq[static_cast<Eigen::Index>(k)] * column_scale(g, k) * kDegPerRad;
+    next[g.stepped[k].index] += scale * dq[static_cast<Eigen::Index>(k)] * column_scale(g, k) * kDegPerRad;
   }
   dependencies::apply_all_dependencies(*g.model, next);
   return next;
@@ -209,12 +209,12 @@ void build_normal_equations(Workspace& w, Eigen::Index n) {
     Eigen::Index first = 0, last = rows;
     while (first < last && j(first, a) == 0) ++first;
     while (last > first && j(last - 1, a) == 0) --last;
-    w.column_rows[static_cast<std::size_t>(a)] = {first, last};
+    w.column_rows.col(a) << first, last;
   }
   for (Eigen::Index a = 0; a < n; ++a) {
-    const auto [fa, la] = w.column_rows[static_cast<std::size_t>(a)];
+    const Eigen::Index fa = w.column_rows(0, a), la = w.column_rows(1, a);
     for (Eigen::Index b = 0; b <= a; ++b) {
-      const auto [fb, lb] = w.column_rows[static_cast<std::size_t>(b)];
+      const Eigen::Index fb = w.column_rows(0, b), lb = w.column_rows(1, b);
       const Eigen::Index f = std::max(fa, fb), l = std::min(la, lb);
       const double v = l > f ? j.col(a).segment(f, l - f).dot(j.col(b).segment(f, l - f)) : 0.0;
       w.jtj(a, b) = v;
@@ -222,7 +222,7 @@ void build_normal_equations(Workspace& w, Eigen::Index n) {
     }
   }
   for (Eigen::Index a = 0; a < n; ++a) {
-    const auto [f, l] = w.column_rows[static_cast<std::size_t>(a)];
+    const Eigen::Index f = w.column_rows(0, a), l = w.column_rows(1, a);
     w.jtr_kept[a] = l > f ? j.col(a).segment(f, l - f).dot(w.residual.segment(f, l - f)) : 0.0;
   }
   w.normal_kept = true;
@@ -263,10 +263,9 @@ void add_continuity_pull(const Group& g, Workspace& w, const Posture& q, const P
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
   Eigen::VectorXd& z = w.pull;
   for (Eigen::Index k = 0; k < n; ++k) {
-    const int dof = g.stepped[static_cast<std::size_t>(k)];
-    z[k] = w.locked[static_cast<std::size_t>(k)]
-               ? 0.0
-               : continuity * (anchor[dof] - q[dof]) * kRadPerDeg / column_scale(g, static_cast<std::size_t>(k));
+    const std::uint32_t dof = g.stepped[static_cast<std::size_t>(k)].index;
+    z[k] = w.locked[k] ? 0.0
+                       : continuity * (anchor[dof] - q[dof]) * kRadPerDeg / column_scale(g, static_cast<std::size_t>(k));
   }
   Eigen::VectorXd& nz = w.pull_image;
   nz.noalias() = normal * z;
@@ -281,13 +280,13 @@ bool lock_at_limits(const Group& g, Workspace& w, const Posture& q, Eigen::Matri
   const auto n = static_cast<Eigen::Index>(g.stepped.size());
   bool more = false;
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (w.locked[static_cast<std::size_t>(k)]) continue;
-    const skeleton::DofId dof = dof_at(g.stepped[static_cast<std::size_t>(k)]);
+    if (w.locked[k]) continue;
+    const skeleton::DofId dof = g.stepped[static_cast<std::size_t>(k)];
     const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
     const double s = column_scale(g, static_cast<std::size_t>(k));
     const double target = q[dof.index] + w.dq[k] * s * kDegPerRad;
     if (target > b.max || target < b.min) {
-      w.locked[static_cast<std::size_t>(k)] = 1;
+      w.locked[k] = 1;
       w.locked_move[k] = (std::clamp(target, b.min, b.max) - q[dof.index]) * kRadPerDeg / s;
       w.jtr -= w.jtj.col(k) * w.locked_move[k];
       normal.row(k).setZero();
@@ -319,7 +318,7 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
   normal = w.jtj;  // w.jtj stays as before locking: the locked moves' effect on the others
   w.jtr = w.jtr_kept;
   w.locked_move.setZero();
-  std::fill(w.locked.begin(), w.locked.end(), 0);
+  w.locked.setZero();
   for (int pass = 0; pass < 4; ++pass) {
     const DampedFactor factor(w, normal, lambda);
     w.dq = w.jtr;
@@ -329,7 +328,7 @@ void dls_step(const Group& g, Workspace& w, const Posture& q, const Posture& anc
     if (!lock_at_limits(g, w, q, normal)) break;
   }
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (w.locked[static_cast<std::size_t>(k)]) w.dq[k] = w.locked_move[k];
+    if (w.locked[k]) w.dq[k] = w.locked_move[k];
   }
 }
 
@@ -359,7 +358,7 @@ void restore_trial(Workspace& w, const Trial& t) {
 }
 }  // namespace
 
-Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable,
+Group make_group(const Model& model, std::vector<const Constraint*> constraints, DofList movable,
                  const SolverParams& params) {
   Group g;
   g.model = &model;
@@ -369,9 +368,10 @@ Group make_group(const Model& model, std::vector<const Constraint*> constraints,
   g.stepped = stepped_dofs(model, g.movable);
   g.distributions = distributions_moving(model, g.movable);
   g.column_of.assign(model.dofs.size(), -1);
-  for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[dof_at(g.movable[c])] = static_cast<int>(c);
-  for (int k : g.movable) {
-    const skeleton::BoneId bone = model.dofs[dof_at(k)].bone;
+  for (std::size_t c = 0; c < g.movable.size(); ++c) g.column_of[g.movable[c]] = static_cast<int>(c);
+  for (skeleton::DofId k : g.movable) {
+    g.movable_columns.push_back(static_cast<int>(k.index));
+    const skeleton::BoneId bone = model.dofs[k].bone;
     if (g.bones.empty() || g.bones.back() != bone) g.bones.push_back(bone);
   }
   std::sort(g.bones.begin(), g.bones.end());
@@ -398,8 +398,8 @@ Workspace::Workspace(const Group& g)
       pull(normal.rows()),
       pull_image(normal.rows()),
       jtr_kept(normal.rows()),
-      locked(g.stepped.size(), 0),
-      column_rows(g.stepped.size()) {}
+      locked(Eigen::Array<char, Eigen::Dynamic, 1>::Zero(normal.rows())),
+      column_rows(2, normal.rows()) {}
 
 void add_bone_chain(const Model& model, skeleton::BoneId bone, skeleton::PerBone<char>& bones) {
   // A marked bone's ancestors are marked already: every mark comes from here.

@@ -28,8 +28,9 @@ namespace zebc::solver {
 struct Group {
   const Model* model = nullptr;
   std::vector<const Constraint*> constraints;
-  std::vector<int> movable;  // drawn in exploration, sorted
-  std::vector<int> stepped;  // moved by a descent step (movable minus dependent DOFs)
+  DofList movable;  // drawn in exploration, sorted
+  DofList stepped;  // moved by a descent step (movable minus dependent DOFs)
+  std::vector<int> movable_columns;  // `movable` as the posture's indices (a live target's Jacobian columns)
   std::vector<skeleton::BoneId> bones;  // bones owning a movable DOF (the posture distance)
   std::vector<skeleton::DistributionId> distributions;  // the model's distributions holding a movable DOF
   skeleton::PerDof<int> column_of;  // per model DOF: its column among `movable`, or -1
@@ -42,7 +43,7 @@ struct Group {
   const SolverParams* params = nullptr;  // the tolerances that make a constraint met
 };
 
-Group make_group(const Model& model, std::vector<const Constraint*> constraints, std::vector<int> movable,
+Group make_group(const Model& model, std::vector<const Constraint*> constraints, DofList movable,
                  const SolverParams& params);
 
 // The true move (radians) of stepped DOF k for a step component x in the
@@ -68,8 +69,9 @@ struct Workspace {
   // normal_kept: a rejected trial's next step reuses them.
   Eigen::VectorXd jtr_kept;
   bool normal_kept = false;
-  std::vector<char> locked;
-  std::vector<std::pair<Eigen::Index, Eigen::Index>> column_rows;  // per Jacobian column: its non-zero rows' span
+  Eigen::Array<char, Eigen::Dynamic, 1> locked;  // per stepped DOF: held at a limit this step
+  // Per Jacobian column, its non-zero rows' span: the first, one past the last.
+  Eigen::Matrix<Eigen::Index, 2, Eigen::Dynamic> column_rows;
   // The bones forward kinematics computes (forward_kinematics' `bones`):
   // the group's reads (bones_read); empty, every bone.
   skeleton::PerBone<char> fk_bones;

@@ -37,10 +37,11 @@ Posture draw(const Model& model, const Group& g, const Posture& base, std::uint6
              const EffortContext* natural) {
   RandomStream rng(seed);
   Posture q = base;
-  for (int k : g.movable) {
-    const skeleton::Dof& d = model.dofs[dof_at(k)];
+  for (skeleton::DofId dof : g.movable) {
+    const skeleton::Dof& d = model.dofs[dof];
+    const std::uint32_t k = dof.index;
     q[k] = rng.uniform(d.min_deg, d.max_deg);
-    if (natural && (*natural->axial)[static_cast<std::size_t>(k)]) {
+    if (natural && (*natural->axial)[dof]) {
       q[k] = (*natural->rest)[k] + kAxialSpread * (q[k] - (*natural->rest)[k]);
     }
   }

@@ -31,12 +31,12 @@ constexpr int kProjections = 3;
 // A kept step that lowers the effort by less than this (relative) ends the walk.
 constexpr double kNegligible = 1e-6;
 
-double limit_margin(const Group& g, const EffortContext& c, int dof, const Posture& q, double& slope) {
-  const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof_at(dof));
+double limit_margin(const Group& g, const EffortContext& c, skeleton::DofId dof, const Posture& q, double& slope) {
+  const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
   const double margin = std::min(c.weights.margin_deg, 0.2 * (b.max - b.min));
   slope = 0;
   if (!(margin > 0)) return 0;
-  const double low = q[dof] - b.min, high = b.max - q[dof];
+  const double low = q[dof.index] - b.min, high = b.max - q[dof.index];
   const double d = std::min(low, high);
   if (d >= margin) return 0;
   const double x = (margin - std::max(d, 0.0)) / margin;
@@ -47,13 +47,14 @@ double limit_margin(const Group& g, const EffortContext& c, int dof, const Postu
 
 double quadratic_terms(const Group& g, const EffortContext& c, const Posture& q) {
   double e = 0;
-  for (int k : g.movable) {
-    const bool axial = (*c.axial)[static_cast<std::size_t>(k)] != 0;
+  for (skeleton::DofId dof : g.movable) {
+    const bool axial = (*c.axial)[dof] != 0;
+    const std::uint32_t k = dof.index;
     const double from = axial ? (*c.rest)[k] : (*c.start)[k];
     const double dr = (q[k] - from) * kRadPerDeg;
     e += (axial ? c.weights.axial : c.weights.stay) * dr * dr;
     double slope = 0;
-    e += c.weights.limit * limit_margin(g, c, k, q, slope);
+    e += c.weights.limit * limit_margin(g, c, dof, q, slope);
   }
   return e;
 }
@@ -70,11 +71,12 @@ Eigen::VectorXd effort_gradient(const Group& g, const EffortContext& c, const Po
   Eigen::VectorXd grad(static_cast<Eigen::Index>(g.stepped.size()));
   Posture probe = q;
   for (std::size_t i = 0; i < g.stepped.size(); ++i) {
-    const int k = g.stepped[i];
-    const bool axial = (*c.axial)[static_cast<std::size_t>(k)] != 0;
+    const skeleton::DofId dof = g.stepped[i];
+    const bool axial = (*c.axial)[dof] != 0;
+    const std::uint32_t k = dof.index;
     const double from = axial ? (*c.rest)[k] : (*c.start)[k];
     double slope = 0;
-    limit_margin(g, c, k, q, slope);
+    limit_margin(g, c, dof, q, slope);
     double d = 2 * (axial ? c.weights.axial : c.weights.stay) * (q[k] - from) * kRadPerDeg;
     d += c.weights.limit * slope * kDegPerRad;
     probe[k] = q[k] + kComfortStepDeg;
@@ -110,7 +112,7 @@ Eigen::VectorXd manifold_step(const Group& g, const Workspace& w, const Posture&
     step = task ? Eigen::VectorXd(t - llt.solve(j.transpose() * (j * t))) : Eigen::VectorXd(llt.solve(j.transpose() * w.residual));
     bool locked = false;
     for (Eigen::Index k = 0; k < step.size(); ++k) {
-      const skeleton::DofId dof = dof_at(g.stepped[static_cast<std::size_t>(k)]);
+      const skeleton::DofId dof = g.stepped[static_cast<std::size_t>(k)];
       const dependencies::DofBounds b = dependencies::dof_bounds(*g.model, q, dof);
       const double to = q[dof.index] + step[k] * column_scale(g, static_cast<std::size_t>(k)) * kDegPerRad;
       if ((to > b.max && q[dof.index] >= b.max - kOnBound) || (to < b.min && q[dof.index] <= b.min + kOnBound)) {

@@ -39,7 +39,7 @@ struct EffortWeights {
 // hook; and, when the group is judged for collisions, the depth of the
 // body's interpenetration at a posture whose kinematics are in the data.
 struct EffortContext {
-  const std::vector<char>* axial = nullptr;
+  const DofMask* axial = nullptr;
   const Posture* rest = nullptr;
   const Posture* start = nullptr;
   const Comfort* comfort = nullptr;

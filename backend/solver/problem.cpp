@@ -11,33 +11,33 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // DOFs of `bone` and its ancestors, stopping above `stop` (exclusive) if valid.
-void add_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, std::vector<int>& out) {
+void add_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, DofList& out) {
   for (skeleton::BoneId b = bone; b.valid() && b != stop; b = model.parent(b)) {
-    for (skeleton::DofId k : model.bone_dofs[b]) out.push_back(column(k));
+    for (skeleton::DofId k : model.bone_dofs[b]) out.push_back(k);
   }
 }
 
 // The DOFs of a target's chain, less those no subject owns (a reference
 // is held: it moves only with what the constraints move).
-void add_read_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, const std::vector<char>* owned,
-                    std::vector<int>& out) {
+void add_read_chain(const Model& model, skeleton::BoneId bone, skeleton::BoneId stop, const DofMask* owned,
+                    DofList& out) {
   const std::size_t begin = out.size();
   add_chain(model, bone, stop, out);
   if (!owned) return;
   out.erase(std::remove_if(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(),
-                           [&](int k) { return !(*owned)[static_cast<std::size_t>(k)]; }),
+                           [&](skeleton::DofId k) { return !(*owned)[k]; }),
             out.end());
 }
 
-void close_under_distributions(const Model& model, std::vector<int>& dofs) {
-  skeleton::PerDof<char> in(model.dofs.size(), 0);
-  for (int k : dofs) in[dof_at(k)] = 1;
-  for (int k : std::vector<int>(dofs)) {
-    for (skeleton::DistributionId d : model.distributions_of[dof_at(k)]) {
+void close_under_distributions(const Model& model, DofList& dofs) {
+  DofMask in(model.dofs.size(), 0);
+  for (skeleton::DofId k : dofs) in[k] = 1;
+  for (skeleton::DofId k : DofList(dofs)) {
+    for (skeleton::DistributionId d : model.distributions_of[k]) {
       for (skeleton::DofId o : model.distributions[d].dofs) {
         if (!in[o]) {
           in[o] = 1;
-          dofs.push_back(column(o));
+          dofs.push_back(o);
         }
       }
     }
@@ -145,8 +145,8 @@ ConstraintValue evaluate(const Model& model, const kinematics::Data& data, const
   return v;
 }
 
-std::vector<int> constraint_dofs(const Model& model, const Constraint& c, const std::vector<char>* owned) {
-  std::vector<int> dofs;
+DofList constraint_dofs(const Model& model, const Constraint& c, const DofMask* owned) {
+  DofList dofs;
   skeleton::BoneId stop;
   if (c.target.is_live() && c.target.rigid_in.valid()) {
     // The subject and a target rigid in B both move rigidly with their
@@ -164,17 +164,17 @@ std::vector<int> constraint_dofs(const Model& model, const Constraint& c, const 
   return dofs;
 }
 
-std::vector<char> subject_dofs(const Model& model, const Problem& problem) {
-  std::vector<int> dofs;
+DofMask subject_dofs(const Model& model, const Problem& problem) {
+  DofList dofs;
   for (const Constraint& c : problem.constraints) add_chain(model, c.subject.bone, skeleton::BoneId(), dofs);
   close_under_distributions(model, dofs);
-  std::vector<char> owned(model.dofs.size(), 0);
-  for (int k : dofs) owned[static_cast<std::size_t>(k)] = 1;
+  DofMask owned(model.dofs.size(), 0);
+  for (skeleton::DofId k : dofs) owned[k] = 1;
   return owned;
 }
 
-std::vector<int> movable_dofs(const Model& model, const Problem& problem, const std::vector<char>* owned) {
-  std::vector<int> dofs;
+DofList movable_dofs(const Model& model, const Problem& problem, const DofMask* owned) {
+  DofList dofs;
   for (const Constraint& c : problem.constraints) {
     add_chain(model, c.subject.bone, skeleton::BoneId(), dofs);
     if (c.target.is_live()) {

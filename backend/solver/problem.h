@@ -22,10 +22,11 @@ namespace zebc::solver {
 using skeleton::Model;
 using skeleton::Posture;
 
-// The solver's DOF lists (movable, stepped, a group's DOFs) hold the model's
-// DOFs as the posture's and the Jacobians' Eigen indices; these convert.
-inline int column(skeleton::DofId k) { return static_cast<int>(k.index); }
-inline skeleton::DofId dof_at(int column) { return skeleton::DofId{static_cast<std::uint32_t>(column)}; }
+// A set of the model's DOFs (a group's movable and stepped ones), sorted
+// ascending; the posture and the Jacobians read DOF k at k.index.
+using DofList = std::vector<skeleton::DofId>;
+// Per model DOF, 1 if it is in a set (the DOFs the subjects own, the trunk's).
+using DofMask = skeleton::PerDof<char>;
 
 // What a constraint moves: a site (Place) or a vector fixed in a bone (Orient).
 struct Subject {
@@ -110,16 +111,16 @@ ConstraintValue evaluate(const Model& model, const kinematics::Data& data, const
 // 1 or 0). A body part that is only read by a target (a reference: `@CHIN`,
 // `@SH(w) - @SH(s)`) owns none, so it is held where the posture has it
 // (docs/solver.md, "References are held").
-std::vector<char> subject_dofs(const Model& model, const Problem& problem);
+DofMask subject_dofs(const Model& model, const Problem& problem);
 
 // The DOFs a problem may move: every DOF of an ancestor (or self) of a
 // subject's bone or of a bone a live target reads, closed under the
 // distributions (their DOFs move together). Sorted ascending. With `owned`
 // (subject_dofs), a target's chains add only the DOFs the subjects own.
-std::vector<int> movable_dofs(const Model& model, const Problem& problem, const std::vector<char>* owned = nullptr);
+DofList movable_dofs(const Model& model, const Problem& problem, const DofMask* owned = nullptr);
 // The DOFs one constraint depends on: the same, except that for a target
 // rigid in a bone B that is an ancestor of the subject, only the DOFs below
 // B count (the constraint is invariant to the rest).
-std::vector<int> constraint_dofs(const Model& model, const Constraint& c, const std::vector<char>* owned = nullptr);
+DofList constraint_dofs(const Model& model, const Constraint& c, const DofMask* owned = nullptr);
 
 }  // namespace zebc::solver

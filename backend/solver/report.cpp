@@ -11,13 +11,13 @@ constexpr double kLimitTolerance = 1e-7;  // degrees: "on the bound"
 
 // The sum of the bone lengths from the first moving joint of the subject's
 // chain to the site, and that joint; false if nothing moves it.
-bool reach_of(const Model& model, const kinematics::Data& data, const Constraint& c, const std::vector<char>& moves,
+bool reach_of(const Model& model, const kinematics::Data& data, const Constraint& c, const DofMask& moves,
               double& reach, Eigen::Vector3d& root) {
   reach = model.site(c.subject.site).offset.norm();
   skeleton::BoneId top;
   for (skeleton::BoneId b = c.subject.bone; b.valid(); b = model.parent(b)) {
     for (skeleton::DofId k : model.bone_dofs[b]) {
-      if (moves[k.index]) top = b;
+      if (moves[k]) top = b;
     }
   }
   if (!top.valid()) return false;
@@ -28,7 +28,7 @@ bool reach_of(const Model& model, const kinematics::Data& data, const Constraint
 
 }  // namespace
 
-Solution report(const Model& model, const Problem& problem, const std::vector<char>& moves, Posture posture,
+Solution report(const Model& model, const Problem& problem, const DofMask& moves, Posture posture,
                 const SolverParams& p, const Comfort& comfort, const Collisions& collisions) {
   Solution s;
   kinematics::Data data(model);
@@ -60,7 +60,7 @@ Solution report(const Model& model, const Problem& problem, const std::vector<ch
     s.constraints.push_back(std::move(r));
   }
   for (skeleton::DofId k : model.dofs.ids()) {
-    if (!moves[k.index]) continue;
+    if (!moves[k]) continue;
     const dependencies::DofBounds b = dependencies::dof_bounds(model, posture, k);
     if (b.max - b.min > kLimitTolerance &&
         (posture[k.index] <= b.min + kLimitTolerance || posture[k.index] >= b.max - kLimitTolerance)) {

@@ -13,7 +13,7 @@ namespace zebc::solver {
 
 // `moves`: per model DOF, whether the solve moved it (the reach is measured
 // over the moving chain; only those DOFs can be at a limit).
-Solution report(const Model& model, const Problem& problem, const std::vector<char>& moves, Posture posture,
+Solution report(const Model& model, const Problem& problem, const DofMask& moves, Posture posture,
                 const SolverParams& p, const Comfort& comfort, const Collisions& collisions);
 
 // The constraint of `members` furthest from met at `posture` (its residual

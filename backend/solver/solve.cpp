@@ -34,14 +34,14 @@ constexpr double kTrunkBoxesDeg[] = {1.0, 3.0, 8.0};
 // The DOFs of the bones of a block and of its sub-blocks: `trunk`, what the
 // upright attempt holds still (SolverParams::upright_first); `spine`, the
 // trunk, neck and head, which the least effort moves by the least angle.
-std::vector<char> block_dofs(const Model& model, const char* name) {
-  std::vector<char> out(model.dofs.size(), 0);
+DofMask block_dofs(const Model& model, const char* name) {
+  DofMask out(model.dofs.size(), 0);
   const auto block = skeleton::find_block(model, name);
   if (!block) return out;
   for (skeleton::BoneId b : model.bones()) {
     for (skeleton::BlockId k = model.bone_block[b]; k.valid(); k = model.blocks[k].parent) {
       if (k != *block) continue;
-      for (skeleton::DofId d : model.bone_dofs[b]) out[d.index] = 1;
+      for (skeleton::DofId d : model.bone_dofs[b]) out[d] = 1;
       break;
     }
   }
@@ -113,11 +113,11 @@ class ProblemSolve {
   const Comfort hook_;
   const Posture start_, rest_;
   const CapsuleSet capsules_;
-  const std::vector<char> trunk_, axial_, owned_;
+  const DofMask trunk_, axial_, owned_;
   Collisions collisions_;
   EffortContext natural_;
   Posture current_;
-  std::vector<char> moves_;
+  DofMask moves_;
   SolveStatistics stats_;
   std::vector<TrunkNeed> trunk_needs_;
   std::vector<std::unique_ptr<Model>> boxes_;  // trunk_boxed, per kTrunkBoxesDeg, made when first needed
@@ -133,7 +133,7 @@ SolverParams ProblemSolve::params_for(std::size_t members) const {
 
 std::vector<const Constraint*> ProblemSolve::members_of(const ConstraintGroup& cg) const {
   std::vector<const Constraint*> members;
-  for (int c : cg.constraints) members.push_back(&problem_.constraints[static_cast<std::size_t>(c)]);
+  for (std::size_t c : cg.constraints) members.push_back(&problem_.constraints[c]);
   return members;
 }
 
@@ -142,7 +142,7 @@ Group ProblemSolve::stiffened(Group g) const {
   if (!p_.natural) return g;
   g.scale.assign(g.stepped.size(), 1.0);
   for (std::size_t k = 0; k < g.stepped.size(); ++k) {
-    if (axial_[static_cast<std::size_t>(g.stepped[k])]) g.scale[k] = kAxialStiffness;
+    if (axial_[g.stepped[k]]) g.scale[k] = kAxialStiffness;
   }
   return g;
 }
@@ -225,9 +225,9 @@ void ProblemSolve::widen(const Group& g, const Posture& straight, std::uint64_t 
 // upright attempt.
 std::optional<Group> ProblemSolve::arms_group(const ConstraintGroup& cg, const std::vector<const Constraint*>& members,
                                               const SolverParams& gp) const {
-  std::vector<int> arms;
-  for (int k : cg.dofs) {
-    if (!trunk_[static_cast<std::size_t>(k)]) arms.push_back(k);
+  DofList arms;
+  for (skeleton::DofId k : cg.dofs) {
+    if (!trunk_[k]) arms.push_back(k);
   }
   if (!p_.upright_first || arms.size() == cg.dofs.size() || arms.empty()) return std::nullopt;
   return stiffened(make_group(m_, members, std::move(arms), gp));
@@ -238,7 +238,7 @@ std::optional<Group> ProblemSolve::arms_group(const ConstraintGroup& cg, const s
 Posture ProblemSolve::bent_by(const Posture& arms, const Posture& bend, double fraction) const {
   Posture q = arms;
   for (skeleton::DofId k : m_.dofs.ids()) {
-    if (trunk_[k.index]) q[k.index] = rest_[k.index] + fraction * (bend[k.index] - rest_[k.index]);
+    if (trunk_[k]) q[k.index] = rest_[k.index] + fraction * (bend[k.index] - rest_[k.index]);
   }
   dependencies::apply_all_dependencies(m_, q);
   return q;
@@ -267,7 +267,7 @@ GroupOutcome ProblemSolve::trunk_free(const Group& g, const std::optional<Uprigh
 Model ProblemSolve::trunk_boxed(double half_deg) const {
   Model boxed = m_;
   for (skeleton::DofId k : boxed.dofs.ids()) {
-    if (!trunk_[k.index]) continue;
+    if (!trunk_[k]) continue;
     skeleton::Dof& d = boxed.dofs[k];
     d.min_deg = std::max(d.min_deg, rest_[k.index] - half_deg);
     d.max_deg = std::min(d.max_deg, rest_[k.index] + half_deg);
@@ -339,7 +339,7 @@ GroupOutcome ProblemSolve::solve_one(const ConstraintGroup& cg, std::uint64_t se
   const std::vector<const Constraint*> members = members_of(cg);
   const SolverParams gp = params_for(members.size());
   const Group g = stiffened(make_group(m_, members, cg.dofs, gp));
-  for (int k : g.movable) moves_[static_cast<std::size_t>(k)] = 1;
+  for (skeleton::DofId k : g.movable) moves_[k] = 1;
   ++stats_.subproblems;
   const std::optional<Upright> held = upright(cg, members, seed, gp);
   GroupOutcome o = held ? held->outcome : GroupOutcome{};

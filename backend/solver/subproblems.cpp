@@ -1,14 +1,19 @@
 #include "backend/solver/subproblems.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace zebc::solver {
 namespace {
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) {
-    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-    i = parent[static_cast<std::size_t>(i)];
+// No constraint yet (a DOF's first owner, a root's group).
+constexpr std::size_t kNoConstraint = std::numeric_limits<std::size_t>::max();
+
+// The root of `i` in a union-find forest over constraints, halving its path.
+std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
   }
   return i;
 }
@@ -35,7 +40,7 @@ skeleton::PerBone<skeleton::BlockId> finger_hand(const Model& model) {
   return out;
 }
 
-void sort_unique(std::vector<int>& v) {
+void sort_unique(DofList& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
@@ -43,44 +48,44 @@ void sort_unique(std::vector<int>& v) {
 
 std::vector<ConstraintGroup> split_problem(const Model& model, const Problem& problem, bool split,
                                            bool hold_references) {
-  const int n = static_cast<int>(problem.constraints.size());
-  const std::vector<char> owned_mask = hold_references ? subject_dofs(model, problem) : std::vector<char>();
-  const std::vector<char>* owned = hold_references ? &owned_mask : nullptr;
+  const std::size_t n = problem.constraints.size();
+  const DofMask owned_mask = hold_references ? subject_dofs(model, problem) : DofMask();
+  const DofMask* owned = hold_references ? &owned_mask : nullptr;
   if (!split || n <= 1) {
     ConstraintGroup all;
-    all.constraints.resize(static_cast<std::size_t>(n));
-    std::iota(all.constraints.begin(), all.constraints.end(), 0);
+    all.constraints.resize(n);
+    std::iota(all.constraints.begin(), all.constraints.end(), std::size_t{0});
     all.dofs = movable_dofs(model, problem, owned);
     return n == 0 ? std::vector<ConstraintGroup>{} : std::vector<ConstraintGroup>{all};
   }
-  std::vector<std::vector<int>> dofs(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) dofs[static_cast<std::size_t>(i)] = constraint_dofs(model, problem.constraints[static_cast<std::size_t>(i)], owned);
+  std::vector<DofList> dofs(n);
+  for (std::size_t i = 0; i < n; ++i) dofs[i] = constraint_dofs(model, problem.constraints[i], owned);
   // Union-find over constraints sharing a DOF (through its first owner).
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<int> owner(model.dofs.size(), -1);
-  for (int i = 0; i < n; ++i) {
-    for (int k : dofs[static_cast<std::size_t>(i)]) {
-      int& o = owner[static_cast<std::size_t>(k)];
-      if (o < 0) {
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  skeleton::PerDof<std::size_t> owner(model.dofs.size(), kNoConstraint);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (skeleton::DofId k : dofs[i]) {
+      std::size_t& o = owner[k];
+      if (o == kNoConstraint) {
         o = i;
       } else {
-        const int a = find_root(parent, o), b = find_root(parent, i);
-        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+        const std::size_t a = find_root(parent, o), b = find_root(parent, i);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     }
   }
   std::vector<ConstraintGroup> groups;
-  std::vector<int> group_of(static_cast<std::size_t>(n), -1);
-  for (int i = 0; i < n; ++i) {
-    const int root = find_root(parent, i);
-    if (group_of[static_cast<std::size_t>(root)] < 0) {
-      group_of[static_cast<std::size_t>(root)] = static_cast<int>(groups.size());
+  std::vector<std::size_t> group_of(n, kNoConstraint);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t root = find_root(parent, i);
+    if (group_of[root] == kNoConstraint) {
+      group_of[root] = groups.size();
       groups.emplace_back();
     }
-    ConstraintGroup& g = groups[static_cast<std::size_t>(group_of[static_cast<std::size_t>(root)])];
+    ConstraintGroup& g = groups[group_of[root]];
     g.constraints.push_back(i);
-    g.dofs.insert(g.dofs.end(), dofs[static_cast<std::size_t>(i)].begin(), dofs[static_cast<std::size_t>(i)].end());
+    g.dofs.insert(g.dofs.end(), dofs[i].begin(), dofs[i].end());
   }
   for (ConstraintGroup& g : groups) sort_unique(g.dofs);
   return groups;
@@ -92,7 +97,7 @@ namespace {
 // none for the arm), the DOFs it moves, and of those its own hand's fingers'.
 struct HandAssignment {
   std::vector<skeleton::BlockId> hand;
-  std::vector<std::vector<int>> dofs, finger_dofs;
+  std::vector<DofList> dofs, finger_dofs;
 };
 
 skeleton::PerDof<skeleton::BlockId> dof_hands(const Model& model, const skeleton::PerBone<skeleton::BlockId>& hand_of) {
@@ -106,19 +111,19 @@ skeleton::PerDof<skeleton::BlockId> dof_hands(const Model& model, const skeleton
 // A constraint on a finger goes to its hand's stage when its hand's finger
 // DOFs alone can meet it.
 HandAssignment assign_to_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                               const std::vector<char>* owned, const skeleton::PerBone<skeleton::BlockId>& hand_of) {
+                               const DofMask* owned, const skeleton::PerBone<skeleton::BlockId>& hand_of) {
   const skeleton::PerDof<skeleton::BlockId> dof_hand = dof_hands(model, hand_of);
   const std::size_t n = group.constraints.size();
-  HandAssignment a{std::vector<skeleton::BlockId>(n), std::vector<std::vector<int>>(n), std::vector<std::vector<int>>(n)};
+  HandAssignment a{std::vector<skeleton::BlockId>(n), std::vector<DofList>(n), std::vector<DofList>(n)};
   for (std::size_t i = 0; i < n; ++i) {
-    const Constraint& c = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
+    const Constraint& c = problem.constraints[group.constraints[i]];
     a.dofs[i] = constraint_dofs(model, c, owned);
     if (!c.subject.bone.valid()) continue;
     const skeleton::BlockId h = hand_of[c.subject.bone];
     if (!h.valid()) continue;
     bool other_fingers = false;
-    for (int k : a.dofs[i]) {
-      const skeleton::BlockId dh = dof_hand[dof_at(k)];
+    for (skeleton::DofId k : a.dofs[i]) {
+      const skeleton::BlockId dh = dof_hand[k];
       if (dh == h) a.finger_dofs[i].push_back(k);
       other_fingers = other_fingers || (dh.valid() && dh != h);
     }
@@ -137,8 +142,8 @@ HandAssignment assign_to_hands(const Model& model, const Problem& problem, const
 bool palm_framed(const Model& model, const Problem& problem, const ConstraintGroup& group, skeleton::BlockId hand) {
   const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, hand);
   std::vector<Eigen::Vector3d> palm_vectors;
-  for (int ci : group.constraints) {
-    const Constraint& c = problem.constraints[static_cast<std::size_t>(ci)];
+  for (std::size_t ci : group.constraints) {
+    const Constraint& c = problem.constraints[ci];
     if (c.kind != ConstraintKind::Place && c.subject.bone.valid() &&
         model.bone_block[c.subject.bone] == palm_block) {
       palm_vectors.push_back(c.subject.local);
@@ -163,7 +168,7 @@ void keep_framed(const Model& model, const Problem& problem, const ConstraintGro
   for (std::size_t i = 0; i < a.hand.size(); ++i) {
     if (!a.hand[i].valid()) continue;
     const skeleton::BlockId palm_block = skeleton::entry_terminal(model.blocks, a.hand[i]);
-    const Constraint& fc = problem.constraints[static_cast<std::size_t>(group.constraints[i])];
+    const Constraint& fc = problem.constraints[group.constraints[i]];
     const bool reads_hand =
         fc.target.is_live() && std::any_of(fc.target.reads.begin(), fc.target.reads.end(), [&](skeleton::BoneId b) {
           return hand_of[b] == a.hand[i] || model.bone_block[b] == palm_block;
@@ -178,15 +183,15 @@ void join_arm_moved(const Model& model, HandAssignment& a) {
   const std::size_t n = a.hand.size();
   for (bool changed = true; changed;) {
     changed = false;
-    skeleton::PerDof<char> arm_moves(model.dofs.size(), 0);
+    DofMask arm_moves(model.dofs.size(), 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (a.hand[i].valid()) continue;
-      for (int k : a.dofs[i]) arm_moves[dof_at(k)] = 1;
+      for (skeleton::DofId k : a.dofs[i]) arm_moves[k] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (!a.hand[i].valid()) continue;
       if (std::any_of(a.finger_dofs[i].begin(), a.finger_dofs[i].end(),
-                      [&](int k) { return arm_moves[dof_at(k)] != 0; })) {
+                      [&](skeleton::DofId k) { return arm_moves[k] != 0; })) {
         a.hand[i] = skeleton::BlockId();
         changed = true;
       }
@@ -199,7 +204,7 @@ StagedGroup stages_of(const ConstraintGroup& group, const HandAssignment& a) {
   StagedGroup staged;
   std::vector<skeleton::BlockId> hand_stage;  // the hand of each stage in staged.hands
   for (std::size_t i = 0; i < a.hand.size(); ++i) {
-    const int c = group.constraints[i];
+    const std::size_t c = group.constraints[i];
     if (!a.hand[i].valid()) {
       staged.arm.constraints.push_back(c);
       staged.arm.dofs.insert(staged.arm.dofs.end(), a.dofs[i].begin(), a.dofs[i].end());
@@ -221,7 +226,7 @@ StagedGroup stages_of(const ConstraintGroup& group, const HandAssignment& a) {
 }  // namespace
 
 std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                                       const std::vector<char>* owned) {
+                                       const DofMask* owned) {
   const skeleton::PerBone<skeleton::BlockId> hand_of = finger_hand(model);
   HandAssignment a = assign_to_hands(model, problem, group, owned, hand_of);
   keep_framed(model, problem, group, hand_of, a);

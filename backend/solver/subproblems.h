@@ -13,8 +13,8 @@
 namespace zebc::solver {
 
 struct ConstraintGroup {
-  std::vector<int> constraints;  // indices into the problem, ascending
-  std::vector<int> dofs;         // the DOFs the group moves, ascending
+  std::vector<std::size_t> constraints;  // indices into the problem's constraints, ascending
+  DofList dofs;                          // the DOFs the group moves, ascending
 };
 
 // Groups in a fixed order (by their first constraint). With `split` false,
@@ -43,6 +43,6 @@ struct StagedGroup {
 // nothing else), or the skeleton has no `hand_l`/`hand_r` block.
 // `owned`: as constraint_dofs' (the DOFs the subjects own), or null.
 std::optional<StagedGroup> stage_hands(const Model& model, const Problem& problem, const ConstraintGroup& group,
-                                       const std::vector<char>* owned);
+                                       const DofMask* owned);
 
 }  // namespace zebc::solver

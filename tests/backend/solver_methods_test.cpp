@@ -134,8 +134,8 @@ TEST(SolverSubproblems, FingersRelativeToThePalmSplitFromTheArm) {
                    known.place("PA(l)")};
   const auto groups = solver::split_problem(m, p, true, true);
   ASSERT_EQ(groups.size(), 2u);  // both arms (they share the spine), the right index
-  EXPECT_EQ(groups[1].constraints, std::vector<int>{1});
-  for (int k : groups[1].dofs) EXPECT_NE(m.dofs[solver::dof_at(k)].name.find("index"), std::string::npos);
+  EXPECT_EQ(groups[1].constraints, std::vector<std::size_t>{1});
+  for (skeleton::DofId k : groups[1].dofs) EXPECT_NE(m.dofs[k].name.find("index"), std::string::npos);
   EXPECT_EQ(solver::split_problem(m, p, false, true).size(), 1u);
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   EXPECT_EQ(s.stats.subproblems, 2);

@@ -11,17 +11,17 @@ namespace zebc::testing {
 namespace {
 
 // The DOFs of the named bones.
-std::vector<int> dofs_of(const skeleton::Model& m, std::initializer_list<const char*> bones) {
-  std::vector<int> out;
+solver::DofList dofs_of(const skeleton::Model& m, std::initializer_list<const char*> bones) {
+  solver::DofList out;
   for (const char* b : bones) {
     for (skeleton::DofId k : m.dofs.ids()) {
-      if (m.dofs[k].name.rfind(std::string(b) + ".", 0) == 0) out.push_back(solver::column(k));
+      if (m.dofs[k].name.rfind(std::string(b) + ".", 0) == 0) out.push_back(k);
     }
   }
   return out;
 }
 
-std::vector<int> weak_arm(const skeleton::Model& m) { return dofs_of(m, {"clavicle_l", "shoulder_l", "elbow_l", "wrist_l"}); }
+solver::DofList weak_arm(const skeleton::Model& m) { return dofs_of(m, {"clavicle_l", "shoulder_l", "elbow_l", "wrist_l"}); }
 
 // The right palm 3 units in front of the left shoulder (a site read in the
 // target's expression).
@@ -52,14 +52,14 @@ TEST(SolverReferences, ASiteReadAsTargetLeavesItsArmAtRest) {
   const skeleton::Posture rest = rest_of(m);
   const solver::Solution held = solver::solve(m, palm_on_other_shoulder(m), solver::SolverParams{});
   ASSERT_TRUE(held.accepted);
-  for (int k : weak_arm(m)) EXPECT_EQ(held.posture[k], rest[k]) << m.dofs[solver::dof_at(k)].name;
+  for (skeleton::DofId k : weak_arm(m)) EXPECT_EQ(held.posture[k.index], rest[k.index]) << m.dofs[k].name;
   // The same problem with the reference as a handle: the left arm moves to
   // meet the hand (what the rule prevents).
   solver::SolverParams handles;
   handles.hold_references = false;
   const solver::Solution moved = solver::solve(m, palm_on_other_shoulder(m), handles);
   double change = 0;
-  for (int k : weak_arm(m)) change += std::abs(moved.posture[k] - rest[k]);
+  for (skeleton::DofId k : weak_arm(m)) change += std::abs(moved.posture[k.index] - rest[k.index]);
   EXPECT_GT(change, 0.1);
 }
 
@@ -77,14 +77,14 @@ TEST(SolverReferences, TheHeadReadAsTargetStaysAtRest) {
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   ASSERT_TRUE(s.accepted);
   const skeleton::Posture rest = rest_of(m);
-  for (int k : dofs_of(m, {"neck", "head"})) EXPECT_EQ(s.posture[k], rest[k]) << m.dofs[solver::dof_at(k)].name;
+  for (skeleton::DofId k : dofs_of(m, {"neck", "head"})) EXPECT_EQ(s.posture[k.index], rest[k.index]) << m.dofs[k].name;
 }
 
 TEST(SolverReferences, SubjectDofsAreTheSubjectsChains) {
   const skeleton::Model& m = stdlib_skeleton();
-  const std::vector<char> owned = solver::subject_dofs(m, palm_on_other_shoulder(m));
-  for (int k : weak_arm(m)) EXPECT_FALSE(owned[static_cast<std::size_t>(k)]);
-  for (int k : dofs_of(m, {"shoulder_r", "elbow_r", "wrist_r"})) EXPECT_TRUE(owned[static_cast<std::size_t>(k)]);
+  const solver::DofMask owned = solver::subject_dofs(m, palm_on_other_shoulder(m));
+  for (skeleton::DofId k : weak_arm(m)) EXPECT_FALSE(owned[k]);
+  for (skeleton::DofId k : dofs_of(m, {"shoulder_r", "elbow_r", "wrist_r"})) EXPECT_TRUE(owned[k]);
 }
 
 TEST(SolverLeastEffort, ADofNoConstraintNeedsKeepsItsStart) {
@@ -95,8 +95,8 @@ TEST(SolverLeastEffort, ADofNoConstraintNeedsKeepsItsStart) {
   // Everything but the right arm and the trunk (held upright first: it is
   // put back at rest, not kept bent) keeps its start.
   skeleton::PerDof<char> moved(m.dofs.size(), 0);
-  for (int k : dofs_of(m, {"clavicle_r", "shoulder_r", "elbow_r", "wrist_r", "belly", "waist", "thorax"})) {
-    moved[solver::dof_at(k)] = 1;
+  for (skeleton::DofId k : dofs_of(m, {"clavicle_r", "shoulder_r", "elbow_r", "wrist_r", "belly", "waist", "thorax"})) {
+    moved[k] = 1;
   }
   for (skeleton::DofId k : m.dofs.ids()) {
     if (!moved[k]) {
@@ -126,7 +126,7 @@ struct SettleCase {
   const solver::Problem p = palm_down_in_front(m);
   solver::Solution raw;
   std::vector<const solver::Constraint*> members;
-  const std::vector<char> axial = std::vector<char>(m.dofs.size(), 0);
+  const solver::DofMask axial = solver::DofMask(m.dofs.size(), 0);
   const skeleton::Posture rest = skeleton::rest_posture(m);
   const solver::Comfort neutral = solver::neutral_comfort;
   solver::EffortContext context;

@@ -12,8 +12,8 @@
 namespace zebc::testing {
 namespace {
 
-bool is_finger_dof(const skeleton::Model& m, int k) {
-  const std::string& name = m.dofs[solver::dof_at(k)].name;
+bool is_finger_dof(const skeleton::Model& m, skeleton::DofId k) {
+  const std::string& name = m.dofs[k].name;
   for (const char* finger : {"index", "middle", "ring", "little", "thumb", "scaphoid"}) {
     if (name.rfind(finger, 0) == 0) return true;
   }
@@ -44,12 +44,12 @@ TEST(HandStages, FingersAimedInTheWorldFollowThePalm) {
   const solver::Problem p = flat_hand(known, true);
   const auto staged = solver::stage_hands(m, p, whole(m, p), nullptr);
   ASSERT_TRUE(staged.has_value());
-  EXPECT_EQ(staged->arm.constraints, (std::vector<int>{0, 1, 2}));
-  for (int k : staged->arm.dofs) EXPECT_FALSE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
+  EXPECT_EQ(staged->arm.constraints, (std::vector<std::size_t>{0, 1, 2}));
+  for (skeleton::DofId k : staged->arm.dofs) EXPECT_FALSE(is_finger_dof(m, k)) << m.dofs[k].name;
   ASSERT_EQ(staged->hands.size(), 1u);
-  EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(staged->hands[0].constraints, (std::vector<std::size_t>{3, 4, 5, 6}));
   ASSERT_FALSE(staged->hands[0].dofs.empty());
-  for (int k : staged->hands[0].dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
+  for (skeleton::DofId k : staged->hands[0].dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[k].name;
 
   const solver::Solution s = solver::solve(m, p, solver::SolverParams{});
   EXPECT_EQ(s.stats.subproblems, 2);  // the arm, then the right hand's fingers
@@ -106,11 +106,11 @@ TEST(HandStages, AFingertipPlacedOnTheBodyKeepsItsFingerWithTheArm) {
   p.constraints.push_back(known.place("I_TIP(r)"));  // 7: moves the index with the arm
   const auto staged = solver::stage_hands(m, p, whole(m, p), nullptr);
   ASSERT_TRUE(staged.has_value());
-  EXPECT_EQ(staged->arm.constraints, (std::vector<int>{0, 1, 2, 3, 4, 7}));
+  EXPECT_EQ(staged->arm.constraints, (std::vector<std::size_t>{0, 1, 2, 3, 4, 7}));
   ASSERT_EQ(staged->hands.size(), 1u);
-  EXPECT_EQ(staged->hands[0].constraints, (std::vector<int>{5, 6}));  // the middle finger's
-  for (int k : staged->hands[0].dofs) {
-    EXPECT_EQ(m.dofs[solver::dof_at(k)].name.rfind("middle", 0), 0u) << m.dofs[solver::dof_at(k)].name;
+  EXPECT_EQ(staged->hands[0].constraints, (std::vector<std::size_t>{5, 6}));  // the middle finger's
+  for (skeleton::DofId k : staged->hands[0].dofs) {
+    EXPECT_EQ(m.dofs[k].name.rfind("middle", 0), 0u) << m.dofs[k].name;
   }
 }
 
@@ -120,11 +120,11 @@ TEST(HandStages, AThumbPadOnTheIndexPadMovesTheHandOnly) {
   const skeleton::Model& m = stdlib_skeleton();
   const solver::Constraint c =
       solver::place(m, site_id(m, "T_PAD(r)"), solver::Target::site_of(m, site_id(m, "I_PAD(r)")), "pinch");
-  const std::vector<int> dofs = solver::constraint_dofs(m, c);
+  const solver::DofList dofs = solver::constraint_dofs(m, c);
   ASSERT_FALSE(dofs.empty());
-  for (int k : dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[solver::dof_at(k)].name;
-  EXPECT_TRUE(std::any_of(dofs.begin(), dofs.end(), [&](int k) {
-    return m.dofs[solver::dof_at(k)].name.rfind("index", 0) == 0;
+  for (skeleton::DofId k : dofs) EXPECT_TRUE(is_finger_dof(m, k)) << m.dofs[k].name;
+  EXPECT_TRUE(std::any_of(dofs.begin(), dofs.end(), [&](skeleton::DofId k) {
+    return m.dofs[k].name.rfind("index", 0) == 0;
   }));
 }
 
