@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <numeric>
+#include <optional>
 
 #include "backend/dependencies/joint_dependencies.h"
 #include "backend/kinematics/forward_kinematics.h"
@@ -15,6 +17,10 @@
 namespace zebc::solver {
 namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// A count or an item number from the parameters and parallel_for (ints,
+// none negative) as an index into the candidates and the refinements.
+std::size_t as_index(int n) { return static_cast<std::size_t>(std::max(n, 0)); }
 // An explored or unaccepted candidate's score is scaled by
 // exp(-kExplorePenalty x depth) (a 1 cm overlap: x 0.24); an accepted one's
 // selection key loses kSelectPenalty per unit of depth (1 cm: 1.4, more than
@@ -52,21 +58,19 @@ Posture draw(const Model& model, const Group& g, const Posture& base, std::uint6
 // The `count` best by score, each at least min_distance_deg from those
 // picked before if enough qualify (the best others fill in); ties keep the
 // candidate order.
-std::vector<int> diverse_best(const Model& model, const Group& g, const std::vector<Posture>& candidates,
-                              const std::vector<double>& scores, const SolverParams& p, int count) {
-  std::vector<int> order(candidates.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return scores[static_cast<std::size_t>(a)] > scores[static_cast<std::size_t>(b)];
-  });
-  const std::size_t m = std::min(static_cast<std::size_t>(count), order.size());
+std::vector<std::size_t> diverse_best(const Model& model, const Group& g, const std::vector<Posture>& candidates,
+                                      const std::vector<double>& scores, const SolverParams& p, std::size_t count) {
+  std::vector<std::size_t> order(candidates.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  const std::size_t m = std::min(count, order.size());
   const double threshold = p.min_distance_deg * kRadPerDeg;
-  std::vector<int> picked;
+  std::vector<std::size_t> picked;
   std::vector<Eigen::Matrix3Xd> picked_t;
   std::vector<char> taken(order.size(), 0);
   for (std::size_t r = 0; r < order.size() && picked.size() < m; ++r) {
-    const int i = order[r];
-    Eigen::Matrix3Xd t = directing_vectors(model, candidates[static_cast<std::size_t>(i)], g.bones);
+    const std::size_t i = order[r];
+    Eigen::Matrix3Xd t = directing_vectors(model, candidates[i], g.bones);
     const bool far = threshold <= 0 || std::none_of(picked_t.begin(), picked_t.end(), [&](const Eigen::Matrix3Xd& o) {
                        return posture_distance(t, o) < threshold;
                      });
@@ -87,11 +91,10 @@ struct Explored {
   std::vector<double> scores;
 };
 
-// The refined candidates, in candidate order, and the last one every
-// thread count refines (stop_at_first_accepted stops at the first accepted).
+// The refined candidates, in candidate order: the same for every thread
+// count (stop_at_first_accepted stops at the first accepted).
 struct Refinements {
   std::vector<Refined> refined;
-  int last = -1;
 };
 
 // One group's solve: its context, the workspaces (one per thread, and one
@@ -129,8 +132,8 @@ class GroupSolve {
   bool already_met(const Posture& current, GroupOutcome& out);
   Explored explore(const Posture& current, std::uint64_t seed);
   Refinements refine(const Explored& e, const Posture& anchor, int batches);
-  bool refine_in_order(int begin, int& m, int& first_accepted);
-  bool refine_in_rounds(int begin, int m);
+  bool refine_in_order(std::size_t begin, std::size_t& m);
+  bool refine_in_rounds(std::size_t begin, std::size_t m);
   void select(const Refinements& r, const Posture& anchor, GroupOutcome& out);
   double selection_key(const Refined& r, double depth, double away, bool any_accepted, bool any_exact, double& tie) const;
   void walk(GroupOutcome& out);
@@ -164,13 +167,13 @@ bool GroupSolve::already_met(const Posture& current, GroupOutcome& out) {
 // others random; scored by IK score, less for going through the body.
 Explored GroupSolve::explore(const Posture& current, std::uint64_t seed) {
   const int count = p_.exploration_count + 1;
-  Explored e{std::vector<Posture>(static_cast<std::size_t>(count)), std::vector<double>(static_cast<std::size_t>(count))};
-  parallel_for(count, p_.jobs, [&](int i, int w) {
-    Posture q = i == 0 ? current : draw(m_, g_, current, derive_seed(seed, static_cast<std::uint64_t>(i)), c_.natural);
-    Workspace& space = *spaces_[static_cast<std::size_t>(w)];
-    e.scores[static_cast<std::size_t>(i)] =
-        ik_score(g_, space, q) * std::exp(-kExplorePenalty * collision_depth(m_, c_.collisions, space.data));
-    e.candidates[static_cast<std::size_t>(i)] = std::move(q);
+  Explored e{std::vector<Posture>(as_index(count)), std::vector<double>(as_index(count))};
+  parallel_for(count, p_.jobs, [&](int item, int w) {
+    const std::size_t i = as_index(item);
+    Posture q = i == 0 ? current : draw(m_, g_, current, derive_seed(seed, i), c_.natural);
+    Workspace& space = *spaces_[as_index(w)];
+    e.scores[i] = ik_score(g_, space, q) * std::exp(-kExplorePenalty * collision_depth(m_, c_.collisions, space.data));
+    e.candidates[i] = std::move(q);
   });
   return e;
 }
@@ -181,39 +184,35 @@ Explored GroupSolve::explore(const Posture& current, std::uint64_t seed) {
 // batch: the greedy choice of the first k diverse candidates does not
 // depend on how many are asked for after them.
 Refinements GroupSolve::refine(const Explored& e, const Posture& anchor, int batches) {
-  int first_accepted = std::numeric_limits<int>::max();
-  int m = 0;
-  for (int batch = 0; batch < batches; ++batch) {
-    const std::vector<int> picked = diverse_best(m_, g_, e.candidates, e.scores, p_, p_.refine_count * (batch + 1));
-    const int available = static_cast<int>(picked.size());
-    if (m >= available) break;
-    const int begin = m;
-    m = std::min(available, m + p_.refine_count);
-    for (int j = begin; j < m; ++j) {
+  const std::size_t per_batch = as_index(p_.refine_count);
+  std::size_t m = 0;
+  for (std::size_t batch = 0; batch < as_index(batches); ++batch) {
+    const std::vector<std::size_t> picked = diverse_best(m_, g_, e.candidates, e.scores, p_, per_batch * (batch + 1));
+    if (m >= picked.size()) break;
+    const std::size_t begin = m;
+    m = std::min(picked.size(), m + per_batch);
+    for (std::size_t j = begin; j < m; ++j) {
       own_.push_back(workspace());
-      runs_.push_back(std::make_unique<Refinement>(
-          g_, *own_.back(), e.candidates[static_cast<std::size_t>(picked[static_cast<std::size_t>(j)])], anchor, p_));
+      runs_.push_back(std::make_unique<Refinement>(g_, *own_.back(), e.candidates[picked[j]], anchor, p_));
     }
     if (p_.stop_at_first_accepted) {
-      if (refine_in_order(begin, m, first_accepted)) break;
+      if (refine_in_order(begin, m)) break;
     } else if (refine_in_rounds(begin, m)) {
       break;
     }
   }
   Refinements r;
-  for (int j = 0; j < m; ++j) r.refined.push_back(runs_[static_cast<std::size_t>(j)]->result());
-  r.last = p_.stop_at_first_accepted ? std::min(m - 1, first_accepted) : m - 1;
+  for (std::size_t j = 0; j < m; ++j) r.refined.push_back(runs_[j]->result());
   return r;
 }
 
 // With stop_at_first_accepted: one candidate after the other, each to its
 // end, up to the first accepted one (in candidate order: the same for any
-// thread count). True once one is accepted.
-bool GroupSolve::refine_in_order(int begin, int& m, int& first_accepted) {
-  for (int j = begin; j < m; ++j) {
-    runs_[static_cast<std::size_t>(j)]->run(std::numeric_limits<int>::max());
-    if (runs_[static_cast<std::size_t>(j)]->result().accepted) {
-      first_accepted = j;
+// thread count). True once one is accepted, the candidates after it dropped.
+bool GroupSolve::refine_in_order(std::size_t begin, std::size_t& m) {
+  for (std::size_t j = begin; j < m; ++j) {
+    runs_[j]->run(std::numeric_limits<int>::max());
+    if (runs_[j]->result().accepted) {
       m = j + 1;
       return true;
     }
@@ -226,7 +225,7 @@ bool GroupSolve::refine_in_order(int begin, int& m, int& first_accepted) {
 // Between rounds, on states every thread count reaches alike: once one is
 // settled, the unaccepted others get `refine_grace` more rounds and are
 // stopped where they are. True when one is settled.
-bool GroupSolve::refine_in_rounds(int begin, int m) {
+bool GroupSolve::refine_in_rounds(std::size_t begin, std::size_t m) {
   kinematics::Data round_data(m_);
   auto settled = [&](const Refinement& r) {
     return r.finished() && r.result().accepted && depth_at(round_data, r.result().posture) <= 0;
@@ -234,19 +233,17 @@ bool GroupSolve::refine_in_rounds(int begin, int m) {
   int grace = -1;  // rounds left to the unaccepted candidates, once one is settled
   bool any_settled = false;
   for (;;) {
-    std::vector<int> active;
-    for (int j = begin; j < m; ++j) {
-      if (!runs_[static_cast<std::size_t>(j)]->finished()) active.push_back(j);
+    std::vector<Refinement*> active;
+    for (std::size_t j = begin; j < m; ++j) {
+      if (!runs_[j]->finished()) active.push_back(runs_[j].get());
     }
     if (active.empty()) break;
-    parallel_for(static_cast<int>(active.size()), p_.jobs, [&](int i, int) {
-      runs_[static_cast<std::size_t>(active[static_cast<std::size_t>(i)])]->run(p_.refine_round);
-    });
-    for (int j = begin; j < m && !any_settled; ++j) any_settled = settled(*runs_[static_cast<std::size_t>(j)]);
+    parallel_for(static_cast<int>(active.size()), p_.jobs, [&](int i, int) { active[as_index(i)]->run(p_.refine_round); });
+    for (std::size_t j = begin; j < m && !any_settled; ++j) any_settled = settled(*runs_[j]);
     if (any_settled) {
       grace = grace < 0 ? p_.refine_grace : grace - 1;
       if (grace <= 0) {
-        for (int j = begin; j < m; ++j) runs_[static_cast<std::size_t>(j)]->stop();
+        for (std::size_t j = begin; j < m; ++j) runs_[j]->stop();
       }
     }
   }
@@ -275,15 +272,15 @@ double GroupSolve::selection_key(const Refined& r, double depth, double away, bo
 void GroupSolve::select(const Refinements& r, const Posture& anchor, GroupOutcome& out) {
   const Eigen::Matrix3Xd anchor_t = directing_vectors(m_, anchor, g_.bones);
   bool any_accepted = false, any_exact = false;
-  for (int j = 0; j <= r.last; ++j) {
-    any_accepted = any_accepted || r.refined[static_cast<std::size_t>(j)].accepted;
-    any_exact = any_exact || r.refined[static_cast<std::size_t>(j)].ik_score >= p_.acceptance;
+  for (const Refined& c : r.refined) {
+    any_accepted = any_accepted || c.accepted;
+    any_exact = any_exact || c.ik_score >= p_.acceptance;
   }
   kinematics::Data data(m_);
-  int best = -1;
+  std::optional<std::size_t> best;
   double best_key = -std::numeric_limits<double>::infinity(), best_tie = 0;
-  for (int j = 0; j <= r.last; ++j) {
-    const Refined& c = r.refined[static_cast<std::size_t>(j)];
+  for (std::size_t j = 0; j < r.refined.size(); ++j) {
+    const Refined& c = r.refined[j];
     out.refined += 1;
     out.iterations += c.iterations;
     const double depth = depth_at(data, c.posture);
@@ -291,13 +288,13 @@ void GroupSolve::select(const Refinements& r, const Posture& anchor, GroupOutcom
     double tie = 0;
     const double key = selection_key(c, depth, away, any_accepted, any_exact, tie);
     if (key == -std::numeric_limits<double>::infinity()) continue;
-    if (best < 0 || key > best_key || (key == best_key && tie > best_tie)) {
+    if (!best || key > best_key || (key == best_key && tie > best_tie)) {
       best = j;
       best_key = key;
       best_tie = tie;
     }
   }
-  const Refined& chosen = r.refined[static_cast<std::size_t>(best)];
+  const Refined& chosen = r.refined[best.value_or(0)];
   out.posture = chosen.posture;
   out.from_exploration = chosen.accepted && chosen.iterations == 0;
   out.accepted = chosen.accepted;
