@@ -9,6 +9,9 @@
 namespace zebc::animation {
 namespace {
 
+// The BVH's joints are the model's bones, in the same order.
+bvh::JointId joint_of(skeleton::BoneId b) { return bvh::JointId{b.index}; }
+
 // Angles (z, y, x) in degrees with r = Rz * Ry * Rx, of the two solutions
 // (each up to whole turns) the one nearest `previous` (also (z, y, x)).
 Eigen::Vector3d zyx_angles_near(const Eigen::Quaterniond& r, const Eigen::Vector3d& previous) {
@@ -42,11 +45,11 @@ bvh::Bvh to_bvh(const skeleton::Model& model, const Animation& animation) {
     const skeleton::BoneId parent = model.bone_parent[b];
     const Eigen::Vector3d at = rest.joint_position[b];
     if (!parent.valid()) {
-      bvh::add_joint(doc, model.bone_name[b], std::nullopt, at * cm,
+      bvh::add_joint(doc, model.bone_name[b], bvh::JointId(), at * cm,
                      {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation,
                       Channel::Yrotation, Channel::Xrotation});
     } else {
-      bvh::add_joint(doc, model.bone_name[b], bvh::JointId{parent.index}, (at - rest.joint_position[parent]) * cm,
+      bvh::add_joint(doc, model.bone_name[b], joint_of(parent), (at - rest.joint_position[parent]) * cm,
                      {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation});
     }
   }
@@ -56,7 +59,7 @@ bvh::Bvh to_bvh(const skeleton::Model& model, const Animation& animation) {
   }
   for (skeleton::BoneId b : model.bones()) {
     if (!leaf[b]) continue;
-    doc.joints[b.index].end_site = (kinematics::bone_end(model, rest, b) - kinematics::joint_position(rest, b)) * cm;
+    doc.joints[joint_of(b)].end_site = (kinematics::bone_end(model, rest, b) - kinematics::joint_position(rest, b)) * cm;
   }
 
   doc.frame_time = animation.frame_time_s;
@@ -73,7 +76,7 @@ bvh::Bvh to_bvh(const skeleton::Model& model, const Animation& animation) {
       world[i] = data.joint_rotation[i] * rest.joint_rotation[i].conjugate();
       const skeleton::BoneId parent = model.bone_parent[i];
       const Eigen::Quaterniond local = parent.valid() ? world[parent].conjugate() * world[i] : world[i];
-      const bvh::Joint& joint = doc.joints[i.index];
+      const bvh::Joint& joint = doc.joints[joint_of(i)];
       std::size_t column = joint.first_channel;
       if (!parent.valid()) {
         const Eigen::Vector3d moved = (data.joint_position[i] - rest.joint_position[i]) * cm;

@@ -21,12 +21,12 @@ bool is_rotation(Channel c) { return c >= Channel::Xrotation; }
 int channel_axis(Channel c) { return static_cast<int>(c) % 3; }
 
 std::optional<JointId> Bvh::find(std::string_view name) const {
-  for (std::size_t i = 0; i < joints.size(); ++i)
-    if (joints[i].name == name) return JointId{static_cast<std::uint32_t>(i)};
+  for (JointId j : joints.ids())
+    if (joints[j].name == name) return j;
   return std::nullopt;
 }
 
-JointId add_joint(Bvh& doc, std::string name, std::optional<JointId> parent,
+JointId add_joint(Bvh& doc, std::string name, JointId parent,
                   const Eigen::Vector3d& offset, std::vector<Channel> channels) {
   Joint j;
   j.name = std::move(name);
@@ -35,8 +35,7 @@ JointId add_joint(Bvh& doc, std::string name, std::optional<JointId> parent,
   j.first_channel = doc.channel_count;
   doc.channel_count += channels.size();
   j.channels = std::move(channels);
-  doc.joints.push_back(std::move(j));
-  return JointId{static_cast<std::uint32_t>(doc.joints.size() - 1)};
+  return doc.joints.push_back(std::move(j));
 }
 
 }  // namespace zebc::bvh

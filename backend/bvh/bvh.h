@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include "frontend/source/indexed_vector.h"
+
 namespace zebc::bvh {
 
 // One animated value of a joint. Rotations are in degrees, positions in the
@@ -32,15 +34,14 @@ std::optional<Channel> channel_from_name(std::string_view name);
 bool is_rotation(Channel c);
 int channel_axis(Channel c);  // 0 = X, 1 = Y, 2 = Z
 
-// Index of a joint in `Bvh::joints`.
-struct JointId {
-  std::uint32_t value = 0;
-  friend bool operator==(JointId, JointId) = default;
-};
+// A joint of `Bvh::joints`, and what is kept per joint (a pose).
+using JointId = Index<struct JointTag>;
+template <class T>
+using PerJoint = IndexedVector<JointTag, T>;
 
 struct Joint {
   std::string name;
-  std::optional<JointId> parent;  // nullopt for the root
+  JointId parent;  // none for the root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // from the parent, in the parent's frame
   std::vector<Channel> channels;                     // in file order
   std::size_t first_channel = 0;                     // column of channels[0] in a frame row
@@ -48,14 +49,14 @@ struct Joint {
 };
 
 struct Bvh {
-  std::vector<Joint> joints;  // joints[0] is the root; parents before children
+  PerJoint<Joint> joints;  // the first is the root; parents before children
   double frame_time = 0.0;    // seconds per frame
   std::size_t frame_count = 0;
   std::size_t channel_count = 0;  // values per frame row
   std::vector<double> values;     // frame_count * channel_count, frame-major
 
   std::optional<JointId> find(std::string_view name) const;
-  const Joint& joint(JointId id) const { return joints[id.value]; }
+  const Joint& joint(JointId id) const { return joints[id]; }
   std::span<const double> frame(std::size_t f) const {
     return {values.data() + f * channel_count, channel_count};
   }
@@ -63,8 +64,9 @@ struct Bvh {
 };
 
 // Appends a joint and assigns its channel columns (after every existing
-// joint's); for building documents in code (writers, tests).
-JointId add_joint(Bvh& doc, std::string name, std::optional<JointId> parent,
+// joint's); for building documents in code (writers, tests). `parent` is
+// none for the root.
+JointId add_joint(Bvh& doc, std::string name, JointId parent,
                   const Eigen::Vector3d& offset, std::vector<Channel> channels);
 
 }  // namespace zebc::bvh

@@ -35,25 +35,24 @@ void forward_kinematics(const Bvh& doc, std::size_t frame, Pose& out) {
 std::vector<bool> with_ancestors(const Bvh& doc, const std::vector<JointId>& joints) {
   std::vector<bool> mask(doc.joints.size(), false);
   for (JointId j : joints)
-    for (std::optional<JointId> cur = j; cur && !mask[cur->value]; cur = doc.joint(*cur).parent) mask[cur->value] = true;
+    for (JointId cur = j; cur.valid() && !mask[cur.index]; cur = doc.joint(cur).parent) mask[cur.index] = true;
   return mask;
 }
 
 void forward_kinematics(const Bvh& doc, std::size_t frame, Pose& out, const std::vector<bool>& mask) {
   const std::size_t n = doc.joints.size();
-  out.world_rotation.resize(n, Eigen::Quaterniond::Identity());
-  out.world_position.resize(n, Eigen::Vector3d::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!mask[i]) continue;
-    JointId id{static_cast<std::uint32_t>(i)};
+  if (out.world_rotation.size() != n) out.world_rotation.assign(n, Eigen::Quaterniond::Identity());
+  if (out.world_position.size() != n) out.world_position.assign(n, Eigen::Vector3d::Zero());
+  for (JointId i : doc.joints.ids()) {
+    if (!mask[i.index]) continue;
     const Joint& j = doc.joints[i];
-    Eigen::Quaterniond local = local_rotation(doc, id, frame);
-    Eigen::Vector3d t = local_translation(doc, id, frame);
-    if (!j.parent) {
+    Eigen::Quaterniond local = local_rotation(doc, i, frame);
+    Eigen::Vector3d t = local_translation(doc, i, frame);
+    if (!j.parent.valid()) {
       out.world_rotation[i] = local;
       out.world_position[i] = t;
     } else {
-      const std::size_t p = j.parent->value;  // parents come first: already computed
+      const JointId p = j.parent;  // parents come first: already computed
       out.world_rotation[i] = out.world_rotation[p] * local;
       out.world_position[i] = out.world_position[p] + out.world_rotation[p] * t;
     }
@@ -81,7 +80,7 @@ bool set_local_rotation(Bvh& doc, JointId joint, std::size_t frame, const Eigen:
 }
 
 Eigen::Quaterniond relative_rotation(const Pose& pose, JointId ancestor, JointId descendant) {
-  return pose.world_rotation[ancestor.value].conjugate() * pose.world_rotation[descendant.value];
+  return pose.world_rotation[ancestor].conjugate() * pose.world_rotation[descendant];
 }
 
 }  // namespace zebc::bvh

@@ -17,8 +17,8 @@ namespace zebc::bvh {
 // The world orientation and position of every joint in one frame, indexed
 // like `Bvh::joints`. Reusable across frames (no reallocation).
 struct Pose {
-  std::vector<Eigen::Quaterniond> world_rotation;
-  std::vector<Eigen::Vector3d> world_position;
+  PerJoint<Eigen::Quaterniond> world_rotation;
+  PerJoint<Eigen::Vector3d> world_position;
 };
 
 Eigen::Quaterniond local_rotation(const Bvh& doc, JointId joint, std::size_t frame);

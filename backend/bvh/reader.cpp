@@ -119,14 +119,14 @@ class Parser {
     std::string_view t = scan_.next();
     if (t != "ROOT") throw Failure{scan_.token_line, fmt::format("expected `ROOT`, found {}", shown(t))};
     std::size_t root_line = scan_.token_line;
-    joint(std::nullopt, 0);
+    joint(JointId(), 0);
     t = scan_.next();
     if (t == "ROOT" || t == "JOINT") {
       std::string second{scan_.next()};
       throw Failure{scan_.token_line,
                     fmt::format("a second root `{}` (the first, `{}`, is at line {}): only one "
                                 "skeleton per file is supported",
-                                second, doc_.joints[0].name, root_line)};
+                                second, doc_.joints[JointId{0}].name, root_line)};
     }
     if (t != "MOTION") throw Failure{scan_.token_line, fmt::format("expected `MOTION`, found {}", shown(t))};
     motion();
@@ -154,7 +154,7 @@ class Parser {
     return o;
   }
 
-  void joint(std::optional<JointId> parent, int depth) {
+  void joint(JointId parent, int depth) {
     if (depth > kMaxDepth)
       throw Failure{scan_.token_line, fmt::format("joints nested deeper than {} levels", kMaxDepth)};
     std::string_view name = scan_.next();
@@ -192,16 +192,16 @@ class Parser {
       } else if (t == "End") {
         std::string_view site = scan_.next();
         if (site != "Site") throw Failure{scan_.token_line, fmt::format("expected `Site` after `End`, found {}", shown(site))};
-        if (doc_.joints[id.value].end_site)
-          throw Failure{scan_.token_line, fmt::format("joint `{}` has two End Sites", doc_.joints[id.value].name)};
+        if (doc_.joints[id].end_site)
+          throw Failure{scan_.token_line, fmt::format("joint `{}` has two End Sites", doc_.joints[id].name)};
         expect("{");
         Eigen::Vector3d site_offset = offset();
         expect("}");
-        doc_.joints[id.value].end_site = site_offset;
+        doc_.joints[id].end_site = site_offset;
       } else {
         throw Failure{scan_.token_line,
                       fmt::format("expected `JOINT`, `End Site` or `}}` in joint `{}`, found {}",
-                                  doc_.joints[id.value].name, shown(t))};
+                                  doc_.joints[id].name, shown(t))};
       }
     }
   }

@@ -26,23 +26,24 @@ bool valid_name(const std::string& name) {
 class Writer {
  public:
   Writer(const Bvh& doc, const WriteOptions& options) : doc_(doc), options_(options), children_(doc.joints.size()) {
-    for (std::size_t i = 1; i < doc.joints.size(); ++i) {
-      const auto& parent = doc.joints[i].parent;
-      if (!parent || parent->value >= i) throw std::invalid_argument("bvh writer: a joint must come after its parent");
-      children_[parent->value].push_back(i);
+    for (JointId j : doc.joints.ids()) {
+      if (j.index == 0) continue;  // the root
+      const JointId parent = doc.joints[j].parent;
+      if (!parent.valid() || parent >= j) throw std::invalid_argument("bvh writer: a joint must come after its parent");
+      children_[parent].push_back(j);
     }
   }
 
   std::string write() {
     out_ += "HIERARCHY\n";
-    joint(0, 0);
+    joint(JointId{0}, 0);
     out_ += "MOTION\n";
     out_ += fmt::format("Frames: {}\n", doc_.frame_count);
     out_ += fmt::format("Frame Time: {}\n", number(doc_.frame_time, options_.frame_time_decimals));
     for (std::size_t f = 0; f < doc_.frame_count; ++f) {
       const auto row = doc_.frame(f);
       bool first = true;
-      for (std::size_t j : file_order_) {
+      for (JointId j : file_order_) {
         const Joint& jt = doc_.joints[j];
         for (std::size_t c = 0; c < jt.channels.size(); ++c) {
           if (!first) out_ += ' ';
@@ -66,17 +67,17 @@ class Writer {
                        number(v.z(), options_.decimals));
   }
 
-  void joint(std::size_t j, int depth) {
+  void joint(JointId j, int depth) {
     const Joint& jt = doc_.joints[j];
     if (!valid_name(jt.name)) throw std::invalid_argument(fmt::format("bvh writer: invalid joint name `{}`", jt.name));
     file_order_.push_back(j);
-    line(depth, fmt::format("{} {}", j == 0 ? "ROOT" : "JOINT", jt.name));
+    line(depth, fmt::format("{} {}", j.index == 0 ? "ROOT" : "JOINT", jt.name));
     line(depth, "{");
     line(depth + 1, "OFFSET " + vector(jt.offset));
     std::string channels = fmt::format("CHANNELS {}", jt.channels.size());
     for (Channel c : jt.channels) channels += fmt::format(" {}", channel_name(c));
     line(depth + 1, channels);
-    for (std::size_t child : children_[j]) joint(child, depth + 1);
+    for (JointId child : children_[j]) joint(child, depth + 1);
     if (children_[j].empty()) {
       line(depth + 1, "End Site");
       line(depth + 1, "{");
@@ -88,8 +89,8 @@ class Writer {
 
   const Bvh& doc_;
   const WriteOptions& options_;
-  std::vector<std::vector<std::size_t>> children_;
-  std::vector<std::size_t> file_order_;
+  PerJoint<std::vector<JointId>> children_;
+  std::vector<JointId> file_order_;
   std::string out_;
 };
 

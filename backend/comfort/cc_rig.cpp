@@ -46,7 +46,7 @@ std::vector<bool> rig_mask(const bvh::Bvh& doc, const CcRig& rig) {
 
 bool is_t_pose(const CcRig& rig, const bvh::Pose& pose) {
   auto dir = [&](bvh::JointId a, bvh::JointId b) -> Eigen::Vector3d {
-    Eigen::Vector3d d = pose.world_position[b.value] - pose.world_position[a.value];
+    Eigen::Vector3d d = pose.world_position[b] - pose.world_position[a];
     double n = d.norm();
     return n > 0 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::Zero();
   };

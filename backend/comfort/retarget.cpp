@@ -267,11 +267,11 @@ Retargeter::Retargeter(const Model& model, const bvh::Bvh& doc, const CcRig& rig
   kinematics::Data data(model);
   kinematics::forward_kinematics(model, data, ours);
   auto calib = [&](bvh::JointId cc_joint, BoneId our_bone) {
-    return Quaterniond(cc.world_rotation[cc_joint.value].conjugate() * kinematics::joint_rotation(data, our_bone));
+    return Quaterniond(cc.world_rotation[cc_joint].conjugate() * kinematics::joint_rotation(data, our_bone));
   };
   // The pelvis: our skeleton's world frame (the spine's root hangs from it).
   const BoneId belly_parent = model.parent(targets_.belly);
-  hip_ = belly_parent.valid() ? calib(rig.hip, belly_parent) : Quaterniond(cc.world_rotation[rig.hip.value].conjugate());
+  hip_ = belly_parent.valid() ? calib(rig.hip, belly_parent) : Quaterniond(cc.world_rotation[rig.hip].conjugate());
   belly_ = calib(rig.waist, targets_.belly);
   waist_ = calib(rig.spine01, targets_.waist);
   thorax_ = calib(rig.spine02, targets_.thorax);
@@ -296,8 +296,8 @@ double Retargeter::align_elbow_hinge(int s, const Vector3d& hinge) {
 }
 
 Vector3d Retargeter::forearm_in_humerus(const CcRig& rig, const bvh::Pose& pose, int s) const {
-  const Quaterniond humerus = pose.world_rotation[rig.upperarm[s].value] * shoulder_[s];
-  const Quaterniond forearm = pose.world_rotation[rig.forearm[s].value] * elbow_[s];
+  const Quaterniond humerus = pose.world_rotation[rig.upperarm[s]] * shoulder_[s];
+  const Quaterniond forearm = pose.world_rotation[rig.forearm[s]] * elbow_[s];
   return (humerus.conjugate() * forearm) * Vector3d::UnitX();
 }
 
@@ -311,7 +311,7 @@ void HingeEstimate::add(const CcRig& rig, const bvh::Pose& pose) {
 }
 
 Quaterniond Retargeter::world(const bvh::Pose& pose, bvh::JointId j, const Quaterniond& calibration) const {
-  return Quaterniond(pose.world_rotation[j.value] * calibration);
+  return Quaterniond(pose.world_rotation[j] * calibration);
 }
 
 // The spine's three segments, each from the rig's bones above and below it;

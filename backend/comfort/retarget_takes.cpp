@@ -31,9 +31,9 @@ struct Take {
 bool same_rig(const Take& a, const Take& b) {
   auto chain_offsets = [](const Take& t, bvh::JointId j) {
     std::vector<Eigen::Vector3d> offsets;
-    for (std::optional<bvh::JointId> cur = j; cur; cur = t.doc.joint(*cur).parent) {
-      if (t.doc.joint(*cur).name == cc_name("Hip")) break;
-      offsets.push_back(t.doc.joint(*cur).offset);
+    for (bvh::JointId cur = j; cur.valid(); cur = t.doc.joint(cur).parent) {
+      if (t.doc.joint(cur).name == cc_name("Hip")) break;
+      offsets.push_back(t.doc.joint(cur).offset);
     }
     return offsets;
   };
@@ -138,7 +138,7 @@ bool align_hinges(const std::vector<Take>& takes, const Take& calibration, Retar
 }
 
 double trunk_tilt_deg(const CcRig& rig, const bvh::Pose& pose) {
-  const Eigen::Vector3d spine = pose.world_position[rig.neck.value] - pose.world_position[rig.hip.value];
+  const Eigen::Vector3d spine = pose.world_position[rig.neck] - pose.world_position[rig.hip];
   const double n = spine.norm();
   if (n <= 0) return 0;
   return std::acos(std::clamp(spine.y() / n, -1.0, 1.0)) / kDegree;

@@ -58,18 +58,18 @@ ReadError must_fail(std::string_view text) {
 TEST(BvhReader, ReadsHierarchyChannelsAndMotion) {
   Bvh doc = must_read(kTwoJoints);
   ASSERT_EQ(doc.joints.size(), 2u);
-  EXPECT_EQ(doc.joints[0].name, "Hips");
-  EXPECT_FALSE(doc.joints[0].parent);
-  EXPECT_EQ(doc.joints[1].name, "Chest");
-  ASSERT_TRUE(doc.joints[1].parent);
-  EXPECT_EQ(doc.joints[1].parent->value, 0u);
-  EXPECT_EQ(doc.joints[1].offset, Eigen::Vector3d(0, 10, 0));
-  ASSERT_TRUE(doc.joints[1].end_site);
-  EXPECT_EQ(*doc.joints[1].end_site, Eigen::Vector3d(0, 5, 0));
-  EXPECT_EQ(doc.joints[0].channels,
+  EXPECT_EQ(doc.joints[JointId{0}].name, "Hips");
+  EXPECT_FALSE(doc.joints[JointId{0}].parent.valid());
+  EXPECT_EQ(doc.joints[JointId{1}].name, "Chest");
+  ASSERT_TRUE(doc.joints[JointId{1}].parent.valid());
+  EXPECT_EQ(doc.joints[JointId{1}].parent.index, 0u);
+  EXPECT_EQ(doc.joints[JointId{1}].offset, Eigen::Vector3d(0, 10, 0));
+  ASSERT_TRUE(doc.joints[JointId{1}].end_site);
+  EXPECT_EQ(*doc.joints[JointId{1}].end_site, Eigen::Vector3d(0, 5, 0));
+  EXPECT_EQ(doc.joints[JointId{0}].channels,
             (std::vector<Channel>{Channel::Xposition, Channel::Yposition, Channel::Zposition,
                                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}));
-  EXPECT_EQ(doc.joints[1].first_channel, 6u);
+  EXPECT_EQ(doc.joints[JointId{1}].first_channel, 6u);
   EXPECT_EQ(doc.channel_count, 9u);
   EXPECT_EQ(doc.frame_count, 2u);
   EXPECT_DOUBLE_EQ(doc.frame_time, 0.033333);
@@ -78,7 +78,7 @@ TEST(BvhReader, ReadsHierarchyChannelsAndMotion) {
   EXPECT_DOUBLE_EQ(f1[1], 20.0);
   EXPECT_DOUBLE_EQ(f1[2], 3.0);
   EXPECT_DOUBLE_EQ(f1[8], 60.0);
-  EXPECT_EQ(doc.find("Chest")->value, 1u);
+  EXPECT_EQ(doc.find("Chest")->index, 1u);
   EXPECT_FALSE(doc.find("Head"));
 }
 
@@ -134,18 +134,18 @@ Frame Time: 1
   Bvh doc = must_read(text);
   ASSERT_EQ(doc.joints.size(), 3u);
   EXPECT_EQ(doc.channel_count, 3u);
-  EXPECT_TRUE(doc.joints[1].channels.empty());
-  EXPECT_EQ(doc.joints[2].first_channel, 2u);
+  EXPECT_TRUE(doc.joints[JointId{1}].channels.empty());
+  EXPECT_EQ(doc.joints[JointId{2}].first_channel, 2u);
   Pose pose;
   forward_kinematics(doc, 0, pose);
   // A at (1,0,5), turned 90 degrees about Y: B's offset (0,2,0) stays, C's
   // offset (0,0,3) in A's frame points along world +X.
-  EXPECT_TRUE(pose.world_position[0].isApprox(Eigen::Vector3d(1, 0, 5)));
-  EXPECT_TRUE(pose.world_position[1].isApprox(Eigen::Vector3d(1, 2, 5)));
-  EXPECT_TRUE(pose.world_position[2].isApprox(Eigen::Vector3d(4, 2, 5), 1e-12));
+  EXPECT_TRUE(pose.world_position[JointId{0}].isApprox(Eigen::Vector3d(1, 0, 5)));
+  EXPECT_TRUE(pose.world_position[JointId{1}].isApprox(Eigen::Vector3d(1, 2, 5)));
+  EXPECT_TRUE(pose.world_position[JointId{2}].isApprox(Eigen::Vector3d(4, 2, 5), 1e-12));
   Eigen::Quaterniond expected = Eigen::Quaterniond(Eigen::AngleAxisd(90 * kDeg, Eigen::Vector3d::UnitY())) *
                                 Eigen::Quaterniond(Eigen::AngleAxisd(90 * kDeg, Eigen::Vector3d::UnitX()));
-  EXPECT_NEAR(std::abs(pose.world_rotation[2].dot(expected)), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(pose.world_rotation[JointId{2}].dot(expected)), 1.0, 1e-12);
   EXPECT_NEAR(std::abs(relative_rotation(pose, JointId{0}, JointId{2}).dot(
                   Eigen::Quaterniond(Eigen::AngleAxisd(90 * kDeg, Eigen::Vector3d::UnitX())))),
               1.0, 1e-12);
@@ -272,8 +272,8 @@ TEST(BvhReader, ReadsEveryShippedTake) {
       EXPECT_TRUE(doc.find(name)) << path << " lacks " << name;
     // The head is above the hips in the first frame: +Y is up.
     forward_kinematics(doc, 0, pose);
-    EXPECT_GT(pose.world_position[doc.find("CC_Base_Head")->value].y(),
-              pose.world_position[doc.find("CC_Base_Hip")->value].y() + 40)
+    EXPECT_GT(pose.world_position[*doc.find("CC_Base_Head")].y(),
+              pose.world_position[*doc.find("CC_Base_Hip")].y() + 40)
         << path;
   }
   EXPECT_EQ(frames, 26468u);  // as the data's README says
@@ -292,7 +292,7 @@ TEST(BvhKinematics, SetLocalRotationInvertsLocalRotation) {
   int orders = 0;
   do {
     Bvh doc;
-    add_joint(doc, "A", std::nullopt, Eigen::Vector3d::Zero(),
+    add_joint(doc, "A", JointId(), Eigen::Vector3d::Zero(),
               {Channel::Xposition, order[0], Channel::Yposition, order[1], order[2]});
     doc.frame_count = 1;
     doc.values.assign(doc.channel_count, 0.0);
@@ -303,7 +303,7 @@ TEST(BvhKinematics, SetLocalRotationInvertsLocalRotation) {
   } while (std::next_permutation(order.begin(), order.end()));
   EXPECT_EQ(orders, 6);
   Bvh two;
-  add_joint(two, "A", std::nullopt, Eigen::Vector3d::Zero(), {Channel::Xrotation, Channel::Yrotation});
+  add_joint(two, "A", JointId(), Eigen::Vector3d::Zero(), {Channel::Xrotation, Channel::Yrotation});
   two.frame_count = 1;
   two.values.assign(2, 0.0);
   EXPECT_FALSE(set_local_rotation(two, JointId{0}, 0, q));

@@ -22,12 +22,12 @@ using bvh::Channel;
 
 TEST(BvhWriter, WritesWhatTheReaderReadsBack) {
   bvh::Bvh doc;
-  const auto root = bvh::add_joint(doc, "hips", std::nullopt, {0, 10, 0},
+  const auto root = bvh::add_joint(doc, "hips", bvh::JointId(), {0, 10, 0},
                                    {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation,
                                     Channel::Yrotation, Channel::Xrotation});
   const auto spine = bvh::add_joint(doc, "spine", root, {0, 5, 0}, {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation});
   bvh::add_joint(doc, "leg", root, {1, -5, 0}, {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation});
-  doc.joints[spine.value].end_site = Eigen::Vector3d(0, 2, 0);
+  doc.joints[spine].end_site = Eigen::Vector3d(0, 2, 0);
   doc.frame_count = 2;
   doc.frame_time = 1.0 / 30.0;
   doc.values = {0, 0, 0, 10, 20, 30, -0.0, 1.5, 2.5, -3.5, 4.5, 5.5,
@@ -38,10 +38,10 @@ TEST(BvhWriter, WritesWhatTheReaderReadsBack) {
   const bvh::ReadResult back = bvh::read_bvh_text(text);
   ASSERT_TRUE(back.document) << back.error->message << "\n" << text;
   ASSERT_EQ(back.document->joints.size(), 3u);
-  EXPECT_EQ(back.document->joints[2].name, "leg");
-  ASSERT_TRUE(back.document->joints[1].end_site);
-  EXPECT_TRUE(back.document->joints[1].end_site->isApprox(Eigen::Vector3d(0, 2, 0)));
-  ASSERT_TRUE(back.document->joints[2].end_site) << "every leaf has an End Site";
+  EXPECT_EQ(back.document->joints[bvh::JointId{2}].name, "leg");
+  ASSERT_TRUE(back.document->joints[bvh::JointId{1}].end_site);
+  EXPECT_TRUE(back.document->joints[bvh::JointId{1}].end_site->isApprox(Eigen::Vector3d(0, 2, 0)));
+  ASSERT_TRUE(back.document->joints[bvh::JointId{2}].end_site) << "every leaf has an End Site";
   EXPECT_EQ(back.document->values.size(), doc.values.size());
   for (std::size_t i = 0; i < doc.values.size(); ++i) EXPECT_NEAR(back.document->values[i], doc.values[i], 1e-9);
   EXPECT_EQ(bvh::write_bvh_text(*back.document), text) << "a fixed point";
@@ -50,7 +50,7 @@ TEST(BvhWriter, WritesWhatTheReaderReadsBack) {
 TEST(BvhWriter, RefusesWhatBvhCannotHold) {
   bvh::Bvh doc;
   EXPECT_THROW(bvh::write_bvh_text(doc), std::invalid_argument);
-  bvh::add_joint(doc, "two words", std::nullopt, {0, 0, 0}, {Channel::Zrotation});
+  bvh::add_joint(doc, "two words", bvh::JointId(), {0, 0, 0}, {Channel::Zrotation});
   doc.frame_count = 1;
   doc.values = {0};
   EXPECT_THROW(bvh::write_bvh_text(doc), std::invalid_argument);
@@ -88,9 +88,9 @@ TEST(AnimationBvh, SafeProfile) {
   const auto doc = bvh::read_bvh_text(text).document;
   ASSERT_TRUE(doc);
   EXPECT_EQ(doc->frame_count, a.animation.frames.size());
-  for (std::size_t j = 0; j < doc->joints.size(); ++j) {
+  for (bvh::JointId j : doc->joints.ids()) {
     const bool leaf = std::none_of(doc->joints.begin(), doc->joints.end(),
-                                   [&](const bvh::Joint& k) { return k.parent && k.parent->value == j; });
+                                   [&](const bvh::Joint& k) { return k.parent == j; });
     EXPECT_EQ(doc->joints[j].end_site.has_value(), leaf) << doc->joints[j].name;
   }
   EXPECT_EQ(animation::write_bvh(model, a.animation), text) << "deterministic";
@@ -119,7 +119,7 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
         EXPECT_LT(d, 1e-6) << a.file << " frame " << f << " " << what;
       };
       for (skeleton::BoneId b : model.bones()) {
-        const std::size_t i = b.index;  // joint i of the BVH is bone i
+        const bvh::JointId i{b.index};  // joint i of the BVH is bone i
         ASSERT_EQ(doc.joints[i].name, model.bone_name[b]);
         check(data.joint_position[b], pose.world_position[i], model.bone_name[b]);
         if (doc.joints[i].end_site) {
@@ -131,7 +131,7 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
       // R_rest * offset, and the BVH joint's world rotation carries it.
       for (zebc::skeleton::SiteId s : model.sites.ids()) {
         const skeleton::Site& site = model.sites[s];
-        const std::size_t joint = site.bone.index;
+        const bvh::JointId joint{site.bone.index};
         const Eigen::Vector3d rest_offset_cm = rest.joint_rotation[site.bone] * site.offset * model.unit_cm;
         check(kinematics::site_position(model, data, s),
               pose.world_position[joint] + pose.world_rotation[joint] * rest_offset_cm, site.name);

@@ -92,7 +92,7 @@ SyntheticTake build_rig() {
   SyntheticTake t;
   bvh::Bvh& d = t.doc;
   const std::vector<Channel> rot3 = {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation};
-  auto add = [&](const std::string& name, std::optional<bvh::JointId> parent, Vector3d offset,
+  auto add = [&](const std::string& name, bvh::JointId parent, Vector3d offset,
                  std::vector<Channel> ch, Quaterniond world) {
     auto id = bvh::add_joint(d, name, parent, offset, std::move(ch));
     t.t_pose_world[name] = world;
@@ -100,7 +100,7 @@ SyntheticTake build_rig() {
   };
   const Vector3d X = Vector3d::UnitX(), Y = Vector3d::UnitY(), Z = Vector3d::UnitZ();
   // The subject faces a direction of its own: the hips turned 25 degrees.
-  auto hip = add(cc_name("Hip"), std::nullopt, Vector3d(0, 100, 0),
+  auto hip = add(cc_name("Hip"), bvh::JointId(), Vector3d(0, 100, 0),
                  {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation, Channel::Yrotation,
                   Channel::Xrotation},
                  rot(25, Y) * rot(3, X));
@@ -109,24 +109,24 @@ SyntheticTake build_rig() {
   auto spine01 = add(cc_name("Spine01"), waist, Vector3d(0, 4.6, 1.7), rot3, facing * rot(-4, X) * rot(-9, Y));
   auto spine02 = add(cc_name("Spine02"), spine01, Vector3d(0, 14.7, -1.9), rot3, facing * rot(-8, X) * rot(5, Y));
   auto neck = add(cc_name("NeckTwist01"), spine02, Vector3d(0, 27.4, -0.1), rot3, facing * rot(10, X));
-  d.joints[neck.value].end_site = Vector3d(0, 10, 0);
+  d.joints[neck].end_site = Vector3d(0, 10, 0);
   for (int s = 0; s < 2; ++s) {
     const double m = s == 0 ? 1 : -1;  // left arm towards the facing's +X
     const Quaterniond lateral = facing * rot(-90 * m, Z);  // local +Y -> the side
     auto clav = add(cc_name("Clavicle", s), spine02, Vector3d(5.6 * m, 21, 0), rot3, lateral * rot(40 * m, Y) * rot(6, X));
     auto upper = add(cc_name("Upperarm", s), clav, Vector3d(0.4 * m, 13, 0.77), rot3, lateral * rot(17 * m, Y));
     auto twist = add(cc_name("UpperarmTwist01", s), upper, Vector3d(0, 0, 0), rot3, lateral * rot(9 * m, Y));
-    d.joints[twist.value].end_site = Vector3d(0, 12, 0);
+    d.joints[twist].end_site = Vector3d(0, 12, 0);
     auto fore = add(cc_name("Forearm", s), upper, Vector3d(-0.8 * m, 25.2, -0.24), rot3, lateral * rot(-23 * m, Y));
     auto ftwist = add(cc_name("ForearmTwist01", s), fore, Vector3d(0, 0, 0), rot3, lateral * rot(-30 * m, Y));
-    d.joints[ftwist.value].end_site = Vector3d(0, 12, 0);
+    d.joints[ftwist].end_site = Vector3d(0, 12, 0);
     auto hand = add(cc_name("Hand", s), fore, Vector3d(-0.7 * m, 25.7, -0.3), rot3, lateral * rot(-5 * m, Y));
-    d.joints[hand.value].end_site = Vector3d(0, 10, 0);
+    d.joints[hand].end_site = Vector3d(0, 10, 0);
   }
   // Straighten the bones: with these frames, each offset must lie along the
   // parent's +Y so that the arms are straight and horizontal at the T-pose.
   for (auto& j : d.joints)
-    if (j.parent && j.offset.norm() > 0) j.offset = Vector3d(0, j.offset.norm(), 0);
+    if (j.parent.valid() && j.offset.norm() > 0) j.offset = Vector3d(0, j.offset.norm(), 0);
   std::string missing;
   t.rig = *find_cc_rig(d, missing);
   return t;
@@ -135,11 +135,11 @@ SyntheticTake build_rig() {
 // Writes world rotations (per rig joint name) as the channels of `frame`.
 void write_frame(SyntheticTake& t, std::size_t frame, const std::map<std::string, Quaterniond>& world) {
   bvh::Pose pose;
-  for (std::size_t i = 0; i < t.doc.joints.size(); ++i) {
+  for (bvh::JointId i : t.doc.joints.ids()) {
     const auto& j = t.doc.joints[i];
-    const Quaterniond parent = j.parent ? pose.world_rotation[j.parent->value] : Quaterniond::Identity();
+    const Quaterniond parent = j.parent.valid() ? pose.world_rotation[j.parent] : Quaterniond::Identity();
     pose.world_rotation.push_back(world.at(j.name));
-    ASSERT_TRUE(bvh::set_local_rotation(t.doc, bvh::JointId{static_cast<std::uint32_t>(i)}, frame,
+    ASSERT_TRUE(bvh::set_local_rotation(t.doc, i, frame,
                                         parent.conjugate() * world.at(j.name)));
   }
 }
@@ -180,11 +180,11 @@ TEST(ComfortRetarget, RecoversTheAnglesOfASyntheticTake) {
     // the takes), except the twist bones, which get a twist of their own.
     for (const auto& j : take.doc.joints) {
       if (world.count(j.name)) continue;
-      const Quaterniond parent_t = take.t_pose_world[take.doc.joint(*j.parent).name];
+      const Quaterniond parent_t = take.t_pose_world[take.doc.joint(j.parent).name];
       Quaterniond local = parent_t.conjugate() * take.t_pose_world[j.name];
       if (j.name.find("Twist") != std::string::npos && j.name.find("Neck") == std::string::npos)
         local = local * rot(15.0 + 10.0 * static_cast<double>(f), Vector3d::UnitY());
-      world[j.name] = world.at(take.doc.joint(*j.parent).name) * local;
+      world[j.name] = world.at(take.doc.joint(j.parent).name) * local;
     }
     write_frame(take, f + 1, world);
   }
