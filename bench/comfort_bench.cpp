@@ -24,12 +24,12 @@ const ComfortModel& committed_model() {
   static const ComfortModel model = [] {
     std::ifstream in(std::string(ZEBC_SOURCE_DIR) + "/stdlib/comfort.json");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    auto r = zebc::comfort::read_comfort_json(text);
-    if (!r.model) {
-      std::cerr << "comfort_bench: cannot read stdlib/comfort.json: " << r.error << "\n";
+    try {
+      return zebc::comfort::read_comfort_json(text);
+    } catch (const zebc::DataError& e) {
+      std::cerr << "comfort_bench: cannot read stdlib/comfort.json: " << e.what() << "\n";
       std::exit(2);
     }
-    return *r.model;
   }();
   return model;
 }

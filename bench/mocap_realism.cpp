@@ -152,9 +152,8 @@ std::map<int, solver::Comfort> held_out_comfort(const skeleton::Model& model, co
   for (const auto& [subject, counts] : selected.per_subject) {
     if (counts.selected == 0) continue;  // no frame to solve with it
     comfort::TakeExclusion exclude{{fmt::format("{:03}_", subject)}};
-    comfort::FitReport fit = comfort::fit_comfort_model(model, takes, "mocap_realism", exclude);
-    if (!fit.model) throw std::runtime_error(fit.error);
-    out.emplace(subject, compile::comfort_hook(model, *fit.model));
+    const comfort::FitReport fit = comfort::fit_comfort_model(model, takes, "mocap_realism", exclude);
+    out.emplace(subject, compile::comfort_hook(model, fit.model));
   }
   return out;
 }
@@ -373,17 +372,17 @@ int main(int argc, char** argv) {
   }
   const std::vector<bench::MocapConfiguration> configs = chosen_configurations(o);
   if (configs.empty()) return 2;
-  const compile::StdlibModels models = compile::load_stdlib_models(fs::path(ZEBC_SOURCE_DIR) / "stdlib");
-  if (!models.error.empty()) {
-    std::fprintf(stderr, "mocap_realism: %s\n", models.error.c_str());
-    return 2;
+  std::optional<compile::StdlibModels> models;
+  std::optional<comfort::RetargetedTakes> retargeted;
+  try {
+    models = compile::load_stdlib_models(fs::path(ZEBC_SOURCE_DIR) / "stdlib");
+    retargeted = comfort::retarget_takes(models->skeleton, o.data);
+  } catch (const DataError& e) {
+    std::fprintf(stderr, "mocap_realism: %s\n", e.what());
+    return models ? 1 : 2;  // the takes (1), or the stdlib (2)
   }
-  const skeleton::Model& model = *models.skeleton;
-  const comfort::RetargetedTakes takes = comfort::retarget_takes(model, o.data);
-  if (!takes.error.empty()) {
-    std::fprintf(stderr, "mocap_realism: %s\n", takes.error.c_str());
-    return 1;
-  }
+  const skeleton::Model& model = models->skeleton;
+  const comfort::RetargetedTakes& takes = *retargeted;
   const realism::SigningSpace space(model);
   realism::FrameSelection selection;
   selection.stride = o.stride;

@@ -256,30 +256,28 @@ class Parser {
 
 }  // namespace
 
-ReadResult read_bvh_text(std::string_view text) {
-  ReadResult r;
+Bvh read_bvh_text(std::string_view text) {
   try {
-    r.document = Parser(text).run();
+    return Parser(text).run();
   } catch (const Failure& f) {
-    r.error = ReadError{f.line, f.message};
+    throw DataError("", f.message, f.line);
   } catch (const std::bad_alloc&) {
-    r.error = ReadError{0, "out of memory"};
+    throw DataError("", "out of memory");
   }
-  return r;
 }
 
-ReadResult read_bvh_file(const std::filesystem::path& path) {
+Bvh read_bvh_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return ReadResult{std::nullopt, ReadError{0, "cannot open the file"}};
+  if (!in) throw DataError("", "cannot open the file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) return ReadResult{std::nullopt, ReadError{0, "cannot read the file"}};
+  if (in.bad()) throw DataError("", "cannot read the file");
   return read_bvh_text(ss.str());
 }
 
-std::string format_error(const std::string& file, const ReadError& e) {
-  if (e.line == 0) return fmt::format("{}: error: {}", file, e.message);
-  return fmt::format("{}:{}: error: {}", file, e.line, e.message);
+std::string format_error(const std::string& file, const DataError& e) {
+  if (e.line() == 0) return fmt::format("{}: error: {}", file, e.what());
+  return fmt::format("{}:{}: error: {}", file, e.line(), e.what());
 }
 
 }  // namespace zebc::bvh

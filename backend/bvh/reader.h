@@ -1,6 +1,6 @@
 // The BVH reader: text -> `Bvh`. Accepts any channel layout and order per
-// joint, one ROOT per file. A malformed file yields an error naming the line,
-// never a crash or an exception.
+// joint, one ROOT per file. A malformed file is refused with the DataError
+// of data files, naming the line, never a crash.
 #pragma once
 
 #include <cstddef>
@@ -10,23 +10,16 @@
 #include <string_view>
 
 #include "backend/bvh/bvh.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::bvh {
 
-struct ReadError {
-  std::size_t line = 0;  // 1-based; 0 when the error is not tied to a line (I/O)
-  std::string message;   // lowercase, no final period
-};
+// The document, or DataError: its message lowercase with no final period,
+// its line 1-based (0 when the error is not tied to a line: I/O).
+Bvh read_bvh_text(std::string_view text);
+Bvh read_bvh_file(const std::filesystem::path& path);
 
-struct ReadResult {
-  std::optional<Bvh> document;  // set iff `error` is not
-  std::optional<ReadError> error;
-};
-
-ReadResult read_bvh_text(std::string_view text);
-ReadResult read_bvh_file(const std::filesystem::path& path);
-
-// "file:line: error: message", for printing a ReadError.
-std::string format_error(const std::string& file, const ReadError& e);
+// "file:line: error: message", for printing a take's DataError.
+std::string format_error(const std::string& file, const DataError& e);
 
 }  // namespace zebc::bvh

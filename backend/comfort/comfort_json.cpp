@@ -236,8 +236,7 @@ std::string write_comfort_json(const ComfortModel& model) {
   return out;
 }
 
-ComfortReadResult read_comfort_json(std::string_view text_in) {
-  ComfortReadResult r;
+ComfortModel read_comfort_json(std::string_view text_in) {
   try {
     json j = json::parse(text_in.begin(), text_in.end());
     if (string(j, "format", "the file") != "zebc-comfort") throw Bad{"not a zebc comfort file (`format`)"};
@@ -274,13 +273,12 @@ ComfortReadResult read_comfort_json(std::string_view text_in) {
       for (std::size_t k = 0; k + 1 < m.dofs.size(); ++k)
         if (m.dofs[k].dof == m.dofs.back().dof) throw Bad{fmt::format("dof `{}` appears twice", m.dofs.back().dof)};
     }
-    r.model = std::move(m);
+    return m;
   } catch (const Bad& b) {
-    r.error = b.message;
+    throw DataError("", b.message);
   } catch (const json::exception& e) {
-    r.error = fmt::format("invalid JSON: {}", e.what());
+    throw DataError("", fmt::format("invalid JSON: {}", e.what()));
   }
-  return r;
 }
 
 }  // namespace zebc::comfort

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "backend/comfort/comfort_model.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::comfort {
 
@@ -15,11 +16,8 @@ inline constexpr int kComfortFormatVersion = 1;
 
 std::string write_comfort_json(const ComfortModel& model);
 
-struct ComfortReadResult {
-  std::optional<ComfortModel> model;  // set iff `error` is empty
-  std::string error;
-};
-
-ComfortReadResult read_comfort_json(std::string_view text);
+// The model, or DataError saying what is wrong ("invalid JSON: ...",
+// "dof `x` appears twice", "provenance: missing `frames`").
+ComfortModel read_comfort_json(std::string_view text);
 
 }  // namespace zebc::comfort

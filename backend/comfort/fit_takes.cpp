@@ -13,13 +13,7 @@ bool TakeExclusion::excludes(const std::string& file) const {
 
 FitReport fit_comfort_model(const skeleton::Model& skeleton, const std::filesystem::path& data_dir,
                             const std::string& tool, const TakeExclusion& exclude) {
-  const RetargetedTakes takes = retarget_takes(skeleton, data_dir);
-  if (!takes.error.empty()) {
-    FitReport report;
-    report.error = takes.error;
-    return report;
-  }
-  return fit_comfort_model(skeleton, takes, tool, exclude);
+  return fit_comfort_model(skeleton, retarget_takes(skeleton, data_dir), tool, exclude);
 }
 
 FitReport fit_comfort_model(const skeleton::Model& skeleton, const RetargetedTakes& takes, const std::string& tool,
@@ -30,10 +24,7 @@ FitReport fit_comfort_model(const skeleton::Model& skeleton, const RetargetedTak
   std::vector<skeleton::DofId> dof_ids;
   for (const auto& v : variables) {
     auto id = skeleton::find_dof(skeleton, v.dof);
-    if (!id) {
-      report.error = fmt::format("error: the skeleton has no DOF `{}`", v.dof);
-      return report;
-    }
+    if (!id) throw DataError("", fmt::format("error: the skeleton has no DOF `{}`", v.dof));
     dof_ids.push_back(*id);
   }
   std::vector<std::vector<double>> samples(variables.size());
@@ -46,10 +37,7 @@ FitReport fit_comfort_model(const skeleton::Model& skeleton, const RetargetedTak
     model.provenance.takes.push_back({t.file, t.frames, t.postures.size(), t.t_pose_dropped});
     add_stats(report.stats, t.stats);
   }
-  if (model.provenance.frames == 0) {
-    report.error = fmt::format("{}: error: no frame to fit", takes.data);
-    return report;
-  }
+  if (model.provenance.frames == 0) throw DataError("", fmt::format("{}: error: no frame to fit", takes.data));
   Provenance& p = model.provenance;
   p.tool = tool;
   p.unconverged_frames = report.stats.unconverged;

@@ -16,12 +16,12 @@
 #include "backend/comfort/retarget.h"
 #include "backend/comfort/retarget_takes.h"
 #include "backend/skeleton/model.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::comfort {
 
 struct FitReport {
-  std::optional<ComfortModel> model;  // set iff `error` is empty
-  std::string error;                  // "file:line: message" style
+  ComfortModel model;
   RetargetStats stats;                // the frames that entered the fit
   std::array<double, 2> hinge_correction_deg = {0, 0};  // humerus twist from the elbow hinge, per side
 };
@@ -34,6 +34,8 @@ struct TakeExclusion {
 };
 
 // `tool` is recorded in the provenance, e.g. "zebc comfort-fit 0.1.0".
+// Takes that cannot be used, a skeleton without a comfort DOF, or no frame
+// left to fit throw DataError ("file:line: error: message" style).
 // Excluded takes are absent from the provenance and the densities.
 FitReport fit_comfort_model(const skeleton::Model& skeleton, const std::filesystem::path& data_dir,
                             const std::string& tool, const TakeExclusion& exclude = {});

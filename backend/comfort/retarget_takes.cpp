@@ -53,39 +53,31 @@ bool same_rig(const Take& a, const Take& b) {
 }
 
 // Every `*.bvh` of the folder, in file name order, with its rig and whether
-// its first frame is the conversion's T-pose; sets `error` on failure.
-std::vector<Take> load_takes(const fs::path& data_dir, std::string& error) {
+// its first frame is the conversion's T-pose.
+std::vector<Take> load_takes(const fs::path& data_dir) {
   std::error_code ec;
-  if (!fs::is_directory(data_dir, ec)) {
-    error = fmt::format("{}: error: not a folder", data_dir.string());
-    return {};
-  }
+  if (!fs::is_directory(data_dir, ec)) throw DataError("", fmt::format("{}: error: not a folder", data_dir.string()));
   std::vector<fs::path> paths;
   for (const auto& e : fs::directory_iterator(data_dir, ec))
     if (e.is_regular_file() && e.path().extension() == ".bvh") paths.push_back(e.path());
   std::sort(paths.begin(), paths.end(),
             [](const fs::path& a, const fs::path& b) { return a.filename().string() < b.filename().string(); });
-  if (paths.empty()) {
-    error = fmt::format("{}: error: no .bvh take in the folder", data_dir.string());
-    return {};
-  }
+  if (paths.empty()) throw DataError("", fmt::format("{}: error: no .bvh take in the folder", data_dir.string()));
   std::vector<Take> takes;
   takes.reserve(paths.size());
   bvh::Pose pose;
   for (const auto& p : paths) {
-    bvh::ReadResult r = bvh::read_bvh_file(p);
-    if (!r.document) {
-      error = bvh::format_error(p.string(), *r.error);
-      return {};
+    std::optional<bvh::Bvh> doc;
+    try {
+      doc = bvh::read_bvh_file(p);
+    } catch (const DataError& e) {
+      throw DataError("", bvh::format_error(p.string(), e), e.line());
     }
     std::string missing;
-    auto rig = find_cc_rig(*r.document, missing);
-    if (!rig) {
-      error = fmt::format("{}: error: not a CC_Base take: no joint `{}`", p.string(), missing);
-      return {};
-    }
-    std::vector<bool> mask = rig_mask(*r.document, *rig);
-    Take t{p.filename().string(), std::move(*r.document), *rig, std::move(mask), false};
+    auto rig = find_cc_rig(*doc, missing);
+    if (!rig) throw DataError("", fmt::format("{}: error: not a CC_Base take: no joint `{}`", p.string(), missing));
+    std::vector<bool> mask = rig_mask(*doc, *rig);
+    Take t{p.filename().string(), std::move(*doc), *rig, std::move(mask), false};
     if (t.doc.frame_count > 0) {
       bvh::forward_kinematics(t.doc, 0, pose);
       t.starts_with_t_pose = is_t_pose(t.rig, pose);
@@ -96,26 +88,22 @@ std::vector<Take> load_takes(const fs::path& data_dir, std::string& error) {
 }
 
 // The first take that starts with the added T-pose, after checking that
-// every take has its rig; nullptr and `error` set otherwise.
-const Take* calibration_take(const std::vector<Take>& takes, const fs::path& data_dir, std::string& error) {
+// every take has its rig.
+const Take& calibration_take(const std::vector<Take>& takes, const fs::path& data_dir) {
   const Take* calibration = nullptr;
   for (const auto& t : takes)
     if (t.starts_with_t_pose) {
       calibration = &t;
       break;
     }
-  if (!calibration) {
-    error = fmt::format("{}: error: no take starts with a T-pose frame to calibrate the retargeting on",
-                        data_dir.string());
-    return nullptr;
-  }
+  if (!calibration)
+    throw DataError("", fmt::format("{}: error: no take starts with a T-pose frame to calibrate the retargeting on",
+                                    data_dir.string()));
   for (const auto& t : takes)
-    if (!same_rig(*calibration, t)) {
-      error = fmt::format("{}: error: its CC_Base rig differs from the calibration take `{}` (bone offsets)",
-                          (data_dir / t.file).string(), calibration->file);
-      return nullptr;
-    }
-  return calibration;
+    if (!same_rig(*calibration, t))
+      throw DataError("", fmt::format("{}: error: its CC_Base rig differs from the calibration take `{}` (bone offsets)",
+                                      (data_dir / t.file).string(), calibration->file));
+  return *calibration;
 }
 
 // The elbow hinge of the rig, from every frame of every take; false when an
@@ -165,22 +153,17 @@ RetargetedTake retarget_take(const skeleton::Model& skeleton, const Retargeter& 
 RetargetedTakes retarget_takes(const skeleton::Model& skeleton, const fs::path& data_dir) {
   RetargetedTakes out;
   out.data = data_dir.filename().empty() ? data_dir.parent_path().filename().string() : data_dir.filename().string();
-  std::vector<Take> takes = load_takes(data_dir, out.error);
-  if (!out.error.empty()) return out;
-  const Take* calibration = calibration_take(takes, data_dir, out.error);
-  if (!calibration) return out;
+  std::vector<Take> takes = load_takes(data_dir);
+  const Take& calibration = calibration_take(takes, data_dir);
   std::optional<Retargeter> retargeter;
   try {
-    retargeter.emplace(skeleton, calibration->doc, calibration->rig, 0);
+    retargeter.emplace(skeleton, calibration.doc, calibration.rig, 0);
   } catch (const std::runtime_error& e) {
-    out.error = fmt::format("error: {}", e.what());
-    return out;
+    throw DataError("", fmt::format("error: {}", e.what()));
   }
-  if (!align_hinges(takes, *calibration, *retargeter, out.hinge_correction_deg)) {
-    out.error = "error: the takes never bend the elbow: cannot find the rig's elbow hinge";
-    return out;
-  }
-  out.calibration = fmt::format("{} frame 1 (T-pose)", calibration->file);
+  if (!align_hinges(takes, calibration, *retargeter, out.hinge_correction_deg))
+    throw DataError("", "error: the takes never bend the elbow: cannot find the rig's elbow hinge");
+  out.calibration = fmt::format("{} frame 1 (T-pose)", calibration.file);
   for (const Take& t : takes) {
     out.takes.push_back(retarget_take(skeleton, *retargeter, t));
     add_stats(out.stats, out.takes.back().stats);

@@ -15,6 +15,7 @@
 
 #include "backend/comfort/retarget.h"
 #include "backend/skeleton/model.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::comfort {
 
@@ -33,7 +34,6 @@ struct RetargetedTake {
 };
 
 struct RetargetedTakes {
-  std::string error;  // "file:line: message" style; empty on success
   std::string data;   // the data folder's name
   std::string calibration;  // "007_03.bvh frame 1 (T-pose)"
   std::array<double, 2> hinge_correction_deg = {0, 0};  // humerus twist from the elbow hinge, per side
@@ -43,6 +43,8 @@ struct RetargetedTakes {
 
 // The calibration (T-pose and elbow hinge) is the rig's, shared by every
 // take (they must have the same bone offsets), so it reads all of them.
+// A folder or take that cannot be used throws DataError, its message in the
+// "file:line: error: message" style.
 RetargetedTakes retarget_takes(const skeleton::Model& skeleton, const std::filesystem::path& data_dir);
 
 }  // namespace zebc::comfort

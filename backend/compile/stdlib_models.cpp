@@ -15,24 +15,19 @@ StdlibModels load_stdlib_models(const std::filesystem::path& stdlib_dir) {
   const std::filesystem::path skeleton_path = stdlib_dir / "skeleton.json";
   try {
     out.skeleton = skeleton::load_model(skeleton_path);
-  } catch (const std::exception& e) {
-    out.error = fmt::format("cannot load the skeleton `{}`: {}", skeleton_path.generic_string(), e.what());
-    return out;
+  } catch (const DataError& e) {
+    throw DataError(e.entry(), fmt::format("cannot load the skeleton `{}`: {}", skeleton_path.generic_string(), e.what()));
   }
   const std::filesystem::path comfort_path = stdlib_dir / "comfort.json";
   std::ifstream in(comfort_path, std::ios::binary);
-  if (!in) {
-    out.error = fmt::format("cannot read the comfort model `{}`", comfort_path.generic_string());
-    return out;
-  }
+  if (!in) throw DataError("", fmt::format("cannot read the comfort model `{}`", comfort_path.generic_string()));
   std::ostringstream text;
   text << in.rdbuf();
-  comfort::ComfortReadResult read = comfort::read_comfort_json(text.str());
-  if (!read.model) {
-    out.error = fmt::format("invalid comfort model `{}`: {}", comfort_path.generic_string(), read.error);
-    return out;
+  try {
+    out.comfort = comfort::read_comfort_json(text.str());
+  } catch (const DataError& e) {
+    throw DataError(e.entry(), fmt::format("invalid comfort model `{}`: {}", comfort_path.generic_string(), e.what()));
   }
-  out.comfort = std::move(read.model);
   return out;
 }
 

@@ -8,15 +8,16 @@
 
 #include "backend/comfort/comfort_model.h"
 #include "backend/skeleton/model.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::compile {
 
 struct StdlibModels {
-  std::optional<skeleton::Model> skeleton;
-  std::optional<comfort::ComfortModel> comfort;
-  std::string error;  // set when either failed: names the file and what is wrong
+  skeleton::Model skeleton;
+  comfort::ComfortModel comfort;
 };
 
+// Both models, or DataError naming the file and what is wrong with it.
 StdlibModels load_stdlib_models(const std::filesystem::path& stdlib_dir);
 
 }  // namespace zebc::compile

@@ -23,7 +23,7 @@ struct Toolchain {
   std::shared_ptr<const compile::StdlibModels> models;  // loaded whole (never with an error)
   solver::Comfort comfort = solver::neutral_comfort;
 
-  const skeleton::Model& model() const { return *models->skeleton; }
+  const skeleton::Model& model() const { return models->skeleton; }
   // The same toolchain solving with other parameters (an evaluation's seeds).
   Toolchain with_params(const solver::SolverParams& other) const;
 };

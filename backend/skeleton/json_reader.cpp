@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::skeleton::json_reader {
 
@@ -34,10 +34,10 @@ Json parse_strict(std::string_view text, const std::string& source) {
   try {
     doc = Json::parse(text.begin(), text.end(), callback);
   } catch (const Json::exception& e) {
-    throw SkeletonError("", fmt::format("{}: invalid JSON: {}", source, e.what()));
+    throw DataError("", fmt::format("{}: invalid JSON: {}", source, e.what()));
   }
   if (!duplicate.empty()) {
-    throw SkeletonError(duplicate, fmt::format("{}: duplicate name `{}` (a key repeated in one JSON object)",
+    throw DataError(duplicate, fmt::format("{}: duplicate name `{}` (a key repeated in one JSON object)",
                                                source, duplicate));
   }
   return doc;
@@ -47,7 +47,7 @@ Reader::Reader(const Json& object, std::string source, std::string entry_name, s
     : object_(object), source_(std::move(source)), entry_name_(std::move(entry_name)), what_(std::move(what)) {}
 
 void Reader::fail(const std::string& message) const {
-  throw SkeletonError(entry_name_, fmt::format("{}: {}: {}", source_, what_, message));
+  throw DataError(entry_name_, fmt::format("{}: {}: {}", source_, what_, message));
 }
 
 bool Reader::has(const char* key) const { return object_.contains(key) && !object_.at(key).is_null(); }
@@ -120,7 +120,7 @@ const Json& Reader::object(const char* key) const {
 void require_object(const Json& value, const std::string& source, const std::string& entry_name,
                     const std::string& what) {
   if (!value.is_object()) {
-    throw SkeletonError(entry_name, fmt::format("{}: {}: must be a JSON object", source, what));
+    throw DataError(entry_name, fmt::format("{}: {}: must be a JSON object", source, what));
   }
 }
 

@@ -1,5 +1,5 @@
 // Strict reading of the skeleton file's JSON: parse errors and duplicate
-// object keys become SkeletonError, and typed field accessors throw a message
+// object keys become DataError, and typed field accessors throw a message
 // naming the entry being read ("block `elbow_l`: field `length` must be a
 // number") instead of a bare nlohmann exception.
 #pragma once
@@ -18,7 +18,7 @@ using Json = nlohmann::json;
 Json parse_strict(std::string_view text, const std::string& source);
 
 // Reads fields of `object`, which belongs to `entry` (e.g. "block `elbow_l`").
-// `entry_name` is the bare name SkeletonError::entry() reports.
+// `entry_name` is the bare name DataError::entry() reports.
 class Reader {
  public:
   Reader(const Json& object, std::string source, std::string entry_name, std::string what);
@@ -35,7 +35,7 @@ class Reader {
   const Json& array(const char* key) const;        // required array
   const Json& object(const char* key) const;       // required object
 
-  // Throws SkeletonError("<source>: <what>: <message>").
+  // Throws DataError("<source>: <what>: <message>").
   [[noreturn]] void fail(const std::string& message) const;
   const std::string& entry_name() const { return entry_name_; }
   const std::string& source() const { return source_; }

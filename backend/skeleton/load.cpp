@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "backend/skeleton/load_steps.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::skeleton {
 
@@ -38,7 +38,7 @@ Model load_model_from_string(std::string_view json_text, std::string_view source
     return load(json_text, source);
   } catch (const nlohmann::json::exception& e) {
     // The readers check types before every access; this is the safety net.
-    throw SkeletonError("", fmt::format("{}: malformed skeleton file: {}", source, e.what()));
+    throw DataError("", fmt::format("{}: malformed skeleton file: {}", source, e.what()));
   }
 }
 
@@ -48,10 +48,10 @@ std::filesystem::path skeleton_path(const std::filesystem::path& stdlib_dir) {
 
 Model load_model(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SkeletonError("", fmt::format("{}: cannot open the skeleton file", path.string()));
+  if (!in) throw DataError("", fmt::format("{}: cannot open the skeleton file", path.string()));
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw SkeletonError("", fmt::format("{}: cannot read the skeleton file", path.string()));
+  if (in.bad()) throw DataError("", fmt::format("{}: cannot read the skeleton file", path.string()));
   return load_model_from_string(text.str(), path.string());
 }
 

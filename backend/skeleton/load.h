@@ -2,7 +2,7 @@
 // flat model. Every malformed or inconsistent input (bad JSON, unknown
 // parent, a containment cycle, a non-terminal block with no entry or exit, a
 // DOF with min > max, a site on an unknown bone, a duplicate name...) throws
-// SkeletonError naming the entry; nothing is returned half-built.
+// DataError naming the entry; nothing is returned half-built.
 #pragma once
 
 #include <filesystem>

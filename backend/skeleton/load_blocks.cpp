@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "backend/skeleton/load_steps.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::skeleton::load_steps {
 namespace {
@@ -57,12 +57,12 @@ void read_containment(const Json& list, const std::string& source, Model& m) {
     b.parent = it->second;
     h[b.parent].children.push_back(id);
   }
-  if (!h.root.valid()) throw SkeletonError("", fmt::format("{}: no root block (every block has a parent)", source));
+  if (!h.root.valid()) throw DataError("", fmt::format("{}: no root block (every block has a parent)", source));
   for (BlockId id : h.blocks.ids()) {
     BlockId up = id;
     for (std::size_t steps = 0; up.valid(); ++steps) {
       if (steps > h.blocks.size()) {
-        throw SkeletonError(h[id].name, fmt::format("{}: block `{}`: its parents form a cycle", source,
+        throw DataError(h[id].name, fmt::format("{}: block `{}`: its parents form a cycle", source,
                                                     h[id].name));
       }
       up = h[up].parent;
@@ -143,7 +143,7 @@ void read_links(const Json& list, const std::string& source, Model& m) {
     check_reachable(Reader(list[id.index], source, h[id].name, block_what(h[id].name)), h, id);
   }
   if (h[h.root].antecedent.valid()) {
-    throw SkeletonError(h[h.root].name, fmt::format("{}: the root block `{}` cannot be connected to", source,
+    throw DataError(h[h.root].name, fmt::format("{}: the root block `{}` cannot be connected to", source,
                                                     h[h.root].name));
   }
 }
@@ -210,7 +210,7 @@ void read_bones(const Json& list, const std::string& source, Model& m) {
   std::size_t terminals = 0;
   for (const Block& b : m.blocks.blocks) terminals += b.terminal() ? 1 : 0;
   if (tree.node_block.size() != terminals) {
-    throw SkeletonError("", fmt::format("{}: {} of {} bones are reachable from the root", source,
+    throw DataError("", fmt::format("{}: {} of {} bones are reachable from the root", source,
                                         tree.node_block.size(), terminals));
   }
   PerBone<Eigen::Quaterniond> world(tree.node_block.size());

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "backend/skeleton/load_steps.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 
 namespace zebc::skeleton::load_steps {
 namespace {

@@ -1,5 +1,5 @@
 // The steps of loading a skeleton file, in order; each validates what it
-// reads and throws SkeletonError naming the entry. Internal to load.cpp and
+// reads and throws DataError naming the entry. Internal to load.cpp and
 // its siblings.
 #pragma once
 

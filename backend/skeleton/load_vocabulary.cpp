@@ -11,7 +11,7 @@
 #include "backend/kinematics/data.h"
 #include "backend/kinematics/forward_kinematics.h"
 #include "backend/skeleton/load_steps.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 #include "frontend/vocabulary/vocabulary.h"
 
 namespace zebc::skeleton::load_steps {
@@ -87,7 +87,7 @@ void for_each_form(const Json& table, const std::string& source, const char* kin
 vocabulary::Vocabulary language_names(const Json& doc, const std::string& source) {
   vocabulary::VocabularyError error;
   std::optional<vocabulary::Vocabulary> names = vocabulary::Vocabulary::read(doc, error);
-  if (!names) throw SkeletonError(error.entry, fmt::format("{}: {}", source, error.message));
+  if (!names) throw DataError(error.entry, fmt::format("{}: {}", source, error.message));
   return std::move(*names);
 }
 

@@ -42,17 +42,28 @@ Frame Time: 0.033333
 )";
 
 Bvh must_read(std::string_view text) {
-  ReadResult r = read_bvh_text(text);
-  EXPECT_FALSE(r.error) << (r.error ? r.error->message : "");
-  if (!r.document) return {};
-  return *r.document;
+  try {
+    return read_bvh_text(text);
+  } catch (const DataError& e) {
+    ADD_FAILURE() << e.what();
+    return {};
+  }
 }
 
-ReadError must_fail(std::string_view text) {
-  ReadResult r = read_bvh_text(text);
-  EXPECT_FALSE(r.document);
-  EXPECT_TRUE(r.error);
-  return r.error.value_or(ReadError{});
+// What a refused text's DataError says.
+struct Refusal {
+  std::size_t line = 0;
+  std::string message;
+};
+
+Refusal must_fail(std::string_view text) {
+  try {
+    read_bvh_text(text);
+  } catch (const DataError& e) {
+    return {e.line(), e.what()};
+  }
+  ADD_FAILURE() << "read without an error";
+  return {};
 }
 
 TEST(BvhReader, ReadsHierarchyChannelsAndMotion) {
@@ -177,7 +188,7 @@ MOTION
 Frames: 0
 Frame Time: 1
 )";
-  ReadError e = must_fail(text);
+  Refusal e = must_fail(text);
   EXPECT_EQ(e.line, 7u);
   EXPECT_NE(e.message.find("second root `B`"), std::string::npos) << e.message;
   EXPECT_NE(e.message.find("`A`, is at line 2"), std::string::npos) << e.message;
@@ -214,7 +225,7 @@ TEST(BvhReader, MalformedFilesNameTheLine) {
     auto at = text.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.what;
     text.replace(at, c.from.size(), c.to);
-    ReadError e = must_fail(text);
+    Refusal e = must_fail(text);
     EXPECT_EQ(e.line, c.line) << c.what << ": " << e.message;
     EXPECT_NE(e.message.find(c.message), std::string::npos) << c.what << ": " << e.message;
   }
@@ -225,26 +236,27 @@ TEST(BvhReader, EveryTruncationFailsCleanly) {
   // Any cut before the last frame row starts loses something the file needs.
   const std::size_t last_row = text.rfind("-1.5");
   for (std::size_t n = 0; n < last_row; ++n) {
-    ReadResult r = read_bvh_text(std::string_view(text).substr(0, n));
-    EXPECT_FALSE(r.document) << n;
-    EXPECT_TRUE(r.error) << n;
+    EXPECT_THROW(read_bvh_text(std::string_view(text).substr(0, n)), DataError) << n;
   }
-  EXPECT_TRUE(read_bvh_text(text).document);
+  EXPECT_NO_THROW(read_bvh_text(text));
 }
 
 TEST(BvhReader, DeepNestingIsRefusedNotACrash) {
   std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\n";
   for (int i = 1; i < 5000; ++i) text += fmt::format("JOINT J{}\n{{\nOFFSET 0 0 0\n", i);
-  ReadError e = must_fail(text);
+  Refusal e = must_fail(text);
   EXPECT_NE(e.message.find("nested deeper"), std::string::npos) << e.message;
 }
 
 TEST(BvhReader, MissingFileIsAnIoError) {
-  ReadResult r = read_bvh_file("/nonexistent/zebc/take.bvh");
-  ASSERT_TRUE(r.error);
-  EXPECT_EQ(r.error->line, 0u);
-  EXPECT_EQ(format_error("take.bvh", *r.error), "take.bvh: error: cannot open the file");
-  EXPECT_EQ(format_error("a.bvh", ReadError{3, "boom"}), "a.bvh:3: error: boom");
+  try {
+    read_bvh_file("/nonexistent/zebc/take.bvh");
+    ADD_FAILURE() << "a missing file was read";
+  } catch (const DataError& e) {
+    EXPECT_EQ(e.line(), 0u);
+    EXPECT_EQ(format_error("take.bvh", e), "take.bvh: error: cannot open the file");
+  }
+  EXPECT_EQ(format_error("a.bvh", DataError("", "boom", 3)), "a.bvh:3: error: boom");
 }
 
 // Every shipped take reads, with the CC_Base upper body the comfort fit uses.
@@ -260,9 +272,7 @@ TEST(BvhReader, ReadsEveryShippedTake) {
   std::size_t frames = 0;
   Pose pose;
   for (const auto& path : takes) {
-    ReadResult r = read_bvh_file(path);
-    ASSERT_TRUE(r.document) << format_error(path.string(), r.error.value_or(ReadError{}));
-    const Bvh& doc = *r.document;
+    const Bvh doc = read_bvh_file(path);
     frames += doc.frame_count;
     EXPECT_EQ(doc.values.size(), doc.frame_count * doc.channel_count) << path;
     EXPECT_NEAR(doc.frame_time, 1.0 / 60.0, 1e-5) << path;

@@ -35,16 +35,15 @@ TEST(BvhWriter, WritesWhatTheReaderReadsBack) {
   const std::string text = bvh::write_bvh_text(doc);
   EXPECT_NE(text.find("Frame Time: 0.0333333333\n"), std::string::npos) << text;
   EXPECT_EQ(text.find("-0.000"), std::string::npos) << "no negative zero";
-  const bvh::ReadResult back = bvh::read_bvh_text(text);
-  ASSERT_TRUE(back.document) << back.error->message << "\n" << text;
-  ASSERT_EQ(back.document->joints.size(), 3u);
-  EXPECT_EQ(back.document->joints[bvh::JointId{2}].name, "leg");
-  ASSERT_TRUE(back.document->joints[bvh::JointId{1}].end_site);
-  EXPECT_TRUE(back.document->joints[bvh::JointId{1}].end_site->isApprox(Eigen::Vector3d(0, 2, 0)));
-  ASSERT_TRUE(back.document->joints[bvh::JointId{2}].end_site) << "every leaf has an End Site";
-  EXPECT_EQ(back.document->values.size(), doc.values.size());
-  for (std::size_t i = 0; i < doc.values.size(); ++i) EXPECT_NEAR(back.document->values[i], doc.values[i], 1e-9);
-  EXPECT_EQ(bvh::write_bvh_text(*back.document), text) << "a fixed point";
+  const bvh::Bvh back = bvh::read_bvh_text(text);  // a DataError fails the test
+  ASSERT_EQ(back.joints.size(), 3u);
+  EXPECT_EQ(back.joints[bvh::JointId{2}].name, "leg");
+  ASSERT_TRUE(back.joints[bvh::JointId{1}].end_site);
+  EXPECT_TRUE(back.joints[bvh::JointId{1}].end_site->isApprox(Eigen::Vector3d(0, 2, 0)));
+  ASSERT_TRUE(back.joints[bvh::JointId{2}].end_site) << "every leaf has an End Site";
+  EXPECT_EQ(back.values.size(), doc.values.size());
+  for (std::size_t i = 0; i < doc.values.size(); ++i) EXPECT_NEAR(back.values[i], doc.values[i], 1e-9);
+  EXPECT_EQ(bvh::write_bvh_text(back), text) << "a fixed point";
 }
 
 TEST(BvhWriter, RefusesWhatBvhCannotHold) {
@@ -85,8 +84,7 @@ TEST(AnimationBvh, SafeProfile) {
   for (auto it = std::sregex_iterator(text.begin(), text.end(), names); it != std::sregex_iterator(); ++it) {
     EXPECT_TRUE(std::regex_match((*it)[2].str(), std::regex("[A-Za-z][A-Za-z0-9_]*"))) << (*it)[2];
   }
-  const auto doc = bvh::read_bvh_text(text).document;
-  ASSERT_TRUE(doc);
+  const std::optional<bvh::Bvh> doc = bvh::read_bvh_text(text);
   EXPECT_EQ(doc->frame_count, a.animation.frames.size());
   for (bvh::JointId j : doc->joints.ids()) {
     const bool leaf = std::none_of(doc->joints.begin(), doc->joints.end(),
@@ -103,9 +101,7 @@ TEST(AnimationBvh, RoundTripThroughTheReaderGivesOurKinematics) {
   kinematics::forward_kinematics(model, rest, skeleton::rest_posture(model));
   double worst = 0;
   for (const AnimatedSign& a : animated_examples()) {
-    const bvh::ReadResult read = bvh::read_bvh_text(animation::write_bvh(model, a.animation));
-    ASSERT_TRUE(read.document) << a.file << ": " << read.error->message;
-    const bvh::Bvh& doc = *read.document;
+    const bvh::Bvh doc = bvh::read_bvh_text(animation::write_bvh(model, a.animation));
     ASSERT_EQ(doc.joints.size(), model.bone_name.size());
     EXPECT_NEAR(doc.frame_time, a.animation.frame_time_s, 1e-10);
     ASSERT_EQ(doc.frame_count, a.animation.frames.size());

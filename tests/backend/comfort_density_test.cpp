@@ -104,9 +104,7 @@ TEST(ComfortJson, WritesTheSameBytesAndReadsBack) {
   ComfortModel m = small_model();
   std::string a = write_comfort_json(m);
   EXPECT_EQ(a, write_comfort_json(small_model()));
-  ComfortReadResult r = read_comfort_json(a);
-  ASSERT_TRUE(r.model) << r.error;
-  const ComfortModel& back = *r.model;
+  const ComfortModel back = read_comfort_json(a);
   ASSERT_EQ(back.dofs.size(), 2u);
   EXPECT_EQ(back.provenance.takes.size(), 2u);
   EXPECT_TRUE(back.provenance.takes[0].t_pose_dropped);
@@ -122,14 +120,20 @@ TEST(ComfortJson, WritesTheSameBytesAndReadsBack) {
 
 TEST(ComfortJson, RefusesBrokenFiles) {
   std::string good = write_comfort_json(small_model());
-  EXPECT_FALSE(read_comfort_json("{").model);
-  EXPECT_NE(read_comfort_json("{").error.find("invalid JSON"), std::string::npos);
-  EXPECT_NE(read_comfort_json(R"({"format": "zebc-skeleton"})").error.find("not a zebc comfort file"), std::string::npos);
+  // The reason a file is refused, from the one exception of data files.
+  auto refusal = [](std::string_view text) -> std::string {
+    try {
+      read_comfort_json(text);
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "(read without an error)";
+  };
+  EXPECT_NE(refusal("{").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(refusal(R"({"format": "zebc-skeleton"})").find("not a zebc comfort file"), std::string::npos);
   std::string bad = good;
   bad.replace(bad.find("\"bins\": "), 8, "\"bins\": 1");  // the arrays no longer match
-  ComfortReadResult r = read_comfort_json(bad);
-  EXPECT_FALSE(r.model);
-  EXPECT_NE(r.error.find("must be arrays of"), std::string::npos) << r.error;
+  EXPECT_NE(refusal(bad).find("must be arrays of"), std::string::npos) << refusal(bad);
 }
 
 }  // namespace

@@ -40,9 +40,8 @@ TEST(ComfortRegeneration, TheCommittedModelIsWhatTheFitMakesOfTheSharedTakes) {
   ASSERT_EQ(regenerated.size(), committed.size());
   EXPECT_TRUE(regenerated == committed);
   // The provenance says what went in.
-  ComfortReadResult model = read_comfort_json(committed);
-  ASSERT_TRUE(model.model) << model.error;
-  const Provenance& p = model.model->provenance;
+  const ComfortModel model = read_comfort_json(committed);
+  const Provenance& p = model.provenance;
   EXPECT_EQ(p.takes.size(), 61u);
   std::size_t frames = 0, dropped = 0;
   for (const auto& t : p.takes) {

@@ -75,12 +75,11 @@ TEST(ComfortScoring, TheCommittedModelScoresOneAtEveryMode) {
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ComfortReadResult r = read_comfort_json(text);
-  ASSERT_TRUE(r.model) << r.error;
-  EXPECT_EQ(r.model->dofs.size(), 23u);
+  const comfort::ComfortModel model = comfort::read_comfort_json(text);
+  EXPECT_EQ(model.dofs.size(), 23u);
   std::vector<std::string> layout;
   std::vector<double> modes;
-  for (const auto& d : r.model->dofs) {
+  for (const auto& d : model.dofs) {
     layout.push_back(d.dof);
     modes.push_back(d.peak_angle);
     // Integrates to 1 before normalisation (up to the file's 6 decimals).
@@ -88,7 +87,7 @@ TEST(ComfortScoring, TheCommittedModelScoresOneAtEveryMode) {
     for (double c : d.comfort) integral += c * d.peak_density * d.grid.step;
     EXPECT_NEAR(integral, 1.0, 2e-3) << d.dof;
   }
-  ComfortScorer scorer(*r.model, layout);
+  ComfortScorer scorer(model, layout);
   EXPECT_NEAR(scorer.score(modes).geometric_mean, 1.0, 1e-9);
   for (std::size_t i = 0; i < layout.size(); ++i) {
     EXPECT_NEAR(scorer.dof_comfort(i, modes[i]), 1.0, 1e-9) << layout[i];

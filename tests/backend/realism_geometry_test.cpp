@@ -184,16 +184,14 @@ const fs::path kData = fs::path(ZEBC_SHARED_DIR) / "data/mocap/cmu-iclone";
 TEST(MocapFrames, HeldOutFitAndSelectionOnTheSharedTakes) {
   if (!fs::is_directory(kData)) GTEST_SKIP() << "no CMU motion capture folder " << kData;
   const skeleton::Model& m = testing::stdlib_skeleton();
-  const comfort::RetargetedTakes takes = comfort::retarget_takes(m, kData);
-  ASSERT_TRUE(takes.error.empty()) << takes.error;
+  const comfort::RetargetedTakes takes = comfort::retarget_takes(m, kData);  // a DataError fails the test
   const comfort::FitReport all = comfort::fit_comfort_model(m, takes, "test");
   const comfort::FitReport held_out = comfort::fit_comfort_model(m, takes, "test", {{"001_"}});
-  ASSERT_TRUE(all.model && held_out.model) << all.error << held_out.error;
   std::size_t subject1 = 0;
   for (const auto& t : takes.takes) subject1 += subject_of(t.file) == 1 ? t.postures.size() : 0;
   EXPECT_GT(subject1, 0u);
-  EXPECT_EQ(held_out.model->provenance.frames + subject1, all.model->provenance.frames);
-  for (const auto& t : held_out.model->provenance.takes) EXPECT_NE(subject_of(t.file), 1) << t.file;
+  EXPECT_EQ(held_out.model.provenance.frames + subject1, all.model.provenance.frames);
+  for (const auto& t : held_out.model.provenance.takes) EXPECT_NE(subject_of(t.file), 1) << t.file;
 
   const SigningSpace space(m);
   FrameSelection selection;

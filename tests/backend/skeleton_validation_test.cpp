@@ -1,19 +1,19 @@
 // Every malformed or inconsistent skeleton file is rejected with a
-// SkeletonError that names the offending entry (issue item 2).
+// DataError that names the offending entry (issue item 2).
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <nlohmann/json.hpp>
 
 #include "backend/skeleton/load.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 #include "frontend/vocabulary/vocabulary.h"
 
 namespace {
 
 using nlohmann::json;
 using zebc::skeleton::load_model_from_string;
-using zebc::skeleton::SkeletonError;
+using zebc::DataError;
 
 // A small valid skeleton: a root bone `a`, then a group `g` of two bones.
 const char* kMini = R"({
@@ -52,7 +52,7 @@ void expect_rejected(const std::string& text, const std::string& entry, const st
   try {
     load_model_from_string(text, "test.json");
     ADD_FAILURE() << "accepted; expected an error about `" << entry << "`";
-  } catch (const SkeletonError& e) {
+  } catch (const DataError& e) {
     EXPECT_EQ(e.entry(), entry) << e.what();
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("test.json"), std::string::npos) << e.what();
@@ -189,7 +189,7 @@ TEST(SkeletonValidation, TheLanguageAndTheModelRefuseTheSameVocabulary) {
   try {
     load_model_from_string(doc.dump(), "test.json");
     ADD_FAILURE() << "the model accepted what the language refuses: " << language_error;
-  } catch (const SkeletonError& e) {
+  } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find(language_error), std::string::npos) << e.what();
   }
 }

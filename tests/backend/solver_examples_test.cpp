@@ -43,8 +43,7 @@ const std::vector<std::string> kKnownUnmet = {};
 class SolverExamples : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SolverExamples, EveryConstraintMetWithinTheRanges) {
-  ASSERT_TRUE(models().error.empty()) << models().error;
-  const skeleton::Model& model = *models().skeleton;
+  const skeleton::Model& model = models().skeleton;
   SourceManager sources;
   diag::DiagnosticEngine diags(sources);
   sema::LowerOptions options;
@@ -56,7 +55,7 @@ TEST_P(SolverExamples, EveryConstraintMetWithinTheRanges) {
   ASSERT_FALSE(module->signs.empty());
 
   const compile::SolvedModule solved =
-      compile::solve_module(model, *module, solver::SolverParams{}, compile::comfort_hook(model, *models().comfort));
+      compile::solve_module(model, *module, solver::SolverParams{}, compile::comfort_hook(model, models().comfort));
   const std::string stem = std::filesystem::path(GetParam()).stem().string();
   const bool known_unmet = std::find(kKnownUnmet.begin(), kKnownUnmet.end(), stem) != kKnownUnmet.end();
   std::size_t unmet = 0;

@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 
 #include "backend/comfort/comfort_json.h"
-#include "backend/comfort/file_output.h"
+#include "backend/emit/output_files.h"
 #include "backend/comfort/fit_takes.h"
 #include "backend/skeleton/load.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 #include "tools/zebc/args.h"
 #include "tools/zebc/command.h"
 
@@ -41,18 +41,19 @@ int run_comfort_fit(std::span<const std::string> args) {
   std::optional<skeleton::Model> model;
   try {
     model = skeleton::load_model(skeleton_file);
-  } catch (const skeleton::SkeletonError& e) {
+  } catch (const DataError& e) {
     std::cerr << fmt::format("{}: error: {}\n", skeleton_file.string(), e.what());
     return kExitInputErrors;
   }
-  comfort::FitReport report = comfort::fit_comfort_model(*model, inputs[0], fmt::format("zebc comfort-fit {}", ZEBC_VERSION));
-  if (!report.model) {
-    std::cerr << report.error << "\n";
+  comfort::FitReport report;
+  try {
+    report = comfort::fit_comfort_model(*model, inputs[0], fmt::format("zebc comfort-fit {}", ZEBC_VERSION));
+  } catch (const DataError& e) {
+    std::cerr << e.what() << "\n";
     return kExitInputErrors;
   }
-  std::string err = comfort::write_file_atomically(output, comfort::write_comfort_json(*report.model));
-  if (!err.empty()) {
-    std::cerr << fmt::format("zebc comfort-fit: error: {}\n", err);
+  if (auto err = emit::write_outputs({{output, comfort::write_comfort_json(report.model)}})) {
+    std::cerr << fmt::format("zebc comfort-fit: error: {}\n", *err);
     return kExitUsage;
   }
   if (!quiet) {
@@ -60,8 +61,8 @@ int run_comfort_fit(std::span<const std::string> args) {
     std::cout << fmt::format(
         "{}: {} DOFs from {} frames of {} takes (calibration: {}); {} frames with an unconverged fit, "
         "elbow off-hinge residual mean {:.2f} deg, max {:.2f} deg; elbow hinge correction {:.2f} / {:.2f} deg\n",
-        output, report.model->dofs.size(), report.model->provenance.frames, report.model->provenance.takes.size(),
-        report.model->provenance.calibration, s.unconverged, s.frames ? s.elbow_residual_sum / (2.0 * static_cast<double>(s.frames)) : 0.0,
+        output, report.model.dofs.size(), report.model.provenance.frames, report.model.provenance.takes.size(),
+        report.model.provenance.calibration, s.unconverged, s.frames ? s.elbow_residual_sum / (2.0 * static_cast<double>(s.frames)) : 0.0,
         s.max_elbow_residual, report.hinge_correction_deg[0], report.hinge_correction_deg[1]);
   }
   return kExitOk;

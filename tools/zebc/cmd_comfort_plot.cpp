@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "backend/comfort/comfort_json.h"
-#include "backend/comfort/file_output.h"
+#include "backend/emit/output_files.h"
 #include "backend/comfort/plot_svg.h"
 #include "tools/zebc/args.h"
 #include "tools/zebc/command.h"
@@ -41,9 +41,11 @@ int run_comfort_plot(std::span<const std::string> args) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  comfort::ComfortReadResult r = comfort::read_comfort_json(text.str());
-  if (!r.model) {
-    std::cerr << fmt::format("{}: error: {}\n", inputs[0], r.error);
+  std::optional<comfort::ComfortModel> model;
+  try {
+    model = comfort::read_comfort_json(text.str());
+  } catch (const DataError& e) {
+    std::cerr << fmt::format("{}: error: {}\n", inputs[0], e.what());
     return kExitInputErrors;
   }
   std::error_code ec;
@@ -52,15 +54,15 @@ int run_comfort_plot(std::span<const std::string> args) {
     std::cerr << fmt::format("zebc comfort-plot: error: cannot create folder `{}`\n", output);
     return kExitUsage;
   }
-  for (const auto& group : comfort::plot_groups(*r.model)) {
-    const auto path = std::filesystem::path(output) / ("comfort_" + group.name + ".svg");
-    std::string err = comfort::write_file_atomically(path, comfort::group_svg(group, r.model->provenance));
-    if (!err.empty()) {
-      std::cerr << fmt::format("zebc comfort-plot: error: {}\n", err);
-      return kExitUsage;
-    }
-    std::cout << path.string() << "\n";
+  std::vector<emit::OutputFile> files;
+  for (const auto& group : comfort::plot_groups(*model))
+    files.push_back({std::filesystem::path(output) / ("comfort_" + group.name + ".svg"),
+                     comfort::group_svg(group, model->provenance)});
+  if (auto err = emit::write_outputs(files)) {  // every figure or none
+    std::cerr << fmt::format("zebc comfort-plot: error: {}\n", *err);
+    return kExitUsage;
   }
+  for (const emit::OutputFile& f : files) std::cout << f.path.string() << "\n";
   return kExitOk;
 }
 

@@ -11,7 +11,7 @@
 #include "backend/kinematics/data.h"
 #include "backend/kinematics/forward_kinematics.h"
 #include "backend/skeleton/load.h"
-#include "backend/skeleton/skeleton_error.h"
+#include "frontend/source/data_error.h"
 #include "tools/zebc/args.h"
 #include "tools/zebc/command.h"
 
@@ -166,7 +166,7 @@ int run(std::span<const std::string> args) {
   Model model;
   try {
     model = skeleton::load_model(skeleton::skeleton_path(resolve_stdlib(stdlib)));
-  } catch (const skeleton::SkeletonError& e) {
+  } catch (const DataError& e) {
     std::cerr << fmt::format("zebc skeleton: error: {}\n", e.what());
     return kExitUsage;  // the stdlib is the tool's own data: an I/O-class failure
   }
