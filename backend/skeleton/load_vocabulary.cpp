@@ -85,10 +85,11 @@ void for_each_form(const Json& table, const std::string& source, const char* kin
 
 // The language's reading of the section, which validates every name's forms.
 vocabulary::Vocabulary language_names(const Json& doc, const std::string& source) {
-  vocabulary::VocabularyError error;
-  std::optional<vocabulary::Vocabulary> names = vocabulary::Vocabulary::read(doc, error);
-  if (!names) throw DataError(error.entry, fmt::format("{}: {}", source, error.message));
-  return std::move(*names);
+  try {
+    return vocabulary::Vocabulary::read(doc);
+  } catch (const DataError& e) {
+    throw DataError(e.entry(), fmt::format("{}: {}", source, e.what()));
+  }
 }
 
 std::map<std::string, const vocabulary::Entry*> entries(const vocabulary::Vocabulary& names, bool sites) {

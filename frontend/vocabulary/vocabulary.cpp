@@ -59,23 +59,16 @@ bool read_forms(const json& entry, Entry& out, std::string& error) {
   return true;
 }
 
-bool read_table(const json& vocab, const char* key, const char* what, std::map<std::string, Entry>& out,
-                VocabularyError& error) {
-  if (!vocab.contains(key) || !vocab[key].is_object()) {
-    error = {"", fmt::format("the vocabulary has no \"{}\" object", key)};
-    return false;
-  }
+void read_table(const json& vocab, const char* key, const char* what, std::map<std::string, Entry>& out) {
+  if (!vocab.contains(key) || !vocab[key].is_object())
+    throw DataError("", fmt::format("the vocabulary has no \"{}\" object", key));
   for (auto it = vocab[key].begin(); it != vocab[key].end(); ++it) {
     Entry e;
     e.name = it.key();
     std::string why;
-    if (!read_forms(it.value(), e, why)) {
-      error = {e.name, fmt::format("{} `{}`: {}", what, e.name, why)};
-      return false;
-    }
+    if (!read_forms(it.value(), e, why)) throw DataError(e.name, fmt::format("{} `{}`: {}", what, e.name, why));
     out.emplace(e.name, std::move(e));
   }
-  return true;
 }
 
 std::vector<std::string> keys(const std::map<std::string, Entry>& m) {
@@ -94,27 +87,19 @@ const Form* Entry::form_with(std::size_t count) const {
   return nullptr;
 }
 
-std::optional<Vocabulary> Vocabulary::parse(const std::string& json_text, std::string& error) {
+Vocabulary Vocabulary::parse(const std::string& json_text) {
   const json doc = json::parse(json_text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) {
-    error = "not valid JSON";
-    return std::nullopt;
-  }
-  VocabularyError why;
-  std::optional<Vocabulary> v = read(doc, why);
-  if (!v) error = why.message;
-  return v;
+  if (doc.is_discarded()) throw DataError("", "not valid JSON");
+  return read(doc);
 }
 
-std::optional<Vocabulary> Vocabulary::read(const json& doc, VocabularyError& error) {
-  if (!doc.is_object() || !doc.contains("vocabulary") || !doc["vocabulary"].is_object()) {
-    error = {"", "no \"vocabulary\" object"};
-    return std::nullopt;
-  }
+Vocabulary Vocabulary::read(const json& doc) {
+  if (!doc.is_object() || !doc.contains("vocabulary") || !doc["vocabulary"].is_object())
+    throw DataError("", "no \"vocabulary\" object");
   Vocabulary v;
   const json& vocab = doc["vocabulary"];
-  if (!read_table(vocab, "sites", "site", v.sites_, error)) return std::nullopt;
-  if (!read_table(vocab, "bones", "bone", v.bones_, error)) return std::nullopt;
+  read_table(vocab, "sites", "site", v.sites_);
+  read_table(vocab, "bones", "bone", v.bones_);
   return v;
 }
 
@@ -128,27 +113,25 @@ struct LoadedVocabulary {
   std::optional<Vocabulary> vocabulary;
 };
 
-std::optional<Vocabulary> Vocabulary::load(const std::string& path, std::string& error) {
+Vocabulary Vocabulary::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = fmt::format("cannot read `{}`", path);
-    return std::nullopt;
-  }
+  if (!in) throw DataError("", fmt::format("cannot read `{}`", path));
   std::ostringstream read;
   read << in.rdbuf();
   std::string text = read.str();
   static LoadedVocabulary last;
   std::lock_guard<std::mutex> lock(last.mutex);
-  if (last.vocabulary && last.path == path && last.text == text) return last.vocabulary;
-  auto v = parse(text, error);
-  if (!v) {
-    error = fmt::format("`{}`: {}", path, error);
-    return v;
+  if (last.vocabulary && last.path == path && last.text == text) return *last.vocabulary;
+  std::optional<Vocabulary> v;
+  try {
+    v = parse(text);
+  } catch (const DataError& e) {
+    throw DataError(e.entry(), fmt::format("`{}`: {}", path, e.what()));
   }
   last.path = path;
   last.text = std::move(text);
   last.vocabulary = v;
-  return v;
+  return *v;
 }
 
 const Entry* Vocabulary::site(const std::string& name) const {

@@ -23,6 +23,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "frontend/source/data_error.h"
+
 namespace zebc::vocabulary {
 
 enum class Arguments { None, Hand, HandPhalanx };
@@ -41,22 +43,16 @@ struct Entry {
   const Form* form_with(std::size_t count) const;
 };
 
-// Why a vocabulary was refused: the site or bone at fault ("" for the whole
-// section) and what is wrong with it.
-struct VocabularyError {
-  std::string entry;
-  std::string message;
-};
-
 class Vocabulary {
  public:
-  // Reads the vocabulary of a skeleton file; on failure returns nullopt and
-  // sets `error` to a human-readable reason.
-  static std::optional<Vocabulary> load(const std::string& skeleton_json_path, std::string& error);
+  // Reads the vocabulary of a skeleton file. A file that cannot be read or
+  // holds no valid vocabulary throws DataError: its entry is the site or bone
+  // at fault ("" for the whole section), its message says what is wrong.
+  static Vocabulary load(const std::string& skeleton_json_path);
   // The same from the JSON text (tests).
-  static std::optional<Vocabulary> parse(const std::string& json_text, std::string& error);
+  static Vocabulary parse(const std::string& json_text);
   // The same from the parsed skeleton document.
-  static std::optional<Vocabulary> read(const nlohmann::json& document, VocabularyError& error);
+  static Vocabulary read(const nlohmann::json& document);
 
   const Entry* site(const std::string& name) const;
   const Entry* bone(const std::string& name) const;

@@ -66,10 +66,11 @@ std::vector<std::string> declared_deps(const ast::File& file) {
 
 std::optional<ir::Module> lower_loaded(FileId file, const LowerOptions& options, SourceManager& sources,
                                        diag::DiagnosticEngine& diags) {
-  std::string error;
-  auto vocab = vocabulary::Vocabulary::load(options.stdlib_dir + "/skeleton.json", error);
-  if (!vocab) {
-    diags.report(diag::msg::VocabularyUnreadable(std::nullopt, error));
+  std::optional<vocabulary::Vocabulary> vocab;
+  try {
+    vocab = vocabulary::Vocabulary::load(options.stdlib_dir + "/skeleton.json");
+  } catch (const DataError& e) {
+    diags.report(diag::msg::VocabularyUnreadable(std::nullopt, e.what()));
     return std::nullopt;
   }
 

@@ -185,7 +185,12 @@ TEST(SkeletonValidation, TheLanguageAndTheModelRefuseTheSameVocabulary) {
   json doc = mini();
   doc["vocabulary"]["sites"]["TIP"]["forms"][0]["args"] = "two hands";
   std::string language_error;
-  EXPECT_FALSE(zebc::vocabulary::Vocabulary::parse(doc.dump(), language_error));
+  try {
+    zebc::vocabulary::Vocabulary::parse(doc.dump());
+    ADD_FAILURE() << "the language accepted the vocabulary";
+  } catch (const DataError& e) {
+    language_error = e.what();
+  }
   try {
     load_model_from_string(doc.dump(), "test.json");
     ADD_FAILURE() << "the model accepted what the language refuses: " << language_error;

@@ -7,9 +7,8 @@
 using namespace zebc;
 
 TEST(SemaVocabulary, ReadsTheShippedSkeleton) {
-  std::string error;
-  auto v = vocabulary::Vocabulary::load(std::string(ZEBC_SOURCE_DIR) + "/stdlib/skeleton.json", error);
-  ASSERT_TRUE(v) << error;
+  const std::optional<vocabulary::Vocabulary> v =
+      vocabulary::Vocabulary::load(std::string(ZEBC_SOURCE_DIR) + "/stdlib/skeleton.json");
   const auto* pa = v->site("PA");
   ASSERT_NE(pa, nullptr);
   EXPECT_NE(pa->form_with(1), nullptr);
@@ -31,20 +30,25 @@ TEST(SemaVocabulary, ReadsTheShippedSkeleton) {
 }
 
 TEST(SemaVocabulary, RejectsMalformedVocabularies) {
-  std::string error;
-  EXPECT_FALSE(vocabulary::Vocabulary::parse("{", error));
-  EXPECT_EQ(error, "not valid JSON");
-  EXPECT_FALSE(vocabulary::Vocabulary::parse(R"({"vocabulary": {"sites": {}}})", error));
-  EXPECT_NE(error.find("bones"), std::string::npos);
-  EXPECT_FALSE(vocabulary::Vocabulary::parse(
-      R"({"vocabulary": {"sites": {"X": {"forms": [{"args": "three"}]}}, "bones": {}}})", error));
-  EXPECT_NE(error.find("three"), std::string::npos);
-  EXPECT_FALSE(vocabulary::Vocabulary::parse(
-      R"({"vocabulary": {"sites": {}, "bones": {"b": {"forms": [{"args": "hand_phalanx"}]}}}})", error));
-  auto ok = vocabulary::Vocabulary::parse(
-      R"({"vocabulary": {"sites": {"X": {"forms": [{"args": "none"}]}}, "bones": {}}})", error);
-  ASSERT_TRUE(ok) << error;
-  EXPECT_EQ(ok->site_names(), std::vector<std::string>{"X"});
+  // The reason a text is refused, from the one exception of data files.
+  auto refusal = [](const std::string& text) -> std::string {
+    try {
+      vocabulary::Vocabulary::parse(text);
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "(read without an error)";
+  };
+  EXPECT_EQ(refusal("{"), "not valid JSON");
+  EXPECT_NE(refusal(R"({"vocabulary": {"sites": {}}})").find("bones"), std::string::npos);
+  EXPECT_NE(refusal(R"({"vocabulary": {"sites": {"X": {"forms": [{"args": "three"}]}}, "bones": {}}})").find("three"),
+            std::string::npos);
+  EXPECT_THROW(
+      vocabulary::Vocabulary::parse(R"({"vocabulary": {"sites": {}, "bones": {"b": {"forms": [{"args": "hand_phalanx"}]}}}})"),
+      DataError);
+  const vocabulary::Vocabulary ok =
+      vocabulary::Vocabulary::parse(R"({"vocabulary": {"sites": {"X": {"forms": [{"args": "none"}]}}, "bones": {}}})");
+  EXPECT_EQ(ok.site_names(), std::vector<std::string>{"X"});
   EXPECT_EQ(vocabulary::usage("@I_KN", {vocabulary::Arguments::HandPhalanx, 1, 3}), "@I_KN(h, 1..3)");
 }
 

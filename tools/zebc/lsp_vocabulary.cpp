@@ -61,10 +61,11 @@ std::map<std::string, VocabularyEntry> table(const skeleton::Model& m, BoneOf bo
 
 BodyVocabulary BodyVocabulary::build(const std::string& stdlib_dir, const skeleton::Model& model) {
   BodyVocabulary v;
-  std::string error;
-  const auto vocab = vocabulary::Vocabulary::load(stdlib_dir + "/skeleton.json", error);
-  if (!vocab) {
-    log(fmt::format("no site or bone hovers or completions: {}", error));
+  std::optional<vocabulary::Vocabulary> vocab;
+  try {
+    vocab = vocabulary::Vocabulary::load(stdlib_dir + "/skeleton.json");
+  } catch (const DataError& e) {
+    log(fmt::format("no site or bone hovers or completions: {}", e.what()));
     return v;
   }
   v.sites_ = table(model, site_bone, "@", vocab->site_names(), [&](const std::string& n) { return vocab->site(n); });
