@@ -45,7 +45,7 @@ class Inbox {
 void read_frames(Server& server, Inbox& inbox, const std::atomic<bool>& stop) {
   FrameReader reader(STDIN_FILENO);
   while (std::optional<Frame> frame = reader.next(&stop)) {
-    if (frame->error.empty() && frame->body.find("$/cancelRequest") != std::string::npos)
+    if (!frame->error && frame->body.find("$/cancelRequest") != std::string::npos)
       if (const auto message = parse(frame->body); message && message->is_object())
         if (const Incoming in = classify(*message); in.method == "$/cancelRequest" && in.params.is_object())
           if (in.params.contains("id")) server.cancel_ahead(in.params["id"]);
@@ -71,8 +71,8 @@ int serve_stdio(const pipeline::Toolchain& toolchain, const ServerOptions& optio
   while (!server.exited()) {
     Event e = inbox.pop();
     if (std::holds_alternative<EndOfInput>(e)) server.end_of_input();
-    else if (const Frame& f = std::get<Frame>(e); f.error.empty()) server.receive(f.body);
-    else server.bad_frame(f.error);
+    else if (const Frame& f = std::get<Frame>(e); !f.error) server.receive(f.body);
+    else server.bad_frame(*f.error);
   }
   stop = true;
   reader.join();

@@ -26,7 +26,7 @@ inline constexpr std::size_t kMaxHeaderLine = 8192;
 
 struct Frame {
   std::string body;
-  std::string error;  // non-empty: the header was bad (what was wrong); no body
+  std::optional<std::string> error;  // the header was bad (what was wrong); no body
 };
 
 class FrameReader {
